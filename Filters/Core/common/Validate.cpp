@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Validate.h"
+
+#include "Error.h"
+
+#include <cmath>
+
+namespace surfelkit
+{
+void requirePoints(const SurfelView& s, const std::string& who)
+{
+  if (s.count == 0 || !s.points)
+  {
+    throw Error(who + ": the input has no points.");
+  }
+  for (std::size_t i = 0; i < 3 * s.count; ++i)
+  {
+    if (!std::isfinite(s.points[i]))
+    {
+      throw Error(who + ": point " + std::to_string(i / 3) + " has a NaN or infinite coordinate.");
+    }
+  }
+}
+
+void requireNormals(const SurfelView& s, const std::string& who, const std::string& hint)
+{
+  if (!s.normals)
+  {
+    throw Error(who + ": the input has no 'Normals' point array; " + hint + ".");
+  }
+  for (std::size_t i = 0; i < s.count; ++i)
+  {
+    const float* n = s.normals + 3 * i;
+    const double len2 = double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2];
+    if (!std::isfinite(len2) || len2 < 1e-12)
+    {
+      throw Error(who + ": the normal of point " + std::to_string(i) +
+        " is zero-length or not finite; " + hint + ".");
+    }
+  }
+}
+
+void requireRadii(const SurfelView& s, const std::string& who, const std::string& hint)
+{
+  if (!s.radii)
+  {
+    throw Error(who + ": the input has no 'Radius' point array; " + hint + ".");
+  }
+  for (std::size_t i = 0; i < s.count; ++i)
+  {
+    if (!(s.radii[i] > 0.f) || !std::isfinite(s.radii[i]))
+    {
+      throw Error(who + ": the radius of point " + std::to_string(i) + " is not a positive finite number.");
+    }
+  }
+}
+} // namespace surfelkit

@@ -1,0 +1,53 @@
+# Tests live here, beside (not inside) the VTK module folders: the module system would
+# otherwise pick them up as module tests.
+set(SURFELKIT_TEST_OUTPUT "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${SURFELKIT_TEST_OUTPUT}")
+set(SURFELKIT_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+set(SURFELKIT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+
+# Unit tests on Core: one GoogleTest binary, each TEST a ctest entry.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB surfelkit_unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Unit/*.cpp")
+add_executable(SurfelKitUnitTests ${surfelkit_unit_sources})
+target_link_libraries(SurfelKitUnitTests PRIVATE SurfelKitCore GTest::gtest GTest::gtest_main)
+target_compile_definitions(SurfelKitUnitTests PRIVATE
+  "SURFELKIT_TEST_OUTPUT=\"${SURFELKIT_TEST_OUTPUT}\""
+  "SURFELKIT_DATA_DIR=\"${SURFELKIT_DATA_DIR}\"")
+gtest_discover_tests(SurfelKitUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 60)
+
+# VTK C++ pipeline and image-regression tests: one program per Cxx/Test*.cxx.
+file(GLOB surfelkit_cxx_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/Test*.cxx")
+foreach (test_source IN LISTS surfelkit_cxx_tests)
+  get_filename_component(test_name "${test_source}" NAME_WE)
+  add_executable(${test_name} "${test_source}")
+  target_link_libraries(${test_name} PRIVATE
+    SurfelKit::Filters SurfelKit::Readers SurfelKit::Writers
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
+  vtk_module_autoinit(TARGETS ${test_name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  add_test(NAME "Cxx.${test_name}"
+    COMMAND ${test_name} -T "${SURFELKIT_TEST_OUTPUT}" -V "${SURFELKIT_BASELINE_DIR}/${test_name}.png"
+            -D "${SURFELKIT_DATA_DIR}")
+endforeach ()
+
+# pvpython tests: every proxy through the loaded plugin.
+find_program(SURFELKIT_PVPYTHON NAMES pvpython REQUIRED)
+find_program(SURFELKIT_PVBATCH NAMES pvbatch REQUIRED)
+file(GLOB surfelkit_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
+foreach (test_script IN LISTS surfelkit_python_tests)
+  get_filename_component(test_name "${test_script}" NAME_WE)
+  add_test(NAME "Python.${test_name}"
+    COMMAND "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering "${test_script}")
+  set_tests_properties("Python.${test_name}" PROPERTIES
+    ENVIRONMENT "SURFELKIT_PLUGIN=$<TARGET_FILE:SurfelKit>;SURFELKIT_TEST_OUTPUT=${SURFELKIT_TEST_OUTPUT};SURFELKIT_BASELINE_DIR=${SURFELKIT_BASELINE_DIR};SURFELKIT_DATA_DIR=${SURFELKIT_DATA_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python"
+    TIMEOUT 300)
+endforeach ()
+
+# Benchmarks print one JSON object each; they are programs, never pass/fail tests.
+file(GLOB surfelkit_benchmarks CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/*.cpp")
+foreach (bench_source IN LISTS surfelkit_benchmarks)
+  get_filename_component(bench_name "${bench_source}" NAME_WE)
+  add_executable(${bench_name} "${bench_source}")
+  target_link_libraries(${bench_name} PRIVATE SurfelKitCore)
+endforeach ()

@@ -1,0 +1,54 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Shared pieces of the SurfelKit pvpython tests (not a test itself: no test_ prefix).
+
+ctest sets SURFELKIT_PLUGIN to the built plugin and the folders below."""
+import os
+import sys
+
+PLUGIN = os.environ.get("SURFELKIT_PLUGIN", "")
+OUTPUT_DIR = os.environ.get("SURFELKIT_TEST_OUTPUT", ".")
+BASELINE_DIR = os.environ.get("SURFELKIT_BASELINE_DIR", ".")
+DATA_DIR = os.environ.get("SURFELKIT_DATA_DIR", ".")
+
+
+def load_plugin(namespace):
+    """Loads SurfelKit into the caller's namespace (pass globals())."""
+    from paraview.simple import LoadPlugin
+    if not PLUGIN or not os.path.exists(PLUGIN):
+        sys.exit("SURFELKIT_PLUGIN does not name the built plugin: %r" % PLUGIN)
+    LoadPlugin(PLUGIN, ns=namespace)
+
+
+def fetch(proxy, port=0):
+    """The proxy's output data object on this process."""
+    from paraview import servermanager
+    proxy.UpdatePipeline()
+    return servermanager.Fetch(proxy, port)
+
+
+def point_array(dataset, name):
+    """A point array as a numpy array (fails loudly when missing)."""
+    from vtk.numpy_interface import dataset_adapter as dsa
+    array = dsa.WrapDataObject(dataset).PointData[name]
+    if array is None or isinstance(array, dsa.VTKNoneArray):
+        raise AssertionError("point array %r is missing" % name)
+    return array
+
+
+def expect_error(make_and_update):
+    """Runs a pipeline expected to fail; returns the error text it reported.
+
+    A failing SurfelKit algorithm reports through vtkErrorMacro and produces no data;
+    the output window text is captured so tests can check the message names the problem."""
+    from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+    previous = vtkOutputWindow.GetInstance()
+    capture = vtkStringOutputWindow()
+    vtkOutputWindow.SetInstance(capture)
+    try:
+        make_and_update()
+    finally:
+        vtkOutputWindow.SetInstance(previous)
+    text = capture.GetOutput()
+    if "ERROR" not in text and "Error" not in text:
+        raise AssertionError("expected an error, got none (output: %r)" % text)
+    return text
