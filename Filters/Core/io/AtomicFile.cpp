@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "AtomicFile.h"
+
+#include "common/Error.h"
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace surfelkit
+{
+namespace
+{
+std::string folderOf(const std::string& path)
+{
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1);
+}
+
+// A fresh name beside path, created exclusively so that two writers never share it.
+// open(O_EXCL) rather than mkstemp: mkstemp's 0600 mode would survive the rename,
+// while 0666 here is reduced by the umask like any ordinary new file.
+std::string createTemporary(const std::string& path)
+{
+  static std::atomic<unsigned> counter{ 0 };
+  for (int attempt = 0; attempt < 100; ++attempt)
+  {
+    const std::string candidate = path + ".tmp." + std::to_string(::getpid()) + "." +
+      std::to_string(counter.fetch_add(1));
+    const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0)
+    {
+      ::close(fd);
+      return candidate;
+    }
+    if (errno != EEXIST)
+    {
+      throw Error("cannot write '" + path + "': cannot create a temporary file in folder '" +
+        folderOf(path) + "': " + std::strerror(errno));
+    }
+  }
+  throw Error("cannot write '" + path + "': no free temporary file name in its folder");
+}
+} // namespace
+
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write)
+{
+  if (path.empty())
+  {
+    throw Error("cannot write a file: no file name given");
+  }
+  const std::string temporary = createTemporary(path);
+  try
+  {
+    {
+      std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+      if (!stream)
+      {
+        throw Error("cannot write '" + path + "': cannot open temporary file '" + temporary + "'");
+      }
+      write(stream);
+      stream.flush();
+      if (!stream)
+      {
+        throw Error("cannot write '" + path + "': writing failed (disk full?)");
+      }
+      stream.close();
+      if (stream.fail())
+      {
+        throw Error("cannot write '" + path + "': closing the file failed (disk full?)");
+      }
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    {
+      throw Error("cannot write '" + path + "': renaming the temporary file failed: " +
+        std::strerror(errno));
+    }
+  }
+  catch (...)
+  {
+    std::remove(temporary.c_str());
+    throw;
+  }
+}
+} // namespace surfelkit

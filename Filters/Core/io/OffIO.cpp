@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "OffIO.h"
+
+#include "TextFile.h"
+#include "common/Error.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace surfelkit
+{
+namespace
+{
+struct Variant
+{
+  bool textures = false;
+  bool colors = false;
+  bool normals = false;
+  bool homogeneous = false;
+};
+
+// Parses the [ST][C][N][4][n]OFF keyword; false when the word is not such a keyword.
+bool parseKeyword(std::string_view word, Variant& variant, const TextLines& lines)
+{
+  if (word.size() < 3 || word.substr(word.size() - 3) != "OFF")
+  {
+    return false;
+  }
+  std::string_view prefix = word.substr(0, word.size() - 3);
+  const auto take = [&prefix](std::string_view part) {
+    if (prefix.substr(0, part.size()) == part)
+    {
+      prefix.remove_prefix(part.size());
+      return true;
+    }
+    return false;
+  };
+  variant.textures = take("ST");
+  variant.colors = take("C");
+  variant.normals = take("N");
+  variant.homogeneous = take("4");
+  if (take("n"))
+  {
+    lines.fail("nOFF (vertices of arbitrary dimension) is not supported");
+  }
+  if (!prefix.empty())
+  {
+    lines.fail("unknown OFF variant '" + std::string(word) + "'");
+  }
+  return true;
+}
+
+double number(const TextLines& lines, std::string_view token, const std::string& what)
+{
+  double value;
+  if (!parseNumber(token, value))
+  {
+    lines.fail("expected a number for " + what + ", got '" + std::string(token) + "'");
+  }
+  return value;
+}
+
+std::uint8_t colorComponent(double value, bool unitRange)
+{
+  const double scaled = unitRange ? value * 255.0 : value;
+  if (!(scaled > 0.0))
+  {
+    return 0;
+  }
+  return scaled >= 255.0 ? 255 : static_cast<std::uint8_t>(scaled + 0.5);
+}
+} // namespace
+
+SurfelSet parseOff(std::string_view content, const std::string& name)
+{
+  TextLines lines(content, name);
+  std::vector<std::string_view> tokens;
+  if (!lines.next(tokens))
+  {
+    throw Error(name + ", line 1: empty file, expected an OFF header");
+  }
+
+  Variant variant;
+  std::size_t countsAt = 0;
+  if (parseKeyword(tokens[0], variant, lines))
+  {
+    if (tokens.size() > 1 && tokens[1] == "BINARY")
+    {
+      lines.fail("binary OFF is not supported");
+    }
+    countsAt = 1;
+    if (tokens.size() == 1)
+    {
+      if (!lines.next(tokens))
+      {
+        lines.fail("the file ends after the OFF keyword, expected the vertex and face counts");
+      }
+      countsAt = 0;
+    }
+  }
+  else
+  {
+    long long ignored;
+    if (!parseInteger(tokens[0], ignored))
+    {
+      lines.fail("not an OFF file: expected 'OFF' or the vertex and face counts, got '" +
+        std::string(tokens[0]) + "'");
+    }
+  }
+  const std::size_t countTokens = tokens.size() - countsAt;
+  long long vertexCount = -1, faceCount = -1, edgeCount = 0;
+  if ((countTokens != 2 && countTokens != 3) ||
+    !parseInteger(tokens[countsAt], vertexCount) || !parseInteger(tokens[countsAt + 1], faceCount) ||
+    (countTokens == 3 && !parseInteger(tokens[countsAt + 2], edgeCount)) || vertexCount < 0 ||
+    faceCount < 0)
+  {
+    lines.fail("expected the vertex, face and edge counts as integers >= 0");
+  }
+
+  SurfelSet out;
+  // Bounded by the text size so that a corrupt count cannot exhaust memory.
+  const auto reserveFor = [&content](long long count) {
+    return static_cast<std::size_t>(std::min<long long>(count, static_cast<long long>(content.size())));
+  };
+  out.points.reserve(3 * reserveFor(vertexCount));
+  if (variant.normals)
+  {
+    out.normals.reserve(3 * reserveFor(vertexCount));
+  }
+  if (variant.colors)
+  {
+    out.colors.reserve(3 * reserveFor(vertexCount));
+  }
+
+  const std::size_t coordinates = variant.homogeneous ? 4 : 3;
+  const std::size_t required = coordinates + (variant.normals ? 3 : 0);
+  for (long long v = 0; v < vertexCount; ++v)
+  {
+    if (!lines.next(tokens))
+    {
+      lines.fail("unexpected end of file: the header declares " + std::to_string(vertexCount) +
+        " vertices, the file has " + std::to_string(v));
+    }
+    const std::string what = "vertex " + std::to_string(v);
+    if (tokens.size() < required)
+    {
+      lines.fail(what + " has " + std::to_string(tokens.size()) + " values, expected at least " +
+        std::to_string(required));
+    }
+    double xyzw[4] = { 0, 0, 0, 1 };
+    for (std::size_t c = 0; c < coordinates; ++c)
+    {
+      xyzw[c] = number(lines, tokens[c], what);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      out.points.push_back(static_cast<float>(xyzw[c] / xyzw[3]));
+    }
+    std::size_t next = coordinates;
+    if (variant.normals)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out.normals.push_back(static_cast<float>(number(lines, tokens[next++], what + " normal")));
+      }
+    }
+    if (variant.colors)
+    {
+      const std::size_t colorTokens = tokens.size() - next - (variant.textures ? 2 : 0);
+      if (tokens.size() < next + (variant.textures ? 2 : 0) || (colorTokens != 3 && colorTokens != 4))
+      {
+        lines.fail(what + " needs 3 or 4 colour components (r g b [a])");
+      }
+      // Geomview's rule: colours written with a decimal point are in [0, 1].
+      bool unitRange = false;
+      for (std::size_t c = 0; c < 3; ++c)
+      {
+        const std::string_view t = tokens[next + c];
+        unitRange = unitRange || t.find_first_of(".eE") != std::string_view::npos;
+      }
+      for (std::size_t c = 0; c < 3; ++c)
+      {
+        out.colors.push_back(colorComponent(number(lines, tokens[next + c], what + " colour"), unitRange));
+      }
+    }
+  }
+
+  if (faceCount > 0)
+  {
+    out.faceOffsets.reserve(reserveFor(faceCount) + 1);
+    out.faceOffsets.push_back(0);
+  }
+  for (long long f = 0; f < faceCount; ++f)
+  {
+    if (!lines.next(tokens))
+    {
+      lines.fail("unexpected end of file: the header declares " + std::to_string(faceCount) +
+        " faces, the file has " + std::to_string(f));
+    }
+    const std::string what = "face " + std::to_string(f);
+    long long n = 0;
+    if (!parseInteger(tokens[0], n))
+    {
+      lines.fail(what + ": expected the vertex count, got '" + std::string(tokens[0]) + "'");
+    }
+    if (n < 3)
+    {
+      lines.fail(what + " has " + std::to_string(n) + " vertices, a face needs at least 3");
+    }
+    if (static_cast<long long>(tokens.size()) - 1 < n)
+    {
+      lines.fail(what + " declares " + std::to_string(n) + " vertices but lists " +
+        std::to_string(tokens.size() - 1));
+    }
+    for (long long k = 1; k <= n; ++k)
+    {
+      long long index = 0;
+      if (!parseInteger(tokens[k], index))
+      {
+        lines.fail(what + ": expected a vertex index, got '" + std::string(tokens[k]) + "'");
+      }
+      if (index < 0 || index >= vertexCount)
+      {
+        lines.fail(what + ": vertex index " + std::to_string(index) + " out of range (the file has " +
+          std::to_string(vertexCount) + " vertices)");
+      }
+      out.faceIndices.push_back(index);
+    }
+    out.faceOffsets.push_back(static_cast<std::int64_t>(out.faceIndices.size()));
+  }
+
+  if (lines.next(tokens))
+  {
+    lines.fail("more data than the header declares (" + std::to_string(vertexCount) +
+      " vertices, " + std::to_string(faceCount) + " faces)");
+  }
+  return out;
+}
+
+SurfelSet readOff(const std::string& path)
+{
+  const std::string content = readFileContent(path);
+  return parseOff(content, path);
+}
+} // namespace surfelkit

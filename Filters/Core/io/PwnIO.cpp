@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PwnIO.h"
+
+#include "TextFile.h"
+#include "common/Error.h"
+
+#include <vector>
+
+namespace surfelkit
+{
+SurfelSet parsePwn(std::string_view content, const std::string& name)
+{
+  TextLines lines(content, name);
+  std::vector<std::string_view> tokens;
+  SurfelSet out;
+  long long announced = -1;
+  std::size_t announcedAt = 0;
+  bool first = true;
+  bool normals = false;
+  while (lines.next(tokens))
+  {
+    if (first && tokens.size() == 1)
+    {
+      if (!parseInteger(tokens[0], announced) || announced < 0)
+      {
+        lines.fail("expected a point count or 'x y z [nx ny nz]', got '" + std::string(tokens[0]) + "'");
+      }
+      announcedAt = lines.lineNumber();
+      first = false;
+      continue;
+    }
+    const std::string what = "point " + std::to_string(out.size());
+    if (tokens.size() != 3 && tokens.size() != 6)
+    {
+      lines.fail(what + " has " + std::to_string(tokens.size()) +
+        " values, expected 3 (x y z) or 6 (x y z nx ny nz)");
+    }
+    if (out.size() == 0)
+    {
+      normals = tokens.size() == 6;
+    }
+    first = false;
+    const std::size_t needed = normals ? 6 : 3;
+    if (tokens.size() != needed)
+    {
+      lines.fail(what + " has " + std::to_string(tokens.size()) + " values, but the points before it have " +
+        std::to_string(needed));
+    }
+    for (std::size_t c = 0; c < needed; ++c)
+    {
+      double value;
+      if (!parseNumber(tokens[c], value))
+      {
+        lines.fail(what + ": expected a number, got '" + std::string(tokens[c]) + "'");
+      }
+      (c < 3 ? out.points : out.normals).push_back(static_cast<float>(value));
+    }
+  }
+  if (announced >= 0 && static_cast<long long>(out.size()) != announced)
+  {
+    throw Error(name + ", line " + std::to_string(announcedAt) + ": the count line announces " +
+      std::to_string(announced) + " points, the file has " + std::to_string(out.size()));
+  }
+  return out;
+}
+
+SurfelSet readPwn(const std::string& path)
+{
+  const std::string content = readFileContent(path);
+  return parsePwn(content, path);
+}
+} // namespace surfelkit

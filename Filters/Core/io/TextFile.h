@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Shared by the readers: whole-file loading and a line scanner for the line-oriented
+// text formats (OFF, XYZ/PWN), so every reader reports errors the same way:
+// "<file>, line N: <problem>".
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace surfelkit
+{
+// The file's bytes; throws surfelkit::Error naming the file when it cannot be read.
+std::string readFileContent(const std::string& path);
+
+// Lines of a text with '#' comments and blank lines dropped, split at white space.
+class TextLines
+{
+public:
+  TextLines(std::string_view text, std::string name);
+
+  // The next line that has content; false at the end of the text.
+  bool next(std::vector<std::string_view>& tokens);
+  // 1-based number of the line last returned by next().
+  std::size_t lineNumber() const { return this->Line; }
+  // Throws surfelkit::Error "<name>, line N: message" for the last line returned.
+  [[noreturn]] void fail(const std::string& message) const;
+  // "<name>, line N" for messages built elsewhere.
+  std::string where() const;
+
+private:
+  std::string_view Text;
+  std::string Name;
+  std::size_t Position = 0;
+  std::size_t Line = 0;
+};
+
+// Number parsing that is strict (the whole token must be a number) and independent of
+// the C locale, which could otherwise turn "0.5" into 0 in a German ParaView session.
+bool parseNumber(std::string_view token, double& value);
+bool parseInteger(std::string_view token, long long& value);
+} // namespace surfelkit
