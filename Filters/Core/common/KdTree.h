@@ -3,7 +3,9 @@
 // The project's one kd-tree: nanoflann over a borrowed xyz float array.
 #include <nanoflann.hpp>
 
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <cstdint>
 #include <memory>
 
@@ -30,8 +32,8 @@ public:
     return Index->knnSearch(query, k, indices, squaredDistances);
   }
 
-  // Calls visit(index, squaredDistance) for every point closer than radius to query;
-  // no allocation, in tree order.
+  // Calls visit(index, squaredDistance) for every point within radius of query (the
+  // boundary included); no allocation, in tree order.
   template <class Visit>
   void forEachWithin(const float* query, float radius, Visit&& visit) const
   {
@@ -60,7 +62,8 @@ private:
     std::size_t Found = 0;
     std::size_t size() const { return Found; }
     bool full() const { return true; }
-    float worstDist() const { return Radius2; }
+    // nanoflann keeps points strictly closer than this; one ulp more makes the ball closed.
+    float worstDist() const { return std::nextafter(Radius2, std::numeric_limits<float>::infinity()); }
     bool addPoint(float d2, std::uint32_t index)
     {
       if (d2 <= Radius2)

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A surfel sphere, its eSIG and the graph geodesics from one surfel, in a plain VTK
+// pipeline: the distance to the antipode is compared with the exact value (pi).
+//
+//   SurfelKitGeodesicsExample [output.ply]
+#include "vtkGraphGeodesics.h"
+#include "vtkSurfelGraph.h"
+#include "vtkSurfelPLYWriter.h"
+#include "vtkSurfelSphereSource.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <cstdio>
+
+int main(int argc, char* argv[])
+{
+  vtkNew<vtkSurfelSphereSource> sphere;
+  sphere->SetSubdivisionLevel(5); // 16,386 surfels on the unit sphere
+
+  vtkNew<vtkSurfelGraph> graph;
+  graph->SetInputConnection(sphere->GetOutputPort());
+
+  // Surfel 0 sits at an octahedron vertex; find its antipode among the surfels.
+  sphere->Update();
+  vtkPolyData* surfels = sphere->GetOutput();
+  double p0[3];
+  surfels->GetPoint(0, p0);
+  vtkIdType antipode = 0;
+  double farthest = -1;
+  for (vtkIdType i = 0; i < surfels->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    surfels->GetPoint(i, p);
+    const double d = std::hypot(p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]);
+    if (d > farthest)
+    {
+      farthest = d;
+      antipode = i;
+    }
+  }
+
+  vtkNew<vtkGraphGeodesics> geodesics;
+  geodesics->SetInputConnection(graph->GetOutputPort());
+  geodesics->SetSourceId(0);
+  geodesics->SetTargetId(antipode);
+  geodesics->Update();
+
+  vtkPolyData* field = geodesics->GetOutput(0);
+  vtkDataArray* distance = field->GetPointData()->GetArray("GeodesicDistance");
+  vtkPolyData* path = geodesics->GetOutput(1);
+  vtkDataArray* length = path->GetFieldData()->GetArray("Length");
+  if (!distance || !length)
+  {
+    std::fprintf(stderr, "the pipeline produced no geodesics\n");
+    return 1;
+  }
+  const double graphLength = length->GetTuple1(0);
+  const double exact = M_PI;
+  std::printf("surfels: %lld, graph edges: %lld\n", static_cast<long long>(surfels->GetNumberOfPoints()),
+    static_cast<long long>(graph->GetOutput()->GetNumberOfLines()));
+  std::printf("path to the antipode: %lld surfels, length %.5f (exact %.5f, error %.2f %%)\n",
+    static_cast<long long>(path->GetNumberOfPoints()), graphLength, exact, 100.0 * (graphLength - exact) / exact);
+  std::printf("distance field at the antipode: %.5f\n", distance->GetTuple1(antipode));
+
+  if (argc > 1)
+  {
+    vtkNew<vtkSurfelPLYWriter> writer;
+    writer->SetInputConnection(geodesics->GetOutputPort(0));
+    writer->SetFileName(argv[1]);
+    if (!writer->Write())
+    {
+      return 1;
+    }
+    std::printf("wrote %s\n", argv[1]);
+  }
+  // The graph path is never shorter than the geodesic and, on this sampling, within 5 %.
+  const bool plausible = graphLength >= exact * (1 - 1e-6) && graphLength < exact * 1.05 &&
+    std::abs(distance->GetTuple1(antipode) - graphLength) < 1e-4;
+  return plausible ? 0 : 1;
+}

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Shortest paths on a SurfelGraph: the fast geodesics of thesis section 2.3.2.
+//
+// distanceField: Dijkstra from one or several sources to every vertex (binary heap with
+// lazy deletion, in the graph's Morton order for locality).
+// PointToPointSearch: bidirectional A* with the Euclidean distance as the lower bound
+// (average potentials, so both searches share one consistent reduced length); it settles
+// a small region around the straight segment instead of the whole surface. Its
+// workspace is reused between queries and reset in time proportional to what the
+// previous query touched, so batches of queries cost no O(N) clearing.
+#include "graph/SurfelGraph.h"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace surfelkit
+{
+// Geodesic distance (sum of edge lengths) from the nearest source to every vertex, in
+// input ids; +infinity where no source is reachable. Throws on ids out of range or an
+// empty source list.
+std::vector<double> distanceField(const SurfelGraph& graph, const std::vector<SurfelGraph::Index>& sources);
+
+struct GraphPath
+{
+  std::vector<SurfelGraph::Index> Vertices; // input ids, source first
+  double Length = 0;
+  bool Reachable = false;
+  std::size_t Settled = 0; // vertices taken from the heaps (search effort)
+};
+
+class PointToPointSearch
+{
+public:
+  explicit PointToPointSearch(const SurfelGraph& graph);
+
+  // Shortest path from source to target (input ids). When they are in different
+  // components, returns Reachable = false without searching. Throws on ids out of range.
+  GraphPath find(SurfelGraph::Index source, SurfelGraph::Index target);
+
+private:
+  struct Side
+  {
+    std::vector<double> Distance;
+    std::vector<SurfelGraph::Index> Parent;
+    std::vector<char> Settled;
+  };
+  void reset();
+
+  const SurfelGraph& Graph;
+  Side Forward, Backward;
+  std::vector<SurfelGraph::Index> Touched;
+};
+
+// Checks an input id against the vertex count, naming the role ("source", "target").
+void requireVertexId(const SurfelGraph& graph, std::int64_t id, const char* role);
+} // namespace surfelkit

@@ -1,0 +1,401 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "graph/SurfelGraph.h"
+
+#include "common/Error.h"
+#include "common/KdTree.h"
+#include "common/Parallel.h"
+#include "common/Validate.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+
+namespace surfelkit
+{
+namespace
+{
+const char* const Who = "Surfel Graph";
+
+// Spreads the low 21 bits of v so that two zero bits separate each (Morton interleave).
+std::uint64_t spreadBits(std::uint64_t v)
+{
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+// Input ids sorted along a Morton curve of the bounding box.
+std::vector<SurfelGraph::Index> mortonOrder(const float* p, std::size_t n)
+{
+  std::array<float, 3> lo{ p[0], p[1], p[2] }, hi = lo;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      lo[d] = std::min(lo[d], p[3 * i + d]);
+      hi[d] = std::max(hi[d], p[3 * i + d]);
+    }
+  }
+  const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-30f });
+  const double scale = double((1 << 21) - 1) / extent;
+  std::vector<std::pair<std::uint64_t, SurfelGraph::Index>> keyed(n);
+  parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned) {
+    for (std::size_t i = b; i < e; ++i)
+    {
+      std::uint64_t code = 0;
+      for (int d = 0; d < 3; ++d)
+      {
+        code |= spreadBits(static_cast<std::uint64_t>((p[3 * i + d] - lo[d]) * scale)) << d;
+      }
+      keyed[i] = { code, static_cast<SurfelGraph::Index>(i) };
+    }
+  });
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<SurfelGraph::Index> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    order[i] = keyed[i].second;
+  }
+  return order;
+}
+
+// Linear-interpolated quantile of a sorted sample (the usual "type 7" definition).
+float quantile(const float* sorted, std::size_t n, double q)
+{
+  const double pos = q * double(n - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  const double t = pos - double(i);
+  return i + 1 < n ? float(sorted[i] * (1.0 - t) + sorted[i + 1] * t) : sorted[i];
+}
+
+// Regular samplings make exact ties common (touching spheres, edges at the pruning
+// threshold); they count as met, whatever the float rounding.
+constexpr float TieTolerance = 1e-6f;
+
+struct Candidate
+{
+  SurfelGraph::Index A, B;
+  float Length;
+};
+
+// Compressed rows holding both directions of every undirected edge, with its length.
+void compressRows(std::size_t n, std::vector<std::vector<Candidate>>& lists, std::vector<SurfelGraph::Index>& offsets,
+  std::vector<SurfelGraph::Index>& targets, std::vector<float>& lengths)
+{
+  using Index = SurfelGraph::Index;
+  std::size_t total = 0;
+  offsets.assign(n + 1, 0);
+  for (const auto& list : lists)
+  {
+    total += list.size();
+    for (const Candidate& c : list)
+    {
+      ++offsets[c.A + 1];
+      ++offsets[c.B + 1];
+    }
+  }
+  if (2 * total > std::numeric_limits<Index>::max())
+  {
+    throw Error(std::string(Who) + ": too many edges for 32-bit offsets; lower NeighborCount.");
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  targets.resize(offsets[n]);
+  lengths.resize(offsets[n]);
+  std::vector<Index> cursor(offsets.begin(), offsets.end() - 1);
+  for (auto& list : lists)
+  {
+    for (const Candidate& c : list)
+    {
+      targets[cursor[c.A]] = c.B;
+      lengths[cursor[c.A]++] = c.Length;
+      targets[cursor[c.B]] = c.A;
+      lengths[cursor[c.B]++] = c.Length;
+    }
+    std::vector<Candidate>().swap(list);
+  }
+}
+} // namespace
+
+SurfelGraph SurfelGraph::build(
+  const SurfelView& s, const SurfelGraphOptions& opt, const std::function<void(double)>& progress)
+{
+  auto report = [&](double f) {
+    if (progress)
+    {
+      progress(f);
+    }
+  };
+  requirePoints(s, Who);
+  if (opt.UseNormals)
+  {
+    requireNormals(s, Who, "run 'Estimate Surfels' first, or turn UseNormals off");
+  }
+  if (opt.UseSurfelRadius)
+  {
+    requireRadii(s, Who, "run 'Estimate Surfels' first, or turn UseSurfelRadius off");
+  }
+  if (opt.NeighborCount < 1)
+  {
+    throw Error(std::string(Who) + ": NeighborCount must be at least 1.");
+  }
+  const std::size_t n = s.count;
+  if (n > std::numeric_limits<Index>::max() / 2)
+  {
+    throw Error(std::string(Who) + ": too many points for 32-bit vertex ids.");
+  }
+  if (n <= static_cast<std::size_t>(opt.NeighborCount))
+  {
+    throw Error(std::string(Who) + ": the input has " + std::to_string(n) +
+      " points, fewer than NeighborCount + 1 = " + std::to_string(opt.NeighborCount + 1) + ".");
+  }
+
+  SurfelGraph g;
+  g.reorder(s.points, n);
+  std::vector<float> normals(opt.UseNormals ? 3 * n : 0);
+  std::vector<float> radius(n);
+  for (std::size_t i = 0; i < n && opt.UseNormals; ++i)
+  {
+    const float* nn = s.normals + 3 * std::size_t(g.Order[i]);
+    const float len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+    for (int d = 0; d < 3; ++d)
+    {
+      normals[3 * i + d] = nn[d] / len;
+    }
+  }
+  report(0.1);
+
+  const KdTree tree(g.Points.data(), n);
+  report(0.25);
+
+  // Sphere-of-influence radii; a zero nearest distance is a duplicate point.
+  const std::size_t k = static_cast<std::size_t>(opt.NeighborCount);
+  std::vector<std::array<Index, 2>> duplicates(workerCount(n), { 0, 0 });
+  std::vector<char> hasDuplicate(duplicates.size(), 0);
+  parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned t) {
+    std::vector<Index> idx(k + 1);
+    std::vector<float> d2(k + 1);
+    for (std::size_t i = b; i < e; ++i)
+    {
+      const std::size_t found = tree.knn(&g.Points[3 * i], k + 1, idx.data(), d2.data());
+      // The query point itself is among the results at distance 0; a second zero is a duplicate.
+      std::size_t zeros = 0;
+      Index other = 0;
+      for (std::size_t r = 0; r < found && d2[r] == 0.f; ++r)
+      {
+        ++zeros;
+        if (idx[r] != i)
+        {
+          other = idx[r];
+        }
+      }
+      if (zeros > 1 && !hasDuplicate[t])
+      {
+        hasDuplicate[t] = 1;
+        duplicates[t] = { static_cast<Index>(i), other };
+      }
+      float r = std::sqrt(d2[found - 1]);
+      if (opt.UseSurfelRadius)
+      {
+        r = std::max(r, s.radii[g.Order[i]]);
+      }
+      radius[i] = r;
+    }
+  });
+  for (std::size_t t = 0; t < duplicates.size(); ++t)
+  {
+    if (hasDuplicate[t])
+    {
+      Index a = g.Order[duplicates[t][0]], b = g.Order[duplicates[t][1]];
+      throw Error(std::string(Who) + ": points " + std::to_string(std::min(a, b)) + " and " +
+        std::to_string(std::max(a, b)) + " are duplicates (same coordinates); remove duplicate points first.");
+    }
+  }
+  report(0.45);
+
+  // Candidate edges: spheres of influence meet and normals agree. Each edge is emitted
+  // once, by its endpoint with the larger sphere (ties: smaller id), whose search radius
+  // 2 r_i >= r_i + r_j is sure to reach the other.
+  const double cosMax = std::cos(opt.MaxNormalAngle * M_PI / 180.0);
+  std::vector<std::vector<Candidate>> perThread(workerCount(n));
+  parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned t) {
+    auto& out = perThread[t];
+    out.reserve((e - b) * 8);
+    for (std::size_t i = b; i < e; ++i)
+    {
+      const float ri = radius[i];
+      const float* pi = &g.Points[3 * i];
+      tree.forEachWithin(pi, 2.f * ri * (1.f + TieTolerance), [&](Index j, float d2) {
+        const float rj = radius[j];
+        if (j == i || rj > ri || (rj == ri && j < i))
+        {
+          return;
+        }
+        const float reach = (ri + rj) * (1.f + TieTolerance);
+        if (d2 > reach * reach)
+        {
+          return;
+        }
+        if (opt.UseNormals)
+        {
+          const float* a = &normals[3 * i];
+          const float* c = &normals[3 * std::size_t(j)];
+          if (a[0] * c[0] + a[1] * c[1] + a[2] * c[2] < cosMax)
+          {
+            return;
+          }
+        }
+        out.push_back({ static_cast<Index>(i), j, std::sqrt(d2) });
+      });
+    }
+  });
+  report(0.7);
+
+  std::vector<Index> offsets, targets;
+  std::vector<float> lengths;
+  compressRows(n, perThread, offsets, targets, lengths);
+
+  // Statistical pruning: vertex i rejects its edges longer than Q3 + f * IQR; an edge
+  // survives only when neither endpoint rejects it.
+  std::vector<float> limit(n, std::numeric_limits<float>::infinity());
+  if (opt.PruneLongEdges)
+  {
+    parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned) {
+      std::vector<float> sorted;
+      for (std::size_t i = b; i < e; ++i)
+      {
+        const std::size_t m = offsets[i + 1] - offsets[i];
+        if (m < 2)
+        {
+          continue;
+        }
+        sorted.assign(lengths.begin() + offsets[i], lengths.begin() + offsets[i + 1]);
+        std::sort(sorted.begin(), sorted.end());
+        const float q1 = quantile(sorted.data(), m, 0.25), q3 = quantile(sorted.data(), m, 0.75);
+        // (with f = 0.5 and two edges the threshold is the longer edge itself)
+        limit[i] = (q3 + float(opt.IQRFactor) * (q3 - q1)) * (1.f + TieTolerance);
+      }
+    });
+  }
+  Index kept = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Index begin = offsets[i];
+    offsets[i] = kept;
+    for (Index e = begin; e < offsets[i + 1]; ++e)
+    {
+      if (lengths[e] <= limit[i] && lengths[e] <= limit[targets[e]])
+      {
+        targets[kept++] = targets[e];
+      }
+    }
+  }
+  offsets[n] = kept;
+  targets.resize(kept);
+  targets.shrink_to_fit();
+  report(0.9);
+  g.finish(std::move(offsets), std::move(targets));
+  report(1.0);
+  return g;
+}
+SurfelGraph SurfelGraph::fromEdges(const SurfelView& s, const std::vector<std::uint32_t>& ends)
+{
+  requirePoints(s, Who);
+  const std::size_t n = s.count;
+  SurfelGraph g;
+  g.reorder(s.points, n);
+  std::vector<std::vector<Candidate>> edges(1);
+  edges[0].reserve(ends.size() / 2);
+  for (std::size_t e = 0; e + 1 < ends.size(); e += 2)
+  {
+    if (ends[e] >= n || ends[e + 1] >= n)
+    {
+      throw Error(std::string(Who) + ": edge " + std::to_string(e / 2) + " refers to a point id beyond " +
+        std::to_string(n) + " points.");
+    }
+    if (ends[e] != ends[e + 1])
+    {
+      edges[0].push_back({ g.Rank[ends[e]], g.Rank[ends[e + 1]], 0.f });
+    }
+  }
+  std::vector<Index> offsets, targets;
+  std::vector<float> unusedLengths;
+  compressRows(n, edges, offsets, targets, unusedLengths);
+  g.finish(std::move(offsets), std::move(targets));
+  return g;
+}
+
+void SurfelGraph::reorder(const float* points, std::size_t n)
+{
+  Order = mortonOrder(points, n);
+  Rank.resize(n);
+  Points.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    Rank[Order[i]] = static_cast<Index>(i);
+    std::copy_n(points + 3 * std::size_t(Order[i]), 3, &Points[3 * i]);
+  }
+}
+
+void SurfelGraph::finish(std::vector<Index>&& offsets, std::vector<Index>&& targets)
+{
+  Offsets = std::move(offsets);
+  Targets = std::move(targets);
+  // Connected components by breadth-first search.
+  const std::size_t n = Order.size();
+  constexpr Index unset = std::numeric_limits<Index>::max();
+  Component.assign(n, unset);
+  ComponentCount = 0;
+  std::vector<Index> queue;
+  for (std::size_t seed = 0; seed < n; ++seed)
+  {
+    if (Component[seed] != unset)
+    {
+      continue;
+    }
+    const Index c = static_cast<Index>(ComponentCount++);
+    Component[seed] = c;
+    queue.assign(1, static_cast<Index>(seed));
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const Index v = queue[head];
+      for (const Index* w = neighborsBegin(v); w != neighborsEnd(v); ++w)
+      {
+        if (Component[*w] == unset)
+        {
+          Component[*w] = c;
+          queue.push_back(*w);
+        }
+      }
+    }
+  }
+}
+
+void SurfelGraph::forEachEdge(const std::function<void(Index, Index, float)>& visit) const
+{
+  for (Index v = 0; v + 1 < Offsets.size(); ++v)
+  {
+    for (const Index* w = neighborsBegin(v); w != neighborsEnd(v); ++w)
+    {
+      const Index a = Order[v], b = Order[*w];
+      if (a < b)
+      {
+        visit(a, b, static_cast<float>(length(v, *w)));
+      }
+    }
+  }
+}
+
+std::size_t SurfelGraph::memoryBytes() const
+{
+  return sizeof(float) * Points.capacity() +
+    sizeof(Index) * (Order.capacity() + Rank.capacity() + Offsets.capacity() + Targets.capacity() +
+                      Component.capacity());
+}
+} // namespace surfelkit

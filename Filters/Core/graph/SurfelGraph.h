@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The extended sphere-of-influence graph (eSIG) of thesis section 2.3.1.
+//
+// Vertex i gets a sphere of influence of radius r_i = max(distance to its k-th nearest
+// neighbour, surfel radius); i and j are joined when their spheres meet
+// (|p_i - p_j| <= r_i + r_j) and their normals differ by less than theta_t. Each vertex
+// then drops its edges longer than Q3 + f * IQR of its own edge lengths, which removes
+// the long edges a k-SIG grows across gaps.
+//
+// Storage is compressed sparse rows over the vertices reordered along a Morton curve:
+// neighbouring surfels sit close in memory, which makes the kd-tree queries and the
+// shortest-path searches 2-3x faster than in input order. Edge lengths are not stored:
+// every weight is the Euclidean distance of its endpoints, recomputed from the reordered
+// points, which halves the memory of the graph (about 4 bytes per half-edge).
+#include "common/SurfelSet.h"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace surfelkit
+{
+struct SurfelGraphOptions
+{
+  int NeighborCount = 4;         // k of the k-SIG (thesis: 4)
+  bool UseSurfelRadius = true;   // r_i = max(k-th neighbour distance, surfel radius)
+  bool UseNormals = true;        // orientation pre-pruning
+  double MaxNormalAngle = 100.0; // theta_t in degrees, "slightly more than a right angle"
+  bool PruneLongEdges = true;    // per-vertex Q3 + f * IQR pruning
+  double IQRFactor = 1.0;        // f (thesis: 1)
+};
+
+class SurfelGraph
+{
+public:
+  using Index = std::uint32_t;
+
+  // Builds the eSIG of the surfels. Throws surfelkit::Error on bad input (empty set,
+  // NaN/Inf coordinates, missing or zero normals/radii when the options need them,
+  // duplicate points). progress, when given, receives fractions in [0, 1].
+  static SurfelGraph build(const SurfelView& surfels, const SurfelGraphOptions& options = {},
+    const std::function<void(double)>& progress = {});
+
+  std::size_t vertexCount() const { return Order.size(); }
+  std::size_t edgeCount() const { return Targets.size() / 2; }
+
+  // The graph with exactly the given undirected edges (input ids), e.g. one built
+  // earlier and passed along a pipeline as line cells. Throws on ids out of range.
+  static SurfelGraph fromEdges(const SurfelView& surfels, const std::vector<std::uint32_t>& edgeEnds);
+
+  // Connected components (computed once at build time).
+  std::size_t componentCount() const { return ComponentCount; }
+
+  // Calls visit(i, j, length) once per undirected edge, i < j, in input ids.
+  void forEachEdge(const std::function<void(Index, Index, float)>& visit) const;
+
+  // Internal (Morton-ordered) layout, for the shortest-path code.
+  Index internalId(Index inputId) const { return Rank[inputId]; }
+  Index inputId(Index internal) const { return Order[internal]; }
+  const float* internalPoint(Index internal) const { return Points.data() + 3 * std::size_t(internal); }
+  const Index* neighborsBegin(Index internal) const { return Targets.data() + Offsets[internal]; }
+  const Index* neighborsEnd(Index internal) const { return Targets.data() + Offsets[internal + 1]; }
+  double length(Index a, Index b) const
+  {
+    const float* p = internalPoint(a);
+    const float* q = internalPoint(b);
+    const double dx = double(p[0]) - q[0], dy = double(p[1]) - q[1], dz = double(p[2]) - q[2];
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  Index componentOfInternal(Index internal) const { return Component[internal]; }
+
+  // Bytes held by the graph (points, order, adjacency, components).
+  std::size_t memoryBytes() const;
+
+private:
+  // Sets Order, Rank and Points (Morton order).
+  void reorder(const float* points, std::size_t n);
+  // Takes the compressed rows and labels the connected components.
+  void finish(std::vector<Index>&& offsets, std::vector<Index>&& targets);
+
+  std::vector<float> Points;     // 3 * N, internal order
+  std::vector<Index> Order;      // internal -> input id
+  std::vector<Index> Rank;       // input id -> internal
+  std::vector<Index> Offsets;    // N + 1
+  std::vector<Index> Targets;    // both directions of every edge
+  std::vector<Index> Component;  // internal -> component id
+  std::size_t ComponentCount = 0;
+};
+} // namespace surfelkit

@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGraphGeodesics.h"
+
+#include "vtkSurfelKitConversion.h"
+
+#include "common/Error.h"
+#include "graph/ShortestPaths.h"
+#include "graph/SurfelGraph.h"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkGraphGeodesics);
+
+vtkGraphGeodesics::vtkGraphGeodesics()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkGraphGeodesics::~vtkGraphGeodesics() = default;
+
+void vtkGraphGeodesics::AddSourceId(vtkIdType id)
+{
+  this->SourceIds.push_back(id);
+  this->Modified();
+}
+
+void vtkGraphGeodesics::RemoveAllSourceIds()
+{
+  if (!this->SourceIds.empty())
+  {
+    this->SourceIds.clear();
+    this->Modified();
+  }
+}
+
+void vtkGraphGeodesics::SetSourceId(vtkIdType id)
+{
+  this->SourceIds.assign(1, id);
+  this->Modified();
+}
+
+int vtkGraphGeodesics::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* pathOutput = vtkPolyData::GetData(outputVector, 1);
+  using Index = surfelkit::SurfelGraph::Index;
+
+  try
+  {
+    if (this->SourceIds.empty())
+    {
+      throw surfelkit::Error("no SourceIds were given.");
+    }
+    if (!this->Graph || this->GraphInput != input || this->GraphInputTime != input->GetMTime())
+    {
+      this->Graph.reset();
+      vtkSurfelKitConversion::BorrowedSurfels surfels;
+      vtkSurfelKitConversion::Borrow(input, surfels);
+      vtkCellArray* lines = input->GetLines();
+      if (lines && lines->GetNumberOfCells() > 0)
+      {
+        std::vector<std::uint32_t> ends;
+        ends.reserve(2 * lines->GetNumberOfCells());
+        vtkIdType npts;
+        const vtkIdType* pts;
+        for (lines->InitTraversal(); lines->GetNextCell(npts, pts);)
+        {
+          for (vtkIdType k = 0; k + 1 < npts; ++k)
+          {
+            ends.push_back(static_cast<std::uint32_t>(pts[k]));
+            ends.push_back(static_cast<std::uint32_t>(pts[k + 1]));
+          }
+        }
+        this->Graph = std::make_unique<surfelkit::SurfelGraph>(surfelkit::SurfelGraph::fromEdges(surfels.View, ends));
+      }
+      else
+      {
+        this->Graph = std::make_unique<surfelkit::SurfelGraph>(surfelkit::SurfelGraph::build(
+          surfels.View, {}, [this](double f) { this->UpdateProgress(0.5 * f); }));
+      }
+      this->GraphInput = input;
+      this->GraphInputTime = input->GetMTime();
+    }
+    const surfelkit::SurfelGraph& graph = *this->Graph;
+
+    std::vector<Index> sources;
+    for (vtkIdType id : this->SourceIds)
+    {
+      surfelkit::requireVertexId(graph, id, "source");
+      sources.push_back(static_cast<Index>(id));
+    }
+    if (this->TargetId >= 0)
+    {
+      surfelkit::requireVertexId(graph, this->TargetId, "target");
+    }
+
+    // Output 0: the surfels with the distance field.
+    output->CopyStructure(input);
+    output->GetPointData()->PassData(input->GetPointData());
+    output->SetLines(nullptr);
+    if (!output->GetVerts() || output->GetVerts()->GetNumberOfCells() == 0)
+    {
+      vtkSurfelKitConversion::AddVertexCells(output);
+    }
+    if (this->ComputeDistanceField)
+    {
+      const std::vector<double> distance = surfelkit::distanceField(graph, sources);
+      this->UpdateProgress(0.8);
+      const vtkIdType n = static_cast<vtkIdType>(distance.size());
+      vtkNew<vtkFloatArray> field;
+      field->SetName("GeodesicDistance");
+      field->SetNumberOfTuples(n);
+      vtkNew<vtkUnsignedCharArray> reachable;
+      reachable->SetName("Reachable");
+      reachable->SetNumberOfTuples(n);
+      vtkIdType unreachable = 0;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const bool ok = std::isfinite(distance[i]);
+        unreachable += ok ? 0 : 1;
+        field->SetValue(i, ok ? static_cast<float>(distance[i]) : std::numeric_limits<float>::quiet_NaN());
+        reachable->SetValue(i, ok ? 1 : 0);
+      }
+      output->GetPointData()->AddArray(reachable);
+      output->GetPointData()->SetScalars(field);
+      if (unreachable > 0)
+      {
+        vtkWarningMacro(<< unreachable << " of " << n
+                        << " surfels are not reachable from the sources on the graph (distance NaN, Reachable 0); "
+                        << "the graph has " << graph.componentCount() << " components.");
+      }
+    }
+
+    // Output 1: the path to the target from the nearest source.
+    if (this->TargetId >= 0)
+    {
+      surfelkit::PointToPointSearch search(graph);
+      surfelkit::GraphPath best;
+      for (Index s : sources)
+      {
+        surfelkit::GraphPath path = search.find(s, static_cast<Index>(this->TargetId));
+        if (path.Reachable && (!best.Reachable || path.Length < best.Length))
+        {
+          best = std::move(path);
+        }
+      }
+      if (!best.Reachable)
+      {
+        throw surfelkit::Error("the target id " + std::to_string(this->TargetId) +
+          " is not reachable from the sources: the graph has " + std::to_string(graph.componentCount()) +
+          " components and the target lies in another one.");
+      }
+      const vtkIdType m = static_cast<vtkIdType>(best.Vertices.size());
+      vtkNew<vtkPoints> points;
+      points->SetDataTypeToFloat();
+      points->SetNumberOfPoints(m);
+      vtkNew<vtkIdTypeArray> ids;
+      ids->SetName("SurfelId");
+      ids->SetNumberOfTuples(m);
+      vtkNew<vtkIdList> polyline;
+      polyline->SetNumberOfIds(m);
+      for (vtkIdType i = 0; i < m; ++i)
+      {
+        points->SetPoint(i, input->GetPoint(best.Vertices[i]));
+        ids->SetValue(i, best.Vertices[i]);
+        polyline->SetId(i, i);
+      }
+      vtkNew<vtkCellArray> lines;
+      lines->InsertNextCell(polyline);
+      pathOutput->SetPoints(points);
+      pathOutput->SetLines(lines);
+      pathOutput->GetPointData()->AddArray(ids);
+      vtkNew<vtkDoubleArray> length;
+      length->SetName("Length");
+      length->InsertNextValue(best.Length);
+      pathOutput->GetFieldData()->AddArray(length);
+    }
+  }
+  catch (const surfelkit::Error& error)
+  {
+    vtkErrorMacro(<< "Graph Geodesics: " << error.what());
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkGraphGeodesics::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SourceIds:";
+  for (vtkIdType id : this->SourceIds)
+  {
+    os << " " << id;
+  }
+  os << "\n" << indent << "TargetId: " << this->TargetId << "\n";
+  os << indent << "ComputeDistanceField: " << this->ComputeDistanceField << "\n";
+}

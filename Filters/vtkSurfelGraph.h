@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSurfelGraph
+ * @brief   extended sphere-of-influence graph (eSIG) of a surfel set
+ *
+ * Builds the eSIG of thesis section 2.3.1 over the input surfels: every surfel gets a
+ * sphere of influence whose radius is the distance to its k-th nearest neighbour or, with
+ * UseSurfelRadius, the larger of that and its own `Radius`. Two surfels are joined when
+ * their spheres meet and (with UseNormals) their normals differ by less than
+ * MaxNormalAngle; each surfel then drops its edges longer than Q3 + IQRFactor * IQR of
+ * its own edge lengths (PruneLongEdges).
+ *
+ * The output keeps the input points and point arrays and replaces the cells by one line
+ * per edge, with the cell array `EdgeLength`. Field data `VertexCount`, `EdgeCount` and
+ * `ComponentCount` describe the graph; more than one component means geodesics between
+ * components do not exist (a warning says so).
+ *
+ * Input: a surfel set (points with `Normals` and `Radius` point arrays, as made by the
+ * SurfelKit readers, sources or vtkEstimateSurfels).
+ *
+ * @sa vtkGraphGeodesics vtkEstimateSurfels
+ */
+#ifndef vtkSurfelGraph_h
+#define vtkSurfelGraph_h
+
+#include "SurfelKitFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class SURFELKITFILTERS_EXPORT vtkSurfelGraph : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSurfelGraph* New();
+  vtkTypeMacro(vtkSurfelGraph, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * k: the sphere of influence reaches the k-th nearest neighbour (thesis: 4).
+   */
+  vtkSetClampMacro(NeighborCount, int, 1, 64);
+  vtkGetMacro(NeighborCount, int);
+  ///@}
+
+  ///@{
+  /**
+   * Grow each sphere of influence to at least the surfel radius (default on).
+   */
+  vtkSetMacro(UseSurfelRadius, bool);
+  vtkGetMacro(UseSurfelRadius, bool);
+  vtkBooleanMacro(UseSurfelRadius, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Reject edges whose surfel normals differ by MaxNormalAngle or more (default on).
+   */
+  vtkSetMacro(UseNormals, bool);
+  vtkGetMacro(UseNormals, bool);
+  vtkBooleanMacro(UseNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * theta_t in degrees, slightly more than a right angle (default 100).
+   */
+  vtkSetClampMacro(MaxNormalAngle, double, 0.0, 180.0);
+  vtkGetMacro(MaxNormalAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Per-surfel statistical pruning of long edges (default on).
+   */
+  vtkSetMacro(PruneLongEdges, bool);
+  vtkGetMacro(PruneLongEdges, bool);
+  vtkBooleanMacro(PruneLongEdges, bool);
+  ///@}
+
+  ///@{
+  /**
+   * f in the pruning threshold Q3 + f * (Q3 - Q1) (thesis: 1).
+   */
+  vtkSetClampMacro(IQRFactor, double, 0.0, 100.0);
+  vtkGetMacro(IQRFactor, double);
+  ///@}
+
+protected:
+  vtkSurfelGraph() = default;
+  ~vtkSurfelGraph() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NeighborCount = 4;
+  bool UseSurfelRadius = true;
+  bool UseNormals = true;
+  double MaxNormalAngle = 100.0;
+  bool PruneLongEdges = true;
+  double IQRFactor = 1.0;
+
+private:
+  vtkSurfelGraph(const vtkSurfelGraph&) = delete;
+  void operator=(const vtkSurfelGraph&) = delete;
+};
+
+#endif

@@ -1,0 +1,298 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The eSIG against hand-made configurations and an O(N^2) reference construction.
+#include "common/Error.h"
+#include "graph/SurfelGraph.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <utility>
+
+using surfelkit::SurfelGraph;
+using surfelkit::SurfelGraphOptions;
+using surfelkit::SurfelSet;
+using Edge = std::pair<unsigned, unsigned>;
+
+namespace
+{
+std::string difference(const std::set<Edge>& a, const std::set<Edge>& b)
+{
+  std::string out;
+  for (const Edge& e : a)
+  {
+    if (!b.count(e))
+    {
+      out += " +(" + std::to_string(e.first) + "," + std::to_string(e.second) + ")";
+    }
+  }
+  for (const Edge& e : b)
+  {
+    if (!a.count(e))
+    {
+      out += " -(" + std::to_string(e.first) + "," + std::to_string(e.second) + ")";
+    }
+  }
+  return out;
+}
+
+std::set<Edge> edgesOf(const SurfelGraph& g)
+{
+  std::set<Edge> edges;
+  g.forEachEdge([&](unsigned a, unsigned b, float) { edges.insert({ a, b }); });
+  return edges;
+}
+
+SurfelSet flatSet(const std::vector<std::array<float, 3>>& points, float radius)
+{
+  SurfelSet s;
+  for (const auto& p : points)
+  {
+    s.points.insert(s.points.end(), p.begin(), p.end());
+    s.normals.insert(s.normals.end(), { 0.f, 0.f, 1.f });
+    s.radii.push_back(radius);
+  }
+  return s;
+}
+
+// The definition of thesis 2.3.1 written the slow, obvious way.
+std::set<Edge> referenceEdges(const SurfelSet& s, const SurfelGraphOptions& o)
+{
+  const std::size_t n = s.size();
+  auto dist = [&](std::size_t i, std::size_t j) {
+    double d2 = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = double(s.points[3 * i + c]) - s.points[3 * j + c];
+      d2 += d * d;
+    }
+    return std::sqrt(d2);
+  };
+  std::vector<double> r(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::vector<double> d;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      if (j != i)
+      {
+        d.push_back(dist(i, j));
+      }
+    }
+    std::sort(d.begin(), d.end());
+    r[i] = d[o.NeighborCount - 1];
+    if (o.UseSurfelRadius)
+    {
+      r[i] = std::max(r[i], double(s.radii[i]));
+    }
+  }
+  std::vector<std::vector<std::pair<std::size_t, double>>> adj(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = i + 1; j < n; ++j)
+    {
+      const double d = dist(i, j);
+      double dot = 0, ni = 0, nj = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        dot += double(s.normals[3 * i + c]) * s.normals[3 * j + c];
+        ni += double(s.normals[3 * i + c]) * s.normals[3 * i + c];
+        nj += double(s.normals[3 * j + c]) * s.normals[3 * j + c];
+      }
+      dot /= std::sqrt(ni * nj);
+      if (d <= r[i] + r[j] && (!o.UseNormals || dot >= std::cos(o.MaxNormalAngle * M_PI / 180)))
+      {
+        adj[i].push_back({ j, d });
+        adj[j].push_back({ i, d });
+      }
+    }
+  }
+  std::vector<double> limit(n, 1e300);
+  for (std::size_t i = 0; i < n && o.PruneLongEdges; ++i)
+  {
+    std::vector<double> l;
+    for (auto& e : adj[i])
+    {
+      l.push_back(e.second);
+    }
+    if (l.size() < 2)
+    {
+      continue;
+    }
+    std::sort(l.begin(), l.end());
+    auto q = [&](double f) {
+      double pos = f * (l.size() - 1);
+      std::size_t k = std::size_t(pos);
+      return k + 1 < l.size() ? l[k] + (pos - k) * (l[k + 1] - l[k]) : l[k];
+    };
+    limit[i] = q(0.75) + o.IQRFactor * (q(0.75) - q(0.25));
+  }
+  std::set<Edge> edges;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (auto& e : adj[i])
+    {
+      // edges at the threshold are kept (the graph computes in float)
+      if (i < e.first && e.second <= limit[i] * (1 + 1e-6) && e.second <= limit[e.first] * (1 + 1e-6))
+      {
+        edges.insert({ unsigned(i), unsigned(e.first) });
+      }
+    }
+  }
+  return edges;
+}
+} // namespace
+
+TEST(SurfelGraph, LineOfFourPointsWithKOne)
+{
+  // Spacing 1, 1, 3: nearest-neighbour spheres r = 1, 1, 1, 3 -> 0-1, 1-2, 2-3 (1 + 3 >= 3)
+  // and 1-3 (1 + 3 >= 4); 0-2 (1 + 1 < 2? no: 2 <= 2 joins). Pruning off.
+  SurfelSet s = flatSet({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 5, 0, 0 } }, 0.1f);
+  SurfelGraphOptions o;
+  o.NeighborCount = 1;
+  o.PruneLongEdges = false;
+  const auto g = SurfelGraph::build(s.view(), o);
+  const std::set<Edge> expected = { { 0, 1 }, { 0, 2 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+  EXPECT_EQ(edgesOf(g), expected);
+  EXPECT_EQ(g.componentCount(), 1u);
+}
+
+TEST(SurfelGraph, SurfelRadiusGrowsSpheres)
+{
+  SurfelSet s = flatSet({ { 0, 0, 0 }, { 1, 0, 0 }, { 10, 0, 0 }, { 11, 0, 0 } }, 0.1f);
+  SurfelGraphOptions o;
+  o.NeighborCount = 1;
+  o.PruneLongEdges = false;
+  auto g = SurfelGraph::build(s.view(), o);
+  EXPECT_EQ(edgesOf(g), (std::set<Edge>{ { 0, 1 }, { 2, 3 } }));
+  EXPECT_EQ(g.componentCount(), 2u);
+  s.radii[1] = 9.5f; // reaches point 2's sphere (9.5 + 1 >= 9)
+  g = SurfelGraph::build(s.view(), o);
+  EXPECT_TRUE(edgesOf(g).count({ 1, 2 }));
+  EXPECT_EQ(g.componentCount(), 1u);
+  o.UseSurfelRadius = false;
+  g = SurfelGraph::build(s.view(), o);
+  EXPECT_EQ(g.componentCount(), 2u);
+}
+
+TEST(SurfelGraph, OpposedNormalsArePrePruned)
+{
+  // Two sheets 0.5 apart with opposite normals (a thin plate): no edge crosses.
+  SurfelSet s;
+  for (int side = 0; side < 2; ++side)
+  {
+    for (int i = 0; i < 6; ++i)
+    {
+      for (int j = 0; j < 6; ++j)
+      {
+        s.points.insert(s.points.end(), { float(i), float(j), side * 0.5f });
+        s.normals.insert(s.normals.end(), { 0.f, 0.f, side ? 1.f : -1.f });
+        s.radii.push_back(0.8f);
+      }
+    }
+  }
+  SurfelGraphOptions o;
+  auto g = SurfelGraph::build(s.view(), o);
+  EXPECT_EQ(g.componentCount(), 2u);
+  o.UseNormals = false;
+  g = SurfelGraph::build(s.view(), o);
+  EXPECT_EQ(g.componentCount(), 1u);
+}
+
+TEST(SurfelGraph, StatisticalPruningDropsTheLongEdge)
+{
+  // A 5x5 grid plus one far point whose big sphere reaches the grid: every grid vertex
+  // sees that edge as an outlier of its own lengths.
+  std::vector<std::array<float, 3>> pts;
+  for (int i = 0; i < 5; ++i)
+  {
+    for (int j = 0; j < 5; ++j)
+    {
+      pts.push_back({ float(i), float(j), 0 });
+    }
+  }
+  pts.push_back({ 8, 2, 0 });
+  SurfelSet s = flatSet(pts, 0.5f);
+  s.radii.back() = 5.f;
+  SurfelGraphOptions o;
+  o.PruneLongEdges = false;
+  auto unpruned = edgesOf(SurfelGraph::build(s.view(), o));
+  EXPECT_TRUE(unpruned.count({ 22, 25 })); // (4, 2) - (8, 2), length 4
+  o.PruneLongEdges = true;
+  auto pruned = edgesOf(SurfelGraph::build(s.view(), o));
+  EXPECT_FALSE(pruned.count({ 22, 25 }));
+  EXPECT_EQ(difference(pruned, referenceEdges(s, o)), "");
+}
+
+TEST(SurfelGraph, MatchesBruteForceOnRandomSurfels)
+{
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  for (int trial = 0; trial < 5; ++trial)
+  {
+    SurfelSet s;
+    for (int i = 0; i < 400; ++i)
+    {
+      // noisy bumpy sheet, varying density and normals
+      const float x = u(rng), y = u(rng) * u(rng);
+      s.points.insert(s.points.end(), { x, y, 0.05f * std::sin(9 * x) + 0.01f * u(rng) });
+      float nx = 0.3f * (u(rng) - 0.5f), ny = 0.3f * (u(rng) - 0.5f), nz = trial % 2 ? 1.f : (u(rng) - 0.3f);
+      s.normals.insert(s.normals.end(), { nx, ny, nz == 0 ? 1 : nz });
+      s.radii.push_back(0.01f + 0.04f * u(rng));
+    }
+    SurfelGraphOptions o;
+    o.NeighborCount = 1 + trial;
+    o.IQRFactor = 0.5 + 0.5 * trial;
+    o.UseSurfelRadius = trial != 3;
+    EXPECT_EQ(difference(edgesOf(SurfelGraph::build(s.view(), o)), referenceEdges(s, o)), "") << "trial " << trial;
+  }
+}
+
+TEST(SurfelGraph, FromEdgesKeepsExactlyThoseEdges)
+{
+  SurfelSet s = flatSet({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } }, 1.f);
+  const auto g = SurfelGraph::fromEdges(s.view(), { 0, 1, 3, 2, 2, 2 });
+  EXPECT_EQ(edgesOf(g), (std::set<Edge>{ { 0, 1 }, { 2, 3 } }));
+  EXPECT_EQ(g.componentCount(), 2u);
+  EXPECT_THROW(SurfelGraph::fromEdges(s.view(), { 0, 4 }), surfelkit::Error);
+}
+
+TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)
+{
+  auto message = [](const SurfelSet& s, SurfelGraphOptions o = {}) {
+    try
+    {
+      SurfelGraph::build(s.view(), o);
+    }
+    catch (const surfelkit::Error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  SurfelSet empty;
+  EXPECT_NE(message(empty).find("no points"), std::string::npos);
+
+  SurfelSet s = flatSet({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 }, { 4, 0, 0 }, { 5, 0, 0 } }, 1.f);
+  SurfelSet bad = s;
+  bad.points[4] = NAN;
+  EXPECT_NE(message(bad).find("point 1 has a NaN"), std::string::npos);
+  bad = s;
+  bad.normals.clear();
+  EXPECT_NE(message(bad).find("no 'Normals'"), std::string::npos);
+  EXPECT_NE(message(bad).find("Estimate Surfels"), std::string::npos);
+  bad = s;
+  std::fill(bad.normals.begin() + 6, bad.normals.begin() + 9, 0.f);
+  EXPECT_NE(message(bad).find("normal of point 2 is zero-length"), std::string::npos);
+  bad = s;
+  bad.radii.clear();
+  EXPECT_NE(message(bad).find("no 'Radius'"), std::string::npos);
+  bad = s;
+  std::copy_n(&bad.points[9], 3, &bad.points[12]); // point 4 := point 3
+  EXPECT_NE(message(bad).find("points 3 and 4 are duplicates"), std::string::npos);
+  SurfelGraphOptions big;
+  big.NeighborCount = 6;
+  EXPECT_NE(message(s, big).find("fewer than NeighborCount"), std::string::npos);
+}
