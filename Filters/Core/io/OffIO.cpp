@@ -237,6 +237,23 @@ SurfelSet parseOff(std::string_view content, const std::string& name)
   return out;
 }
 
+bool canReadOff(const std::string& path)
+{
+  // The first content line, as parseOff sees it; the prefix is long enough for
+  // comment blocks at the top of a file.
+  const std::string prefix = readFilePrefix(path, 4096);
+  TextLines lines(prefix, path);
+  std::vector<std::string_view> tokens;
+  if (!lines.next(tokens))
+  {
+    return false;
+  }
+  const std::string_view word = tokens[0];
+  long long count;
+  return (word.size() >= 3 && word.substr(word.size() - 3) == "OFF") ||
+    (tokens.size() >= 2 && parseInteger(word, count));
+}
+
 SurfelSet readOff(const std::string& path)
 {
   const std::string content = readFileContent(path);

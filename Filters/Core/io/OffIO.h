@@ -16,6 +16,8 @@
 namespace surfelkit
 {
 SurfelSet readOff(const std::string& path);
+// Whether the file starts like an OFF file (cheap, never throws).
+bool canReadOff(const std::string& path);
 // The same from text already in memory; name is used in error messages.
 SurfelSet parseOff(std::string_view content, const std::string& name);
 } // namespace surfelkit

@@ -783,6 +783,12 @@ SurfelSet parsePly(std::string_view content, const std::string& name)
   return out;
 }
 
+bool canReadPly(const std::string& path)
+{
+  const std::string prefix = readFilePrefix(path, 5);
+  return prefix.rfind("ply\n", 0) == 0 || prefix.rfind("ply\r\n", 0) == 0;
+}
+
 SurfelSet readPly(const std::string& path)
 {
   const std::string content = readFileContent(path);

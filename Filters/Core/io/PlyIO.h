@@ -28,6 +28,8 @@ enum class PlyFormat
 };
 
 SurfelSet readPly(const std::string& path);
+// Whether the file starts like a PLY file (cheap, never throws).
+bool canReadPly(const std::string& path);
 // The same from bytes already in memory; name is used in error messages.
 SurfelSet parsePly(std::string_view content, const std::string& name);
 

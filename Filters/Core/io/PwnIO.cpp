@@ -64,6 +64,25 @@ SurfelSet parsePwn(std::string_view content, const std::string& name)
   return out;
 }
 
+bool canReadPwn(const std::string& path)
+{
+  const std::string prefix = readFilePrefix(path, 4096);
+  TextLines lines(prefix, path);
+  std::vector<std::string_view> tokens;
+  if (!lines.next(tokens))
+  {
+    return false;
+  }
+  long long count;
+  if (tokens.size() == 1)
+  {
+    return parseInteger(tokens[0], count);
+  }
+  double value;
+  return (tokens.size() == 3 || tokens.size() == 6) && parseNumber(tokens[0], value) &&
+    parseNumber(tokens[1], value) && parseNumber(tokens[2], value);
+}
+
 SurfelSet readPwn(const std::string& path)
 {
   const std::string content = readFileContent(path);

@@ -15,6 +15,8 @@
 namespace surfelkit
 {
 SurfelSet readPwn(const std::string& path);
+// Whether the file starts like a point list (cheap, never throws).
+bool canReadPwn(const std::string& path);
 // The same from text already in memory; name is used in error messages.
 SurfelSet parsePwn(std::string_view content, const std::string& name);
 } // namespace surfelkit

@@ -39,6 +39,19 @@ std::string readFileContent(const std::string& path)
   return std::move(content).str();
 }
 
+std::string readFilePrefix(const std::string& path, std::size_t maxBytes)
+{
+  std::ifstream stream(path, std::ios::binary);
+  std::string prefix(maxBytes, '\0');
+  if (!stream)
+  {
+    return std::string();
+  }
+  stream.read(&prefix[0], static_cast<std::streamsize>(maxBytes));
+  prefix.resize(static_cast<std::size_t>(stream.gcount()));
+  return prefix;
+}
+
 TextLines::TextLines(std::string_view text, std::string name)
   : Text(text)
   , Name(std::move(name))

@@ -12,6 +12,9 @@ namespace surfelkit
 {
 // The file's bytes; throws surfelkit::Error naming the file when it cannot be read.
 std::string readFileContent(const std::string& path);
+// Up to maxBytes from the start of the file, empty when it cannot be read: enough for
+// the CanReadFile checks, which must be cheap and must not throw.
+std::string readFilePrefix(const std::string& path, std::size_t maxBytes);
 
 // Lines of a text with '#' comments and blank lines dropped, split at white space.
 class TextLines
