@@ -1,0 +1,373 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "normals/EstimateSurfels.h"
+
+#include "common/Error.h"
+#include "common/KdTree.h"
+#include "common/Parallel.h"
+#include "common/Validate.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <utility>
+#include <string>
+#include <vector>
+
+namespace surfelkit
+{
+namespace
+{
+const char* const Who = "EstimateSurfels";
+
+struct Duplicate
+{
+  std::size_t first = std::numeric_limits<std::size_t>::max();
+  std::size_t second = 0;
+};
+
+// Orients all normals consistently per component of the symmetric kNN graph and
+// returns each point's component id.
+std::vector<std::uint32_t> propagateOrientation(const float* points, std::size_t n,
+  const std::vector<std::uint32_t>& knn, std::size_t k, std::vector<float>& normals, std::size_t& components)
+{
+  // Reverse kNN lists, so that the graph is symmetric (j may be i's neighbour, not vice versa).
+  std::vector<std::uint32_t> reverseStart(n + 1, 0), reverse;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t m = 0; m < k; ++m)
+    {
+      if (knn[i * k + m] != i)
+      {
+        ++reverseStart[knn[i * k + m] + 1];
+      }
+    }
+  }
+  std::partial_sum(reverseStart.begin(), reverseStart.end(), reverseStart.begin());
+  reverse.resize(reverseStart[n]);
+  {
+    std::vector<std::uint32_t> fill(reverseStart.begin(), reverseStart.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      for (std::size_t m = 0; m < k; ++m)
+      {
+        const std::uint32_t j = knn[i * k + m];
+        if (j != i)
+        {
+          reverse[fill[j]++] = static_cast<std::uint32_t>(i);
+        }
+      }
+    }
+  }
+
+  // Prim's order with a bucket queue instead of a heap: candidates are binned by
+  // sqrt(1 - |n_from . n_to|) (monotone in the angle between the normals' lines, about
+  // angle / sqrt(2) for small angles), so push and pop are O(1). Within a bin the order is
+  // last in, first out; 512 bins resolve the angle to about 0.25 degrees near parallel.
+  constexpr std::size_t bins = 512;
+  struct Candidate
+  {
+    std::uint32_t to;
+    std::uint32_t from;
+  };
+  std::vector<std::vector<Candidate>> frontier(bins);
+  std::size_t lowest = bins;
+  const std::uint32_t unseen = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> component(n, unseen);
+  auto dot = [&](std::size_t a, std::size_t b) {
+    return normals[3 * a] * normals[3 * b] + normals[3 * a + 1] * normals[3 * b + 1] +
+      normals[3 * a + 2] * normals[3 * b + 2];
+  };
+  auto reach = [&](std::uint32_t from) {
+    auto offer = [&](std::uint32_t to) {
+      if (component[to] == unseen)
+      {
+        const float gap = std::sqrt(std::max(0.f, 1.f - std::abs(dot(from, to))));
+        const std::size_t bin = std::min(bins - 1, static_cast<std::size_t>(gap * bins));
+        frontier[bin].push_back({ to, from });
+        lowest = std::min(lowest, bin);
+      }
+    };
+    for (std::size_t m = 0; m < k; ++m)
+    {
+      offer(knn[from * k + m]);
+    }
+    for (std::uint32_t r = reverseStart[from]; r < reverseStart[from + 1]; ++r)
+    {
+      offer(reverse[r]);
+    }
+  };
+  auto pop = [&](Candidate& next) {
+    while (lowest < bins && frontier[lowest].empty())
+    {
+      ++lowest;
+    }
+    if (lowest == bins)
+    {
+      return false;
+    }
+    next = frontier[lowest].back();
+    frontier[lowest].pop_back();
+    return true;
+  };
+
+  // Visiting seeds from the top down makes every component's seed its highest point.
+  std::vector<std::uint32_t> byHeight(n);
+  std::iota(byHeight.begin(), byHeight.end(), 0u);
+  std::sort(byHeight.begin(), byHeight.end(),
+    [&](std::uint32_t a, std::uint32_t b) { return points[3 * a + 2] > points[3 * b + 2]; });
+  components = 0;
+  for (std::uint32_t seed : byHeight)
+  {
+    if (component[seed] != unseen)
+    {
+      continue;
+    }
+    const auto id = static_cast<std::uint32_t>(components++);
+    if (normals[3 * seed + 2] < 0)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        normals[3 * seed + c] = -normals[3 * seed + c];
+      }
+    }
+    component[seed] = id;
+    reach(seed);
+    Candidate next;
+    while (pop(next))
+    {
+      if (component[next.to] != unseen)
+      {
+        continue;
+      }
+      if (dot(next.from, next.to) < 0)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          normals[3 * next.to + c] = -normals[3 * next.to + c];
+        }
+      }
+      component[next.to] = id;
+      reach(next.to);
+    }
+  }
+  return component;
+}
+
+// Morton (z-order) permutation of the points: neighbours then sit close in memory, so
+// the kNN queries and the propagation walk cache-friendly memory (on a randomly ordered
+// million points this halves the run time).
+std::vector<std::uint32_t> mortonOrder(const float* points, std::size_t n)
+{
+  float lo[3], hi[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    lo[c] = hi[c] = points[c];
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = std::min(lo[c], points[3 * i + c]);
+      hi[c] = std::max(hi[c], points[3 * i + c]);
+    }
+  }
+  const float extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-30f });
+  // Spreads the low 21 bits of x to every third bit.
+  auto spread = [](std::uint64_t x) {
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffULL;
+    x = (x | x << 16) & 0x1f0000ff0000ffULL;
+    x = (x | x << 8) & 0x100f00f00f00f00fULL;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+    x = (x | x << 2) & 0x1249249249249249ULL;
+    return x;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
+  parallelChunks(n, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      std::uint64_t code = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const auto q = static_cast<std::uint64_t>((points[3 * i + c] - lo[c]) / extent * 2097151.f);
+        code |= spread(q) << c;
+      }
+      keyed[i] = { code, static_cast<std::uint32_t>(i) };
+    }
+  });
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    order[i] = keyed[i].second;
+  }
+  return order;
+}
+
+void orientOutward(const float* points, std::size_t n, const std::vector<std::uint32_t>& component,
+  std::size_t components, const std::vector<float>& radii, std::vector<float>& normals)
+{
+  std::vector<Eigen::Vector3d> centroid(components, Eigen::Vector3d::Zero());
+  std::vector<double> weight(components, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double a = double(radii[i]) * radii[i];
+    centroid[component[i]] += a * Eigen::Vector3d(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+    weight[component[i]] += a;
+  }
+  for (std::size_t c = 0; c < components; ++c)
+  {
+    centroid[c] /= weight[c];
+  }
+  std::vector<double> flux(components, 0.0), scale(components, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double a = double(radii[i]) * radii[i];
+    const Eigen::Vector3d d =
+      Eigen::Vector3d(points[3 * i], points[3 * i + 1], points[3 * i + 2]) - centroid[component[i]];
+    flux[component[i]] += a * d.dot(Eigen::Vector3d(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]));
+    scale[component[i]] += a * d.norm();
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (flux[component[i]] < -0.01 * scale[component[i]])
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        normals[3 * i + c] = -normals[3 * i + c];
+      }
+    }
+  }
+}
+} // namespace
+
+SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions& options,
+  const std::function<void(double)>& progress)
+{
+  requirePoints(cloud, Who);
+  if (options.NeighborCount < 3)
+  {
+    throw Error(std::string(Who) + ": the neighbour count must be at least 3, got " +
+      std::to_string(options.NeighborCount) + ".");
+  }
+  if (options.RadiusNeighbor < 1)
+  {
+    throw Error(std::string(Who) + ": the radius neighbour must be at least 1, got " +
+      std::to_string(options.RadiusNeighbor) + ".");
+  }
+  const std::size_t n = cloud.count;
+  const std::size_t k = static_cast<std::size_t>(options.NeighborCount);
+  const std::size_t kr = static_cast<std::size_t>(options.RadiusNeighbor);
+  if (n < k || n < kr + 1)
+  {
+    throw Error(std::string(Who) + ": the input has " + std::to_string(n) + " points, fewer than the " +
+      std::to_string(std::max(k, kr + 1)) + " the neighbourhoods need.");
+  }
+  if (n > std::numeric_limits<std::uint32_t>::max() - 1)
+  {
+    throw Error(std::string(Who) + ": more than 2^32 - 2 points are not supported.");
+  }
+  const auto report = [&](double f) {
+    if (progress)
+    {
+      progress(f);
+    }
+  };
+
+  // All the work runs on a spatially sorted copy; results go back to input order at the end.
+  const std::vector<std::uint32_t> order = mortonOrder(cloud.points, n);
+  std::vector<float> sorted(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::copy(cloud.points + 3 * order[i], cloud.points + 3 * order[i] + 3, sorted.begin() + 3 * i);
+  }
+  const float* points = sorted.data();
+  const KdTree tree(points, n);
+  report(0.1);
+
+  std::vector<float> normals(3 * n), radii(n);
+  const std::size_t query = std::max(k, kr + 1);
+  std::vector<std::uint32_t> knn(n * k);
+  std::vector<Duplicate> duplicates(workerCount(n));
+
+  parallelChunks(n, [&](std::size_t begin, std::size_t end, unsigned thread) {
+    std::vector<std::uint32_t> ids(query);
+    std::vector<float> d2(query);
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      tree.knn(points + 3 * i, query, ids.data(), d2.data());
+      for (std::size_t m = 0; m < query && d2[m] == 0.f; ++m)
+      {
+        if (ids[m] != i)
+        {
+          const std::size_t a = std::min(order[i], order[ids[m]]), b = std::max(order[i], order[ids[m]]);
+          if (a < duplicates[thread].first)
+          {
+            duplicates[thread] = { a, b };
+          }
+        }
+      }
+      std::copy(ids.begin(), ids.begin() + k, knn.begin() + i * k);
+      // Sorted by distance, with the point itself first (no duplicates): entry kr is the
+      // kr-th nearest other point.
+      radii[i] = std::sqrt(d2[kr]);
+
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (std::size_t m = 0; m < k; ++m)
+      {
+        const float* q = points + 3 * ids[m];
+        mean += Eigen::Vector3d(q[0], q[1], q[2]);
+      }
+      mean /= double(k);
+      Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+      for (std::size_t m = 0; m < k; ++m)
+      {
+        const float* q = points + 3 * ids[m];
+        const Eigen::Vector3d d = Eigen::Vector3d(q[0], q[1], q[2]) - mean;
+        covariance.noalias() += d * d.transpose();
+      }
+      // The closed-form 3x3 solver: eigenvalues ascending, so column 0 is the normal.
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+      solver.computeDirect(covariance);
+      const Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
+      for (int c = 0; c < 3; ++c)
+      {
+        normals[3 * i + c] = static_cast<float>(normal[c]);
+      }
+    }
+  });
+  const auto firstDuplicate = std::min_element(duplicates.begin(), duplicates.end(),
+    [](const Duplicate& a, const Duplicate& b) { return a.first < b.first; });
+  if (firstDuplicate->first < n)
+  {
+    throw Error(std::string(Who) + ": points " + std::to_string(firstDuplicate->first) + " and " +
+      std::to_string(firstDuplicate->second) +
+      " are at the same position; remove duplicate points first (e.g. with 'Clean').");
+  }
+  report(0.6);
+
+  std::size_t components = 0;
+  const std::vector<std::uint32_t> component = propagateOrientation(points, n, knn, k, normals, components);
+  report(0.9);
+  if (options.OrientOutward)
+  {
+    orientOutward(points, n, component, components, radii, normals);
+  }
+
+  SurfelSet out;
+  out.points.assign(cloud.points, cloud.points + 3 * n);
+  out.normals.resize(3 * n);
+  out.radii.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::copy(normals.begin() + 3 * i, normals.begin() + 3 * i + 3, out.normals.begin() + 3 * order[i]);
+    out.radii[order[i]] = radii[i];
+  }
+  report(1.0);
+  return out;
+}
+} // namespace surfelkit

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Plain point cloud -> surfels (thesis 2.1): a normal and a radius per point.
+//
+// Normals: the direction of least variance (PCA) of the NeighborCount nearest points,
+// the point itself included (as in vtkPCANormalEstimation). Their signs are made
+// consistent as in Hoppe et al. 1992: over the symmetric kNN graph, orientation spreads
+// from a seed along the edges of a maximum-|n_i . n_j| spanning tree (Prim's order), so
+// it crosses the most parallel neighbour pairs first and avoids flipping across thin
+// or sharp parts where possible. Each connected component is seeded at its highest
+// point (largest z) with n_z >= 0.
+//
+// OrientOutward then decides the sign of each whole component by the divergence
+// theorem: for a closed, outward oriented surface the integral of (p - c) . n over the
+// area is 3 * volume > 0 for any centre c. We evaluate sum_i r_i^2 (p_i - c) . n_i with c
+// the component's centroid and flip the component when it is clearly negative (below
+// -1 % of sum_i r_i^2 |p_i - c|). This holds for non-convex closed shapes too, as long as
+// the sampling density is roughly even (r_i^2 stands in for the area per sample).
+// Limits: for open surfaces the sign is a guess that points the normals to the convex
+// side; for nearly flat pieces (|sum| below the 1 % band) the Hoppe seed (+z at the
+// highest point) is kept; a thin closed sheet sampled too coarsely to separate its two
+// sides merges them into one inconsistent component, which no sign fixes.
+//
+// Radii: r_i = distance to the RadiusNeighbor-th nearest other point (default 9, the
+// farthest point of the default PCA neighbourhood). Coverage needs every surface point q
+// to lie on some disk, which holds when the disk of q's nearest sample p reaches all of
+// p's Voronoi cell. On even samplings the farthest Delaunay neighbour (the 6th to 8th
+// nearest point) suffices, but irregular samplings have holes whose boundary samples see
+// most of their neighbours on one side. Measured on uniform random samplings of a square
+// (10 x 5,000 points, 200,000 interior queries), k_r = 6, 7, 8 leave 48, 8, 1 queries
+// uncovered and k_r = 9 none; since random samples grow r only as sqrt(k_r), 9 costs
+// about 6 % more radius than 8. (Regular grids are the exception: there the 9th nearest
+// point is 2 spacings away while 8 already reaches the diagonal; pass 8 for them.)
+#include "common/SurfelSet.h"
+
+#include <cstddef>
+#include <functional>
+
+namespace surfelkit
+{
+struct EstimateSurfelsOptions
+{
+  int NeighborCount = 10;    // k >= 3: PCA neighbourhood, the point itself included
+  int RadiusNeighbor = 9;    // k_r >= 1: the radius reaches the k_r-th nearest other point
+  bool OrientOutward = true; // per component, outward for closed surfaces (see above)
+};
+
+// Returns a set with the input's points (copied), unit normals and radii.
+// progress, when given, is called from the calling thread with fractions in [0, 1].
+// Throws surfelkit::Error for an empty input, NaN/Inf coordinates, fewer points than
+// NeighborCount, bad options, or two points at the same position (naming both ids).
+SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions& options = {},
+  const std::function<void(double)>& progress = {});
+} // namespace surfelkit
