@@ -1,0 +1,88 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""SurfelKit quickstart: fast graph geodesics on a generated surfel sphere.
+
+    pvpython --force-offscreen-rendering quickstart.py --plugin <build>/lib/paraview-plugins/SurfelKit/SurfelKit.so \
+        [--level 6] [--output quickstart.png]
+
+Prints the graph size, the graph distance to the antipode against the exact value and
+the RMS error of the whole distance field, then renders the field as splats with the
+shortest path drawn in red."""
+import argparse
+import math
+import time
+
+from paraview.simple import *  # noqa: F401,F403 (the pvpython idiom)
+
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("--plugin", required=True, help="path of SurfelKit.so")
+parser.add_argument("--level", type=int, default=6, help="sphere subdivision level (6: 16,386 surfels)")
+parser.add_argument("--output", default="quickstart.png", help="PNG picture to write")
+args = parser.parse_args()
+
+LoadPlugin(args.plugin, ns=globals())
+from paraview import servermanager  # noqa: E402
+from vtk.numpy_interface import dataset_adapter as dsa  # noqa: E402
+import numpy as np  # noqa: E402
+
+sphere = SurfelSphere(SubdivisionLevel=args.level)
+graph = SurfelGraph(Input=sphere)
+start = time.perf_counter()
+graph.UpdatePipeline()
+build_seconds = time.perf_counter() - start
+graph_data = servermanager.Fetch(graph)
+edges = graph_data.GetFieldData().GetArray("EdgeCount").GetValue(0)
+
+surfels = dsa.WrapDataObject(servermanager.Fetch(sphere))
+points = np.asarray(surfels.Points)
+source = 0
+target = int(np.argmin(points @ points[source]))  # the surfel nearest the antipode
+
+geodesics = GraphGeodesics(Input=graph, SourceIds=[source], TargetId=target)
+start = time.perf_counter()
+geodesics.UpdatePipeline()
+geodesic_seconds = time.perf_counter() - start
+field = dsa.WrapDataObject(servermanager.Fetch(geodesics, 0))
+path = servermanager.Fetch(geodesics, 1)
+length = path.GetFieldData().GetArray("Length").GetValue(0)
+
+distance = np.asarray(field.PointData["GeodesicDistance"])
+cosines = np.clip(points @ points[source], -1.0, 1.0)
+exact = np.arccos(cosines)
+mask = exact > 1e-9
+rms = float(np.sqrt(np.mean(((distance[mask] - exact[mask]) / exact[mask]) ** 2)))
+exact_length = float(exact[target])
+
+print("surfels: %d, eSIG edges: %d (built in %.3f s)" % (len(points), edges, build_seconds))
+print("graph path %d -> %d: %d surfels, length %.5f, exact geodesic %.5f (error %+.2f %%)"
+      % (source, target, path.GetNumberOfPoints(), length, exact_length, 100 * (length - exact_length) / exact_length))
+print("distance field: RMS relative error %.4f over %d surfels (computed in %.3f s with the path)"
+      % (rms, int(mask.sum()), geodesic_seconds))
+
+view = CreateView("RenderView")
+view.ViewSize = [900, 900]
+view.OrientationAxesVisibility = 0
+view.Background = [1, 1, 1]
+try:
+    view.UseColorPaletteForBackground = 0
+except AttributeError:
+    pass
+splats = Show(OutputPort(geodesics, 0), view)
+splats.SetRepresentationType("Point Gaussian")
+splats.ShaderPreset = "Plain circle"
+splats.ScaleByArray = 1
+splats.ScaleArray = ["POINTS", "Radius"]
+splats.GaussianRadius = 1.0
+ColorBy(splats, ("POINTS", "GeodesicDistance"))
+splats.LookupTable = GetColorTransferFunction("GeodesicDistance")
+splats.LookupTable.ApplyPreset("Viridis (matplotlib)", True)
+splats.LookupTable.RescaleTransferFunction(0.0, math.pi)
+tube = Tube(Input=OutputPort(geodesics, 1), Radius=0.012, NumberofSides=12)
+line = Show(tube, view)
+ColorBy(line, None)
+line.AmbientColor = line.DiffuseColor = [0.85, 0.1, 0.1]
+view.CameraPosition = [2.6, 1.6, 2.2]
+view.CameraFocalPoint = [0, 0, 0]
+view.CameraViewUp = [0, 0, 1]
+Render(view)
+SaveScreenshot(args.output, view, ImageResolution=[900, 900])
+print("wrote", args.output)
