@@ -1,0 +1,71 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""pvpython test of the Surfel Graph and Graph Geodesics proxies."""
+import math
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403
+
+import surfelkit_testing as skt
+
+skt.load_plugin(globals())
+
+sphere = SurfelSphere(SubdivisionLevel=4)  # 1,026 surfels on the unit sphere
+graph = SurfelGraph(Input=sphere)
+g = skt.fetch(graph)
+n = g.GetNumberOfPoints()
+assert n == 1026, n
+edges = g.GetFieldData().GetArray("EdgeCount").GetValue(0)
+assert g.GetNumberOfLines() == edges and 3 * n < edges < 20 * n, edges
+assert g.GetFieldData().GetArray("ComponentCount").GetValue(0) == 1
+edge_length = np.asarray([g.GetCellData().GetArray("EdgeLength").GetValue(i) for i in range(edges)])
+assert edge_length.min() > 0 and edge_length.max() < 0.5, (edge_length.min(), edge_length.max())
+
+# A stricter k shrinks the graph; switching pruning off grows it.
+graph.NeighborCount = 8
+more = skt.fetch(graph).GetFieldData().GetArray("EdgeCount").GetValue(0)
+assert more > edges, (more, edges)
+graph.NeighborCount = 4
+
+points = np.asarray(skt.point_array(skt.fetch(sphere), "Normals"))  # unit sphere: normal == position
+target = int(np.argmin(points @ points[0]))
+geo = GraphGeodesics(Input=graph, SourceIds=[0], TargetId=target)
+field = skt.fetch(geo, 0)
+distance = np.asarray(skt.point_array(field, "GeodesicDistance"))
+exact = np.arccos(np.clip(points @ points[0], -1, 1))
+assert distance[0] == 0
+mask = exact > 0
+rel = (distance[mask] - exact[mask]) / exact[mask]
+# graph paths are never shorter than the chordal polyline bound and stay within a few percent
+assert rel.min() > -0.02 and np.sqrt(np.mean(rel ** 2)) < 0.05, (rel.min(), np.sqrt(np.mean(rel ** 2)))
+assert np.all(np.asarray(skt.point_array(field, "Reachable")) == 1)
+path = skt.fetch(geo, 1)
+length = path.GetFieldData().GetArray("Length").GetValue(0)
+assert abs(length - distance[target]) < 1e-4, (length, distance[target])
+ids = [path.GetPointData().GetArray("SurfelId").GetValue(i) for i in range(path.GetNumberOfPoints())]
+assert ids[0] == 0 and ids[-1] == target
+
+# Several sources: the distance is to the nearest.
+geo2 = GraphGeodesics(Input=sphere, SourceIds=[0, target])
+d2 = np.asarray(skt.point_array(skt.fetch(geo2, 0), "GeodesicDistance"))
+assert d2[target] == 0 and d2.max() < 0.55 * math.pi + 0.1, d2.max()
+
+# Bad input: one clear error naming the problem.
+text = skt.expect_error(lambda: GraphGeodesics(Input=sphere, SourceIds=[5000]).UpdatePipeline())
+assert "source id 5000 is out of range" in text, text
+text = skt.expect_error(lambda: GraphGeodesics(Input=sphere, SourceIds=[0], TargetId=99999).UpdatePipeline())
+assert "target id 99999 is out of range" in text, text
+
+# Two disjoint sheets: unreachable surfels are NaN and flagged, the far target is an error.
+two = AppendDatasets(Input=[SurfelPlane(), Transform(Input=SurfelPlane())])
+two.Input[1].Transform.Translate = [5, 0, 0]
+geo3 = GraphGeodesics(Input=ExtractSurface(Input=two), SourceIds=[0])
+field3 = skt.fetch(geo3, 0)
+reach = np.asarray(skt.point_array(field3, "Reachable"))
+d3 = np.asarray(skt.point_array(field3, "GeodesicDistance"))
+half = len(reach) // 2
+assert reach[:half].all() and not reach[half:].any(), reach.sum()
+assert np.isnan(d3[half:]).all() and np.isfinite(d3[:half]).all()
+text = skt.expect_error(lambda: GraphGeodesics(Input=ExtractSurface(Input=two), SourceIds=[0],
+                                               TargetId=half + 3).UpdatePipeline())
+assert "not reachable" in text, text
+print("ok")
