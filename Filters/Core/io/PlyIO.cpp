@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <iomanip>
 #include <ostream>
+#include <sstream>
 #include <vector>
 
 namespace surfelkit
@@ -507,13 +509,21 @@ std::uint8_t toColor(double value, Scalar type)
   return scaled >= 255.0 ? 255 : static_cast<std::uint8_t>(scaled + 0.5);
 }
 
+// Integers as integers ("7", not "7.000000"), so messages quote what the file says.
+std::string formatNumber(double value)
+{
+  std::ostringstream text;
+  text << std::setprecision(17) << value;
+  return text.str();
+}
+
 template <class Body>
 std::int64_t readCount(Body& body, const Property& property, const Context& context)
 {
   const double count = body.read(property.countType, context);
   if (!(count >= 0) || count != std::floor(count))
   {
-    body.failAtValue("invalid list length " + std::to_string(count) + " in " + context.describe());
+    body.failAtValue("invalid list length " + formatNumber(count) + " in " + context.describe());
   }
   return static_cast<std::int64_t>(count);
 }
@@ -617,7 +627,7 @@ void readBody(Body& body, const Header& header, std::size_t remainingBytes, Surf
               if (!(value >= 0 && value < static_cast<double>(vertexCount)) ||
                 value != std::floor(value))
               {
-                body.failAtValue(context.describe() + ": vertex index " + std::to_string(value) +
+                body.failAtValue(context.describe() + ": vertex index " + formatNumber(value) +
                   " out of range (the file has " + std::to_string(vertexCount) + " vertices)");
               }
               out.faceIndices.push_back(static_cast<std::int64_t>(value));

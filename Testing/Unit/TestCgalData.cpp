@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The readers against real third-party files: CGAL's sample data from the Debian
+// package libcgal-demo. Run scripts/fetch-cgal-data.sh <dir> and set
+// SURFELKIT_CGAL_DATA=<dir>/data; without it these tests are skipped.
+#include "common/Error.h"
+#include "io/OffIO.h"
+#include "io/PlyIO.h"
+#include "io/PwnIO.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace surfelkit;
+namespace fs = std::filesystem;
+
+namespace
+{
+std::string cgalData()
+{
+  const char* root = std::getenv("SURFELKIT_CGAL_DATA");
+  return root ? std::string(root) : std::string();
+}
+
+SurfelSet readAny(const fs::path& path)
+{
+  const std::string extension = path.extension().string();
+  if (extension == ".off")
+  {
+    return readOff(path.string());
+  }
+  if (extension == ".ply")
+  {
+    return readPly(path.string());
+  }
+  return readPwn(path.string());
+}
+} // namespace
+
+TEST(CgalData, EveryMeshAndPointFileReads)
+{
+  const std::string root = cgalData();
+  if (root.empty())
+  {
+    GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
+  }
+  // Files that really are malformed for their format, with the reason the reader gives.
+  const std::map<std::string, std::string> broken = {
+    // The header declares 7 faces, the file lists 8.
+    { "meshes/prim.off", "more data than the header declares (11 vertices, 7 faces)" },
+    // Triangle soup, 3 points per line: not a point list.
+    { "points_3/triangles.xyz", "9 values" },
+  };
+  std::vector<fs::path> files;
+  for (const char* folder : { "meshes", "points_3" })
+  {
+    for (const auto& entry : fs::directory_iterator(fs::path(root) / folder))
+    {
+      const std::string extension = entry.path().extension().string();
+      if (extension == ".off" || extension == ".ply" || extension == ".xyz" || extension == ".pwn")
+      {
+        files.push_back(entry.path());
+      }
+    }
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GT(files.size(), 150u) << "fewer files than libcgal-demo 5.5 ships in " << root;
+
+  int read = 0;
+  for (const fs::path& file : files)
+  {
+    const std::string name = file.parent_path().filename().string() + "/" + file.filename().string();
+    SCOPED_TRACE(name);
+    const auto known = broken.find(name);
+    try
+    {
+      const SurfelSet s = readAny(file);
+      EXPECT_EQ(known, broken.end()) << "expected a failure: " << known->second;
+      EXPECT_GT(s.size(), 0u);
+      for (const std::int64_t index : s.faceIndices)
+      {
+        ASSERT_LT(index, static_cast<std::int64_t>(s.size()));
+      }
+      std::cout << "[ CGAL     ] " << name << ": " << s.size() << " vertices, " << s.faceCount()
+                << " faces" << (s.hasNormals() ? ", normals" : "")
+                << (s.hasColors() ? ", colours" : "") << "\n";
+      ++read;
+    }
+    catch (const Error& error)
+    {
+      ASSERT_NE(known, broken.end()) << error.what();
+      EXPECT_NE(std::string(error.what()).find(known->second), std::string::npos) << error.what();
+      std::cout << "[ CGAL     ] " << name << ": rejected: " << error.what() << "\n";
+    }
+  }
+  EXPECT_EQ(read + static_cast<int>(broken.size()), static_cast<int>(files.size()));
+}
+
+TEST(CgalData, SamePointsInDifferentFormats)
+{
+  const std::string root = cgalData();
+  if (root.empty())
+  {
+    GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
+  }
+  // The same point sets stored as binary double PLY and as text (6 decimals) or OFF.
+  const std::pair<const char*, const char*> pairs[] = { { "points_3/oni.ply", "points_3/oni.pwn" },
+    { "points_3/kitten.off", "points_3/kitten.xyz" } };
+  for (const auto& pair : pairs)
+  {
+    SCOPED_TRACE(std::string(pair.first) + " vs " + pair.second);
+    const SurfelSet a = readAny(fs::path(root) / pair.first);
+    const SurfelSet b = readAny(fs::path(root) / pair.second);
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < a.points.size(); ++i)
+    {
+      worst = std::max(worst, std::abs(double(a.points[i]) - double(b.points[i])));
+    }
+    EXPECT_LT(worst, 1e-5);
+  }
+}

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "IoTestHelpers.h"
+
+#include "common/Error.h"
+#include "io/PwnIO.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace surfelkit;
+using iotest::expectError;
+using iotest::scratch;
+using iotest::writeBytes;
+
+TEST(PwnIO, PointsOnly)
+{
+  const SurfelSet s = parsePwn("# header comment\n1 2 3\n\n-4.5 5e-1 +6\n7 8 9 # trailing\n", "p.xyz");
+  EXPECT_EQ(s.points, (std::vector<float>{ 1, 2, 3, -4.5f, 0.5f, 6, 7, 8, 9 }));
+  EXPECT_FALSE(s.hasNormals());
+  EXPECT_FALSE(s.hasRadii());
+  EXPECT_FALSE(s.hasColors());
+  EXPECT_EQ(s.faceCount(), 0u);
+}
+
+TEST(PwnIO, PointsWithNormals)
+{
+  const SurfelSet s = parsePwn("0.1 0.2 0.3 0 0 1\r\n1 1 1 0.6 0.8 0\r\n", "p.pwn");
+  EXPECT_EQ(s.points, (std::vector<float>{ 0.1f, 0.2f, 0.3f, 1, 1, 1 }));
+  EXPECT_EQ(s.normals, (std::vector<float>{ 0, 0, 1, 0.6f, 0.8f, 0 }));
+}
+
+TEST(PwnIO, LeadingCountLine)
+{
+  const SurfelSet s = parsePwn("2\n1 2 3 0 0 1\n4 5 6 0 1 0\n", "c.xyz");
+  EXPECT_EQ(s.points, (std::vector<float>{ 1, 2, 3, 4, 5, 6 }));
+  EXPECT_EQ(s.normals, (std::vector<float>{ 0, 0, 1, 0, 1, 0 }));
+  EXPECT_EQ(parsePwn("0\n", "empty.xyz").size(), 0u);
+  EXPECT_EQ(parsePwn("", "empty.xyz").size(), 0u);
+}
+
+TEST(PwnIO, NaNIsReadForTheFiltersToReject)
+{
+  const SurfelSet s = parsePwn("nan 0 0\n", "nan.xyz");
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_TRUE(std::isnan(s.points[0]));
+}
+
+TEST(PwnIO, ErrorsNameTheLine)
+{
+  expectError([] { parsePwn("3\n1 2 3\n4 5 6\n", "c.xyz"); },
+    { "c.xyz", "line 1", "announces 3 points, the file has 2" });
+  expectError([] { parsePwn("# c\n1\n1 2 3\n4 5 6\n", "c.xyz"); }, { "line 2", "announces 1 points" });
+  expectError([] { parsePwn("-2\n", "c.xyz"); }, { "line 1", "point count" });
+  expectError([] { parsePwn("1 2 3 0 0 1\n# c\n4 5 6\n", "m.pwn"); },
+    { "m.pwn", "line 3", "point 1 has 3 values, but the points before it have 6" });
+  expectError([] { parsePwn("1 2 3\n4 5 6 0 0 1\n", "m.xyz"); },
+    { "line 2", "point 1 has 6 values, but the points before it have 3" });
+  expectError([] { parsePwn("1 2 3 4 5 6 7 8 9\n", "t.xyz"); },
+    { "line 1", "9 values, expected 3 (x y z) or 6 (x y z nx ny nz)" });
+  expectError([] { parsePwn("1 2 3\n1 2\n", "t.xyz"); }, { "line 2", "2 values" });
+  expectError([] { parsePwn("1 2 3\n\n1 2 x\n", "t.xyz"); }, { "line 3", "point 1", "'x'" });
+  expectError([] { parsePwn("1 2 3\n1 2 3\n5\n", "t.xyz"); }, { "line 3", "1 values" });
+}
+
+TEST(PwnIO, FilesOnDisk)
+{
+  const std::string path = scratch("disk.pwn");
+  writeBytes(path, "1 2 3 0 0 1\n");
+  EXPECT_EQ(readPwn(path).normals, (std::vector<float>{ 0, 0, 1 }));
+  EXPECT_TRUE(canReadPwn(path));
+
+  const std::string counted = scratch("counted.xyz");
+  writeBytes(counted, "1\n1 2 3\n");
+  EXPECT_TRUE(canReadPwn(counted));
+
+  const std::string off = scratch("not-points.xyz");
+  writeBytes(off, "OFF\n3 1 0\n");
+  EXPECT_FALSE(canReadPwn(off));
+
+  const std::string missing = scratch("missing.xyz");
+  std::filesystem::remove(missing);
+  expectError([&] { readPwn(missing); }, { "cannot open", missing });
+}
+
+TEST(PwnIO, SmallDataFileInTheRepository)
+{
+  const SurfelSet s = readPwn(std::string(SURFELKIT_DATA_DIR) + "/octahedron.pwn");
+  EXPECT_EQ(s.points, (std::vector<float>{ 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1 }));
+  EXPECT_EQ(s.normals, s.points);
+}
