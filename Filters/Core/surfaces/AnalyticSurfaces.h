@@ -40,7 +40,10 @@ struct SurfacePerturbation
 
 // Unit-radius octahedron subdivided `level` times (0..9): each step splits every
 // triangle into four, moves vertices by Loop's masks and projects them onto the sphere.
-// 4 * 4^level + 2 surfels centred at the origin, radial outward normals.
+// 4 * 4^level + 2 surfels centred at the origin, radial outward normals. Loop's masks
+// shrink the rings around the six valence-4 octahedron vertices by 3/8 per level instead
+// of 1/2, so the sampling is denser there (radii vary 4x at level 5): as in the thesis.
+// O(N) time, level 9 (1,048,578 surfels) in about 0.2 s.
 SurfelSet makeSphere(int level, double radius = 1.0, const SurfacePerturbation& perturb = {});
 
 // nx x ny grid (each >= 2) in the z = 0 plane centred at the origin, normals +z. The

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkEstimateSurfels.h"
+
+#include "common/Error.h"
+#include "normals/EstimateSurfels.h"
+#include "vtkSurfelKitConversion.h"
+
+#include <vtkDataArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPointSet.h>
+#include <vtkPolyData.h>
+
+#include <cstring>
+
+vtkStandardNewMacro(vtkEstimateSurfels);
+
+int vtkEstimateSurfels::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+
+  // The bridge reads polydata; any point set shares its points with a bare one.
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(input ? input->GetPoints() : nullptr);
+  vtkSurfelKitConversion::BorrowedSurfels borrowed;
+  vtkSurfelKitConversion::Borrow(cloud, borrowed);
+
+  surfelkit::EstimateSurfelsOptions options;
+  options.NeighborCount = this->NeighborCount;
+  options.RadiusNeighbor = this->RadiusNeighbor;
+  options.OrientOutward = this->OrientOutward;
+  surfelkit::SurfelSet surfels;
+  try
+  {
+    surfels = surfelkit::estimateSurfels(borrowed.View, options, [this](double f) { this->UpdateProgress(f); });
+  }
+  catch (const surfelkit::Error& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(surfels));
+
+  // Keep what the input carried, except what this filter replaces.
+  vtkPointData* in = input->GetPointData();
+  vtkPointData* out = output->GetPointData();
+  for (int a = 0; a < in->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = in->GetAbstractArray(a);
+    const char* name = array->GetName();
+    if (!name || !std::strcmp(name, "Normals") || !std::strcmp(name, "Radius") || array == in->GetNormals())
+    {
+      continue;
+    }
+    out->AddArray(array);
+  }
+  if (vtkDataArray* scalars = in->GetScalars())
+  {
+    if (scalars->GetName() && out->GetArray(scalars->GetName()))
+    {
+      out->SetActiveScalars(scalars->GetName());
+    }
+  }
+  return 1;
+}
+
+void vtkEstimateSurfels::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NeighborCount: " << this->NeighborCount << "\n";
+  os << indent << "RadiusNeighbor: " << this->RadiusNeighbor << "\n";
+  os << indent << "OrientOutward: " << (this->OrientOutward ? "on" : "off") << "\n";
+}

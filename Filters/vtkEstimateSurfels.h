@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkEstimateSurfels
+ * @brief   turns a plain point cloud into surfels: a normal and a radius per point
+ *
+ * Normals come from a PCA of each point's NeighborCount nearest points (the point
+ * included) and are oriented consistently by propagation along a maximum-|n_i . n_j|
+ * spanning tree of the kNN graph (Hoppe et al.), seeded per connected component at its
+ * highest point. With OrientOutward each component is then flipped so that the area
+ * weighted sum of (p - centroid) . n is positive, which is outward for any closed,
+ * evenly sampled surface (divergence theorem); nearly flat pieces keep the seed's +z.
+ * Radius is the distance to the RadiusNeighbor-th nearest other point, chosen so that
+ * the disks cover the sampled surface without holes even for irregular samplings.
+ *
+ * The output has the input's points (as floats) and point arrays plus `Normals`
+ * (active normals) and `Radius`, and one vertex cell per point. Fails with one message
+ * for an empty input, NaN/Inf coordinates, fewer points than NeighborCount or duplicate
+ * points (naming their ids).
+ *
+ * @sa vtkPCANormalEstimation vtkSurfelGraph
+ */
+#ifndef vtkEstimateSurfels_h
+#define vtkEstimateSurfels_h
+
+#include "SurfelKitFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class SURFELKITFILTERS_EXPORT vtkEstimateSurfels : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkEstimateSurfels* New();
+  vtkTypeMacro(vtkEstimateSurfels, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * k: points in each PCA neighbourhood, the point itself included. Default 10.
+   */
+  vtkSetClampMacro(NeighborCount, int, 3, 256);
+  vtkGetMacro(NeighborCount, int);
+  ///@}
+
+  ///@{
+  /**
+   * k_r: the radius reaches the k_r-th nearest other point. Default 9 (covers random
+   * samplings; 8 suffices for regular grids).
+   */
+  vtkSetClampMacro(RadiusNeighbor, int, 1, 256);
+  vtkGetMacro(RadiusNeighbor, int);
+  ///@}
+
+  ///@{
+  /**
+   * Flip each connected component to face outward (for closed surfaces). Default on.
+   */
+  vtkSetMacro(OrientOutward, bool);
+  vtkGetMacro(OrientOutward, bool);
+  vtkBooleanMacro(OrientOutward, bool);
+  ///@}
+
+protected:
+  vtkEstimateSurfels() = default;
+  ~vtkEstimateSurfels() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NeighborCount = 10;
+  int RadiusNeighbor = 9;
+  bool OrientOutward = true;
+
+private:
+  vtkEstimateSurfels(const vtkEstimateSurfels&) = delete;
+  void operator=(const vtkEstimateSurfels&) = delete;
+};
+
+#endif

@@ -1,0 +1,45 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="EstimateSurfels" class="vtkEstimateSurfels" label="Estimate Surfels">
+      <Documentation
+        short_help="Turns a point cloud into surfels: normals and radii."
+        long_help="Estimates an oriented normal and a disk radius for every point of a plain point cloud.">
+        Normals come from a principal component analysis of each point's NeighborCount
+        nearest points and are oriented consistently by propagation over the nearest
+        neighbour graph along its most parallel pairs first (Hoppe et al.), seeded at the
+        highest point of each connected component. With OrientOutward every component is
+        then flipped to face outward, which is reliable for closed, evenly sampled
+        surfaces; flat open pieces keep normals with positive z. Radius is the distance
+        to the RadiusNeighbor-th nearest other point, so that the disks cover the surface
+        without holes. The output keeps the input's points and point arrays and adds
+        Normals, Radius and one vertex cell per point. Duplicate points are an error.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>A point cloud (any point set; only its points are used).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NeighborCount" command="SetNeighborCount" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="3" max="256" />
+        <Documentation>k: points in each normal-estimation neighbourhood, the point itself included.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OrientOutward" command="SetOrientOutward" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Flip each connected component so that its normals face outward (meant for closed surfaces).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RadiusNeighbor" command="SetRadiusNeighbor" number_of_elements="1" default_values="9" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>The radius reaches this nearest other point: 9 covers irregular samplings without holes, 8 suffices on regular grids.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="SurfelKit" />
+        <RepresentationType view="RenderView" type="Point Gaussian" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,108 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""pvpython test of the Surfel Sphere/Plane/Cylinder sources and Estimate Surfels."""
+import math
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403
+
+import surfelkit_testing as skt
+
+skt.load_plugin(globals())
+
+
+def surfels(proxy):
+    data = skt.fetch(proxy)
+    n = data.GetNumberOfPoints()
+    assert data.GetNumberOfVerts() == n, (data.GetNumberOfVerts(), n)
+    normals = np.asarray(skt.point_array(data, "Normals"))
+    radius = np.asarray(skt.point_array(data, "Radius"))
+    xyz = np.asarray([data.GetPoint(i) for i in range(n)])
+    assert data.GetPointData().GetNormals().GetName() == "Normals"
+    return data, xyz, normals, radius
+
+
+# Sphere: 4 * 4^level + 2 surfels on the sphere, radial normals.
+sphere = SurfelSphere()
+_, xyz, normals, radius = surfels(sphere)
+assert len(xyz) == 4098, len(xyz)
+assert np.allclose(np.linalg.norm(xyz, axis=1), 1.0, atol=1e-6)
+assert np.allclose(normals, xyz, atol=1e-6)
+assert radius.min() > 0
+for level, count in [(3, 258), (4, 1026), (7, 65538)]:
+    sphere.SubdivisionLevel = level
+    assert skt.fetch(sphere).GetNumberOfPoints() == count, level
+sphere.SubdivisionLevel = 3
+sphere.Radius = 2.0
+_, xyz, _, _ = surfels(sphere)
+assert np.allclose(np.linalg.norm(xyz, axis=1), 2.0, atol=1e-5)
+
+# Noise is bounded by NoiseLevel percent of the radius and reproducible per seed.
+sphere.Radius = 1.0
+sphere.NoiseLevel = 50
+sphere.Seed = 3
+_, a, _, r = surfels(sphere)
+shift = np.abs(np.linalg.norm(a, axis=1) - 1) / r
+assert shift.max() <= 0.5 + 1e-5 and shift.max() > 0.45, shift.max()
+_, b, _, _ = surfels(sphere)
+assert np.array_equal(a, b)
+sphere.Seed = 4
+_, c, _, _ = surfels(sphere)
+assert not np.array_equal(a, c)
+sphere.OutlierFraction = 0.1
+assert skt.fetch(sphere).GetNumberOfPoints() == 258 + round(0.1 * 258)
+
+# Plane: a 50 x 50 grid of the unit square, normals +z, radius the cell diagonal.
+plane = SurfelPlane()
+_, xyz, normals, radius = surfels(plane)
+assert len(xyz) == 2500
+assert np.allclose(xyz[:, 2], 0) and np.allclose(normals, [0, 0, 1])
+assert np.isclose(xyz[:, 0].max() - xyz[:, 0].min(), 1.0, atol=1e-6)
+assert np.isclose(radius.max(), math.sqrt(2) / 49, atol=1e-6)
+plane.Resolution = [100, 100]
+assert skt.fetch(plane).GetNumberOfPoints() == 10000
+plane.NormalJitter = 10
+_, _, normals, _ = surfels(plane)
+tilt = np.degrees(np.arccos(np.clip(normals[:, 2], -1, 1)))
+assert tilt.max() <= 10 + 1e-3 and tilt.max() > 9, tilt.max()
+
+# Cylinder: the thesis' 5,002-surfel 50 m cylinder, outward normals.
+cylinder = SurfelCylinder()
+_, xyz, normals, radius = surfels(cylinder)
+assert len(xyz) == 5002
+assert np.allclose(np.hypot(xyz[:, 0], xyz[:, 1]), 25, atol=1e-4)
+assert np.allclose(normals[:, :2] * 25, xyz[:, :2], atol=1e-3) and np.allclose(normals[:, 2], 0)
+assert np.isclose(xyz[:, 2].max() - xyz[:, 2].min(), 50, atol=1e-4)
+cylinder.ResolutionAround = 201
+cylinder.ResolutionAlong = 60
+cylinder.Diameter = 30
+cylinder.Height = 30
+assert skt.fetch(cylinder).GetNumberOfPoints() == 12060
+
+# Estimate Surfels on the bare points of a sphere: radial, outward normals again.
+sphere = SurfelSphere(SubdivisionLevel=5)
+bare = PassArrays(Input=sphere)
+bare.PointDataArrays = []
+bare.CellDataArrays = []
+bare_data = skt.fetch(bare)
+assert bare_data.GetPointData().GetArray("Normals") is None
+# An extra point array must survive the filter.
+tagged = Calculator(Input=bare, ResultArrayName="Height", Function="coordsZ")
+estimate = EstimateSurfels(Input=tagged)
+data, xyz, normals, radius = surfels(estimate)
+assert len(xyz) == 4098
+cosine = np.sum(normals * xyz, axis=1) / np.linalg.norm(xyz, axis=1)
+assert cosine.min() > math.cos(math.radians(3)), cosine.min()
+assert radius.min() > 0
+assert np.allclose(np.asarray(skt.point_array(data, "Height")), xyz[:, 2], atol=1e-6)
+estimate.NeighborCount = 20
+_, _, normals20, _ = surfels(estimate)
+assert np.sum(normals20 * xyz, axis=1).min() > 0
+
+# Errors: too few points for the neighbourhood, and a bad generator parameter.
+few = SurfelSphere(SubdivisionLevel=0)  # 6 points
+text = skt.expect_error(lambda: EstimateSurfels(Input=few, NeighborCount=10).UpdatePipeline())
+assert "fewer than" in text, text
+dup = AppendDatasets(Input=[few, few])
+text = skt.expect_error(lambda: EstimateSurfels(Input=dup, NeighborCount=3, RadiusNeighbor=2).UpdatePipeline())
+assert "same position" in text and "points 0 and 6" in text, text
+print("test_sources: ok")
