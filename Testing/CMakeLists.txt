@@ -23,7 +23,7 @@ foreach (test_source IN LISTS surfelkit_cxx_tests)
   add_executable(${test_name} "${test_source}")
   target_link_libraries(${test_name} PRIVATE
     SurfelKit::Filters SurfelKit::Readers SurfelKit::Writers
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
   vtk_module_autoinit(TARGETS ${test_name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
   add_test(NAME "Cxx.${test_name}"

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A surfel sphere, its eSIG and the graph geodesics from one surfel, in a plain VTK
-// pipeline: the distance to the antipode is compared with the exact value (pi).
+// pipeline: the graph distance to the antipode is compared with the exact great-circle
+// distance.
 //
 //   SurfelKitGeodesicsExample [output.ply]
 #include "vtkGraphGeodesics.h"
@@ -15,13 +16,14 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 int main(int argc, char* argv[])
 {
   vtkNew<vtkSurfelSphereSource> sphere;
-  sphere->SetSubdivisionLevel(5); // 16,386 surfels on the unit sphere
+  sphere->SetSubdivisionLevel(6); // 16,386 surfels on the unit sphere
 
   vtkNew<vtkSurfelGraph> graph;
   graph->SetInputConnection(sphere->GetOutputPort());
@@ -61,7 +63,9 @@ int main(int argc, char* argv[])
     return 1;
   }
   const double graphLength = length->GetTuple1(0);
-  const double exact = M_PI;
+  double pa[3];
+  surfels->GetPoint(antipode, pa);
+  const double exact = std::acos(std::max(-1.0, std::min(1.0, p0[0] * pa[0] + p0[1] * pa[1] + p0[2] * pa[2])));
   std::printf("surfels: %lld, graph edges: %lld\n", static_cast<long long>(surfels->GetNumberOfPoints()),
     static_cast<long long>(graph->GetOutput()->GetNumberOfLines()));
   std::printf("path to the antipode: %lld surfels, length %.5f (exact %.5f, error %.2f %%)\n",
@@ -79,8 +83,9 @@ int main(int argc, char* argv[])
     }
     std::printf("wrote %s\n", argv[1]);
   }
-  // The graph path is never shorter than the geodesic and, on this sampling, within 5 %.
-  const bool plausible = graphLength >= exact * (1 - 1e-6) && graphLength < exact * 1.05 &&
+  // Graph paths run along chords (shorter than arcs) with detours (longer): on this
+  // sampling they stay within 5 % of the geodesic.
+  const bool plausible = std::abs(graphLength - exact) < 0.05 * exact &&
     std::abs(distance->GetTuple1(antipode) - graphLength) < 1e-4;
   return plausible ? 0 : 1;
 }

@@ -4,7 +4,7 @@
     pvpython --force-offscreen-rendering quickstart.py --plugin <build>/lib/paraview-plugins/SurfelKit/SurfelKit.so \
         [--level 6] [--output quickstart.png]
 
-Prints the graph size, the graph distance to the antipode against the exact value and
+Prints the graph size, a graph path length against the exact great-circle distance and
 the RMS error of the whole distance field, then renders the field as splats with the
 shortest path drawn in red."""
 import argparse
@@ -35,14 +35,15 @@ edges = graph_data.GetFieldData().GetArray("EdgeCount").GetValue(0)
 surfels = dsa.WrapDataObject(servermanager.Fetch(sphere))
 points = np.asarray(surfels.Points)
 source = 0
-target = int(np.argmin(points @ points[source]))  # the surfel nearest the antipode
+# The target: the surfel nearest 120 degrees away, so the whole path faces the camera.
+target = int(np.argmin(np.abs(points @ points[source] + 0.5)))
 
 geodesics = GraphGeodesics(Input=graph, SourceIds=[source], TargetId=target)
 start = time.perf_counter()
 geodesics.UpdatePipeline()
 geodesic_seconds = time.perf_counter() - start
-field = dsa.WrapDataObject(servermanager.Fetch(geodesics, 0))
-path = servermanager.Fetch(geodesics, 1)
+field = dsa.WrapDataObject(servermanager.Fetch(geodesics, idx=0))
+path = servermanager.Fetch(geodesics, idx=1)
 length = path.GetFieldData().GetArray("Length").GetValue(0)
 
 distance = np.asarray(field.PointData["GeodesicDistance"])
@@ -70,19 +71,25 @@ splats = Show(OutputPort(geodesics, 0), view)
 splats.SetRepresentationType("Point Gaussian")
 splats.ShaderPreset = "Plain circle"
 splats.ScaleByArray = 1
-splats.ScaleArray = ["POINTS", "Radius"]
+splats.SetScaleArray = ["POINTS", "Radius"]
+splats.UseScaleFunction = 0
 splats.GaussianRadius = 1.0
 ColorBy(splats, ("POINTS", "GeodesicDistance"))
 splats.LookupTable = GetColorTransferFunction("GeodesicDistance")
 splats.LookupTable.ApplyPreset("Viridis (matplotlib)", True)
 splats.LookupTable.RescaleTransferFunction(0.0, math.pi)
-tube = Tube(Input=OutputPort(geodesics, 1), Radius=0.012, NumberofSides=12)
+# The path runs along chords, just under the disks: lift it by 1 % to keep it in sight.
+lifted = Transform(Input=OutputPort(geodesics, 1))
+lifted.Transform.Scale = [1.01, 1.01, 1.01]
+tube = Tube(Input=lifted, Radius=0.01, NumberofSides=12)
 line = Show(tube, view)
-ColorBy(line, None)
+line.ColorArrayName = ["POINTS", ""]
 line.AmbientColor = line.DiffuseColor = [0.85, 0.1, 0.1]
-view.CameraPosition = [2.6, 1.6, 2.2]
+middle = points[source] + points[target]
+middle /= np.linalg.norm(middle)
+view.CameraPosition = list(4.0 * middle)
 view.CameraFocalPoint = [0, 0, 0]
-view.CameraViewUp = [0, 0, 1]
+view.CameraViewUp = list(np.cross(middle, points[target] - points[source]))
 Render(view)
 SaveScreenshot(args.output, view, ImageResolution=[900, 900])
 print("wrote", args.output)

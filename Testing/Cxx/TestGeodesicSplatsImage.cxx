@@ -7,13 +7,18 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkLookupTable.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPointGaussianMapper.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRegressionTestImage.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 #include <vtkTubeFilter.h>
 
 int main(int argc, char* argv[])
@@ -23,7 +28,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkGraphGeodesics> geodesics;
   geodesics->SetInputConnection(sphere->GetOutputPort());
   geodesics->SetSourceId(0);
-  geodesics->SetTargetId(2000);
+  geodesics->SetTargetId(400);
 
   vtkNew<vtkLookupTable> colors;
   colors->SetHueRange(0.66, 0.0);
@@ -46,9 +51,15 @@ int main(int argc, char* argv[])
   vtkNew<vtkActor> surfelActor;
   surfelActor->SetMapper(splats);
 
+  // The path runs along chords, just under the disks: lift it by 1 % to keep it in sight.
+  vtkNew<vtkTransform> lift;
+  lift->Scale(1.01, 1.01, 1.01);
+  vtkNew<vtkTransformPolyDataFilter> lifted;
+  lifted->SetTransform(lift);
+  lifted->SetInputConnection(geodesics->GetOutputPort(1));
   vtkNew<vtkTubeFilter> tube;
-  tube->SetInputConnection(geodesics->GetOutputPort(1));
-  tube->SetRadius(0.015);
+  tube->SetInputConnection(lifted->GetOutputPort());
+  tube->SetRadius(0.012);
   tube->SetNumberOfSides(12);
   vtkNew<vtkPolyDataMapper> pathMapper;
   pathMapper->SetInputConnection(tube->GetOutputPort());
@@ -65,8 +76,18 @@ int main(int argc, char* argv[])
   window->SetSize(400, 400);
   window->SetMultiSamples(0);
   window->AddRenderer(renderer);
+  // Look at the middle of the path from outside, so that all of it faces the camera.
+  geodesics->Update();
+  double ps[3], pt[3], middle[3];
+  geodesics->GetOutput(0)->GetPoint(0, ps);
+  geodesics->GetOutput(0)->GetPoint(400, pt);
+  for (int d = 0; d < 3; ++d)
+  {
+    middle[d] = ps[d] + pt[d];
+  }
+  vtkMath::Normalize(middle);
   vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(2.8, 1.8, 2.4);
+  camera->SetPosition(4.5 * middle[0], 4.5 * middle[1], 4.5 * middle[2]);
   camera->SetFocalPoint(0, 0, 0);
   camera->SetViewUp(0, 0, 1);
   renderer->ResetCameraClippingRange();

@@ -23,7 +23,7 @@ def fetch(proxy, port=0):
     """The proxy's output data object on this process."""
     from paraview import servermanager
     proxy.UpdatePipeline()
-    return servermanager.Fetch(proxy, port)
+    return servermanager.Fetch(proxy, idx=port)
 
 
 def point_array(dataset, name):
