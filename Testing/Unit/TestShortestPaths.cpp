@@ -168,3 +168,32 @@ TEST(ShortestPaths, IdsOutOfRangeAreRefused)
     EXPECT_STREQ(e.what(), "the target id -1 is out of range [0, 10).");
   }
 }
+
+TEST(ShortestPaths, VeryUnevenEdgesStayExact)
+{
+  // A chain of points 1e-5 apart inside a random graph: the edge-length ratio exceeds
+  // the bucket count, so short edges re-enter the bucket being processed.
+  RandomGraph r = randomGraph(5, 100, 400);
+  for (int i = 0; i < 20; ++i)
+  {
+    r.Surfels.points.insert(r.Surfels.points.end(), { 0.5f + 1e-5f * float(i + 1), 0.5f, 0.5f });
+    r.Ends.push_back(i == 0 ? 0u : 99u + unsigned(i));
+    r.Ends.push_back(100u + unsigned(i));
+  }
+  r.Ends.push_back(119);
+  r.Ends.push_back(50);
+  const auto g = SurfelGraph::fromEdges(r.Surfels.view(), r.Ends);
+  ASSERT_GT(g.longestEdge() / g.shortestEdge(), 4096.f);
+  const auto all = floydWarshall(r);
+  for (std::uint32_t s : { 0u, 50u, 110u })
+  {
+    const auto d = distanceField(g, { s });
+    for (std::size_t v = 0; v < d.size(); ++v)
+    {
+      if (std::isinf(all[s][v]))
+        EXPECT_TRUE(std::isinf(d[v]));
+      else
+        EXPECT_NEAR(d[v], all[s][v], 1e-9) << s << " -> " << v;
+    }
+  }
+}

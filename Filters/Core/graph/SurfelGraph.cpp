@@ -284,6 +284,7 @@ SurfelGraph SurfelGraph::build(
     });
   }
   Index kept = 0;
+  float shortest = std::numeric_limits<float>::infinity(), longest = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
     const Index begin = offsets[i];
@@ -293,6 +294,8 @@ SurfelGraph SurfelGraph::build(
       if (lengths[e] <= limit[i] && lengths[e] <= limit[targets[e]])
       {
         targets[kept++] = targets[e];
+        shortest = std::min(shortest, lengths[e]);
+        longest = std::max(longest, lengths[e]);
       }
     }
   }
@@ -300,10 +303,11 @@ SurfelGraph SurfelGraph::build(
   targets.resize(kept);
   targets.shrink_to_fit();
   report(0.9);
-  g.finish(std::move(offsets), std::move(targets));
+  g.finish(std::move(offsets), std::move(targets), shortest, longest);
   report(1.0);
   return g;
 }
+
 SurfelGraph SurfelGraph::fromEdges(const SurfelView& s, const std::vector<std::uint32_t>& ends)
 {
   requirePoints(s, Who);
@@ -321,13 +325,20 @@ SurfelGraph SurfelGraph::fromEdges(const SurfelView& s, const std::vector<std::u
     }
     if (ends[e] != ends[e + 1])
     {
-      edges[0].push_back({ g.Rank[ends[e]], g.Rank[ends[e + 1]], 0.f });
+      const Index a = g.Rank[ends[e]], b = g.Rank[ends[e + 1]];
+      edges[0].push_back({ a, b, static_cast<float>(g.length(a, b)) });
     }
   }
+  float shortest = std::numeric_limits<float>::infinity(), longest = 0;
+  for (const Candidate& edge : edges[0])
+  {
+    shortest = std::min(shortest, edge.Length);
+    longest = std::max(longest, edge.Length);
+  }
   std::vector<Index> offsets, targets;
-  std::vector<float> unusedLengths;
-  compressRows(n, edges, offsets, targets, unusedLengths);
-  g.finish(std::move(offsets), std::move(targets));
+  std::vector<float> lengths;
+  compressRows(n, edges, offsets, targets, lengths);
+  g.finish(std::move(offsets), std::move(targets), shortest, longest);
   return g;
 }
 
@@ -343,10 +354,12 @@ void SurfelGraph::reorder(const float* points, std::size_t n)
   }
 }
 
-void SurfelGraph::finish(std::vector<Index>&& offsets, std::vector<Index>&& targets)
+void SurfelGraph::finish(std::vector<Index>&& offsets, std::vector<Index>&& targets, float shortest, float longest)
 {
   Offsets = std::move(offsets);
   Targets = std::move(targets);
+  ShortestEdge = Targets.empty() ? 0 : shortest;
+  LongestEdge = Targets.empty() ? 0 : longest;
   // Connected components by breadth-first search.
   const std::size_t n = Order.size();
   constexpr Index unset = std::numeric_limits<Index>::max();

@@ -71,6 +71,9 @@ public:
     return std::sqrt(dx * dx + dy * dy + dz * dz);
   }
   Index componentOfInternal(Index internal) const { return Component[internal]; }
+  // Range of the edge lengths (0 and 0 without edges); sizes the shortest-path buckets.
+  float shortestEdge() const { return ShortestEdge; }
+  float longestEdge() const { return LongestEdge; }
 
   // Bytes held by the graph (points, order, adjacency, components).
   std::size_t memoryBytes() const;
@@ -78,8 +81,8 @@ public:
 private:
   // Sets Order, Rank and Points (Morton order).
   void reorder(const float* points, std::size_t n);
-  // Takes the compressed rows and labels the connected components.
-  void finish(std::vector<Index>&& offsets, std::vector<Index>&& targets);
+  // Takes the compressed rows and their length range, labels the connected components.
+  void finish(std::vector<Index>&& offsets, std::vector<Index>&& targets, float shortest, float longest);
 
   std::vector<float> Points;     // 3 * N, internal order
   std::vector<Index> Order;      // internal -> input id
@@ -88,5 +91,6 @@ private:
   std::vector<Index> Targets;    // both directions of every edge
   std::vector<Index> Component;  // internal -> component id
   std::size_t ComponentCount = 0;
+  float ShortestEdge = 0, LongestEdge = 0;
 };
 } // namespace surfelkit
