@@ -4,6 +4,7 @@
 #include "vtkSurfelKitConversion.h"
 
 #include "common/Error.h"
+#include "common/Validate.h"
 #include "graph/ShortestPaths.h"
 #include "graph/SurfelGraph.h"
 
@@ -71,6 +72,7 @@ int vtkGraphGeodesics::RequestData(
     }
     if (!this->Graph || this->GraphInput != input || this->GraphInputTime != input->GetMTime())
     {
+      this->Search.reset();
       this->Graph.reset();
       vtkSurfelKitConversion::BorrowedSurfels surfels;
       vtkSurfelKitConversion::Borrow(input, surfels);
@@ -81,8 +83,17 @@ int vtkGraphGeodesics::RequestData(
         ends.reserve(2 * lines->GetNumberOfCells());
         vtkIdType npts;
         const vtkIdType* pts;
+        const vtkIdType n = input->GetNumberOfPoints();
         for (lines->InitTraversal(); lines->GetNextCell(npts, pts);)
         {
+          for (vtkIdType k = 0; k < npts; ++k)
+          {
+            if (pts[k] < 0 || pts[k] >= n)
+            {
+              throw surfelkit::Error("a line cell refers to point " + std::to_string(pts[k]) + " of " +
+                std::to_string(n) + " points.");
+            }
+          }
           for (vtkIdType k = 0; k + 1 < npts; ++k)
           {
             ends.push_back(static_cast<std::uint32_t>(pts[k]));
@@ -93,9 +104,15 @@ int vtkGraphGeodesics::RequestData(
       }
       else
       {
+        // The graph's own checks suggest its properties; this filter has none of them.
+        const char* hint = "run 'Estimate Surfels' first, or put a 'Surfel Graph' without them before this filter";
+        surfelkit::requirePoints(surfels.View, "the input");
+        surfelkit::requireNormals(surfels.View, "the input", hint);
+        surfelkit::requireRadii(surfels.View, "the input", hint);
         this->Graph = std::make_unique<surfelkit::SurfelGraph>(surfelkit::SurfelGraph::build(
           surfels.View, {}, [this](double f) { this->UpdateProgress(0.5 * f); }));
       }
+      this->Search = std::make_unique<surfelkit::PointToPointSearch>(*this->Graph);
       this->GraphInput = input;
       this->GraphInputTime = input->GetMTime();
     }
@@ -107,7 +124,7 @@ int vtkGraphGeodesics::RequestData(
       surfelkit::requireVertexId(graph, id, "source");
       sources.push_back(static_cast<Index>(id));
     }
-    if (this->TargetId >= 0)
+    if (this->TargetId != -1)
     {
       surfelkit::requireVertexId(graph, this->TargetId, "target");
     }
@@ -152,16 +169,7 @@ int vtkGraphGeodesics::RequestData(
     // Output 1: the path to the target from the nearest source.
     if (this->TargetId >= 0)
     {
-      surfelkit::PointToPointSearch search(graph);
-      surfelkit::GraphPath best;
-      for (Index s : sources)
-      {
-        surfelkit::GraphPath path = search.find(s, static_cast<Index>(this->TargetId));
-        if (path.Reachable && (!best.Reachable || path.Length < best.Length))
-        {
-          best = std::move(path);
-        }
-      }
+      const surfelkit::GraphPath best = this->Search->find(sources, static_cast<Index>(this->TargetId));
       if (!best.Reachable)
       {
         throw surfelkit::Error("the target id " + std::to_string(this->TargetId) +

@@ -33,6 +33,7 @@
 
 namespace surfelkit
 {
+class PointToPointSearch;
 class SurfelGraph;
 }
 
@@ -56,7 +57,8 @@ public:
 
   ///@{
   /**
-   * Surfel id the shortest path leads to; -1 (default) for no path.
+   * Surfel id the shortest path leads to; -1 (default) for no path. Other ids out of
+   * range are an error.
    */
   vtkSetMacro(TargetId, vtkIdType);
   vtkGetMacro(TargetId, vtkIdType);
@@ -84,7 +86,9 @@ private:
   vtkGraphGeodesics(const vtkGraphGeodesics&) = delete;
   void operator=(const vtkGraphGeodesics&) = delete;
 
+  // Kept while the input is unchanged: new source or target ids reuse them.
   std::unique_ptr<surfelkit::SurfelGraph> Graph;
+  std::unique_ptr<surfelkit::PointToPointSearch> Search;
   vtkMTimeType GraphInputTime = 0;
   const void* GraphInput = nullptr;
 };

@@ -13,7 +13,7 @@ packages=(
   libgl2ps-dev libgdal-dev libfreetype-dev libavcodec-dev libavformat-dev
   libavutil-dev libswscale-dev libexpat1-dev libboost-dev libx11-dev libxt-dev
   libjsoncpp-dev libpugixml-dev libprotobuf-dev libcgns-dev libexodusii-dev
-  xvfb xauth libgl1-mesa-dri
+  python3-numpy xvfb xauth libgl1-mesa-dri
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -9,6 +9,8 @@ the RMS error of the whole distance field, then renders the field as splats with
 shortest path drawn in red."""
 import argparse
 import math
+import os
+import sys
 import time
 
 from paraview.simple import *  # noqa: F401,F403 (the pvpython idiom)
@@ -93,3 +95,7 @@ view.CameraViewUp = list(np.cross(middle, points[target] - points[source]))
 Render(view)
 SaveScreenshot(args.output, view, ImageResolution=[900, 900])
 print("wrote", args.output)
+
+# The example doubles as a test: the figures must be those of a working eSIG.
+if not (rms < 0.05 and abs(length - exact_length) < 0.05 * exact_length and os.path.getsize(args.output) > 10000):
+    sys.exit("quickstart: the geodesic figures are off (see above)")

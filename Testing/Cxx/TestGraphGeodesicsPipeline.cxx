@@ -14,6 +14,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 
 #include <cmath>
 #include <cstdio>
@@ -117,6 +118,39 @@ int main(int, char*[])
     bad->SetInputData(empty);
     bad->Update();
     CHECK(log.Text.find("no points") != std::string::npos);
+  }
+  // Graph Geodesics building its own graph reports the same problems, with hints that fit it.
+  auto geodesicsError = [](vtkPolyData* input) {
+    vtkNew<vtkGraphGeodesics> filter;
+    ErrorLog log(filter);
+    filter->SetInputData(input);
+    filter->SetSourceId(0);
+    filter->Update();
+    return log.Text;
+  };
+  auto copyOf = [&](vtkPolyData* from) {
+    vtkNew<vtkPolyData> copy;
+    copy->DeepCopy(from);
+    return vtkSmartPointer<vtkPolyData>(copy);
+  };
+  {
+    vtkNew<vtkPolyData> empty;
+    CHECK(geodesicsError(empty).find("no points") != std::string::npos);
+    auto noNormals = copyOf(surfels);
+    noNormals->GetPointData()->RemoveArray("Normals");
+    const std::string text = geodesicsError(noNormals);
+    CHECK(text.find("no 'Normals'") != std::string::npos && text.find("Estimate Surfels") != std::string::npos);
+    auto zeroNormal = copyOf(surfels);
+    zeroNormal->GetPointData()->GetArray("Normals")->SetTuple3(5, 0, 0, 0);
+    CHECK(geodesicsError(zeroNormal).find("normal of point 5 is zero-length") != std::string::npos);
+    auto nan = copyOf(surfels);
+    nan->GetPoints()->SetPoint(9, std::nan(""), 0, 0);
+    CHECK(geodesicsError(nan).find("point 9 has a NaN") != std::string::npos);
+    auto duplicate = copyOf(surfels);
+    double p[3];
+    duplicate->GetPoint(10, p);
+    duplicate->GetPoints()->SetPoint(11, p);
+    CHECK(geodesicsError(duplicate).find("points 10 and 11 are duplicates") != std::string::npos);
   }
   return failures == 0 ? 0 : 1;
 }

@@ -35,11 +35,9 @@ def point_array(dataset, name):
     return array
 
 
-def expect_error(make_and_update):
-    """Runs a pipeline expected to fail; returns the error text it reported.
-
-    A failing SurfelKit algorithm reports through vtkErrorMacro and produces no data;
-    the output window text is captured so tests can check the message names the problem."""
+def messages(make_and_update):
+    """Runs a pipeline and returns the text it sent to VTK's output window (errors and
+    warnings of SurfelKit algorithms go there)."""
     from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
     previous = vtkOutputWindow.GetInstance()
     capture = vtkStringOutputWindow()
@@ -48,7 +46,15 @@ def expect_error(make_and_update):
         make_and_update()
     finally:
         vtkOutputWindow.SetInstance(previous)
-    text = capture.GetOutput()
+    return capture.GetOutput()
+
+
+def expect_error(make_and_update):
+    """Runs a pipeline expected to fail; returns the error text it reported.
+
+    A failing SurfelKit algorithm reports through vtkErrorMacro and produces no data, so
+    tests check that the message names the problem."""
+    text = messages(make_and_update)
     if "ERROR" not in text and "Error" not in text:
         raise AssertionError("expected an error, got none (output: %r)" % text)
     return text

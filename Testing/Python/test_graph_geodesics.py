@@ -20,11 +20,21 @@ assert g.GetFieldData().GetArray("ComponentCount").GetValue(0) == 1
 edge_length = np.asarray([g.GetCellData().GetArray("EdgeLength").GetValue(i) for i in range(edges)])
 assert edge_length.min() > 0 and edge_length.max() < 0.5, (edge_length.min(), edge_length.max())
 
-# A stricter k shrinks the graph; switching pruning off grows it.
-graph.NeighborCount = 8
-more = skt.fetch(graph).GetFieldData().GetArray("EdgeCount").GetValue(0)
-assert more > edges, (more, edges)
-graph.NeighborCount = 4
+# Every graph property reaches the filter: each changes the edge count as it should.
+def edge_count(source=sphere, **properties):
+    g = SurfelGraph(Input=source, **properties)
+    return skt.fetch(g).GetFieldData().GetArray("EdgeCount").GetValue(0)
+
+
+assert edge_count(NeighborCount=8) > edges
+# Outliers grow long edges, which the statistical pruning removes.
+rough = SurfelSphere(SubdivisionLevel=4, NoiseLevel=100, OutlierFraction=0.05, Seed=3)
+pruned = edge_count(rough)
+assert edge_count(rough, PruneLongEdges=0) > pruned
+assert edge_count(rough, IQRFactor=0.0) < pruned < edge_count(rough, IQRFactor=3.0)
+assert edge_count(MaxNormalAngle=5.0) < edges
+assert edge_count(MaxNormalAngle=5.0, UseNormals=0) == edges
+assert edge_count(UseSurfelRadius=0) <= edges
 
 points = np.asarray(skt.point_array(skt.fetch(sphere), "Normals"))  # unit sphere: normal == position
 target = int(np.argmin(points @ points[0]))
@@ -54,12 +64,23 @@ text = skt.expect_error(lambda: GraphGeodesics(Input=sphere, SourceIds=[5000]).U
 assert "source id 5000 is out of range" in text, text
 text = skt.expect_error(lambda: GraphGeodesics(Input=sphere, SourceIds=[0], TargetId=99999).UpdatePipeline())
 assert "target id 99999 is out of range" in text, text
+text = skt.expect_error(lambda: GraphGeodesics(Input=sphere, SourceIds=[0], TargetId=-5).UpdatePipeline())
+assert "target id -5 is out of range" in text, text
 
 # Two disjoint sheets: unreachable surfels are NaN and flagged, the far target is an error.
 two = AppendDatasets(Input=[SurfelPlane(), Transform(Input=SurfelPlane())])
 two.Input[1].Transform.Translate = [5, 0, 0]
 geo3 = GraphGeodesics(Input=ExtractSurface(Input=two), SourceIds=[0])
-field3 = skt.fetch(geo3, 0)
+field3 = None
+
+
+def update_two_sheets():
+    global field3
+    field3 = skt.fetch(geo3, 0)
+
+
+warning = skt.messages(update_two_sheets)
+assert "2500 of 5000 surfels are not reachable" in warning, warning
 reach = np.asarray(skt.point_array(field3, "Reachable"))
 d3 = np.asarray(skt.point_array(field3, "GeodesicDistance"))
 half = len(reach) // 2

@@ -197,3 +197,29 @@ TEST(ShortestPaths, VeryUnevenEdgesStayExact)
     }
   }
 }
+
+TEST(ShortestPaths, PointToPointFromSeveralSourcesTakesTheNearest)
+{
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+  {
+    const RandomGraph r = randomGraph(seed + 40, 150, 320);
+    const auto g = SurfelGraph::fromEdges(r.Surfels.view(), r.Ends);
+    PointToPointSearch search(g);
+    for (const std::vector<std::uint32_t>& sources :
+      { std::vector<std::uint32_t>{ 3, 77, 140 }, std::vector<std::uint32_t>{ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11 } })
+    {
+      const auto d = distanceField(g, sources);
+      for (std::uint32_t t = 0; t < 150; t += 5)
+      {
+        const GraphPath p = search.find(sources, t);
+        ASSERT_EQ(p.Reachable, std::isfinite(d[t])) << t;
+        if (p.Reachable)
+        {
+          EXPECT_NEAR(p.Length, d[t], 1e-9) << t;
+          EXPECT_NE(std::find(sources.begin(), sources.end(), p.Vertices.front()), sources.end());
+          EXPECT_EQ(p.Vertices.back(), t);
+        }
+      }
+    }
+  }
+}

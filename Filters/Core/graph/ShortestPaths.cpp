@@ -7,7 +7,7 @@
 #include <array>
 #include <cstring>
 #include <cmath>
-#include <queue>
+#include <functional>
 #include <string>
 
 namespace surfelkit
@@ -16,21 +16,6 @@ namespace
 {
 using Index = SurfelGraph::Index;
 constexpr double Infinity = std::numeric_limits<double>::infinity();
-
-struct HeapEntry
-{
-  double Key;
-  Index Vertex;
-  bool operator>(const HeapEntry& o) const { return Key > o.Key; }
-};
-using MinHeap = std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>>;
-
-MinHeap makeHeap(std::size_t reserve)
-{
-  std::vector<HeapEntry> storage;
-  storage.reserve(reserve);
-  return MinHeap(std::greater<HeapEntry>(), std::move(storage));
-}
 
 double euclid(const float* p, const float* q)
 {
@@ -130,6 +115,8 @@ PointToPointSearch::PointToPointSearch(const SurfelGraph& graph)
 
 void PointToPointSearch::reset()
 {
+  Forward.Heap.clear();
+  Backward.Heap.clear();
   for (Index v : Touched)
   {
     Forward.Distance[v] = Backward.Distance[v] = Infinity;
@@ -138,66 +125,104 @@ void PointToPointSearch::reset()
   Touched.clear();
 }
 
-GraphPath PointToPointSearch::find(Index source, Index target)
+GraphPath PointToPointSearch::find(const std::vector<Index>& sourceIds, Index target)
 {
-  requireVertexId(Graph, source, "source");
+  if (sourceIds.empty())
+  {
+    throw Error("no source ids were given.");
+  }
+  for (Index s : sourceIds)
+  {
+    requireVertexId(Graph, s, "source");
+  }
   requireVertexId(Graph, target, "target");
   GraphPath path;
-  const Index s = Graph.internalId(source), t = Graph.internalId(target);
-  if (Graph.componentOfInternal(s) != Graph.componentOfInternal(t))
+  const Index t = Graph.internalId(target);
+  std::vector<Index> sources;
+  for (Index s : sourceIds)
+  {
+    if (Graph.componentOfInternal(Graph.internalId(s)) == Graph.componentOfInternal(t))
+    {
+      sources.push_back(Graph.internalId(s));
+    }
+  }
+  if (sources.empty())
   {
     return path;
   }
   path.Reachable = true;
-  if (s == t)
+  if (std::find(sources.begin(), sources.end(), t) != sources.end())
   {
-    path.Vertices = { source };
+    path.Vertices = { target };
     return path;
   }
   reset();
 
-  // Average potential pi(v) = (|v - t| - |v - s|) / 2: keys g_f + pi forward and g_b - pi
-  // backward are both consistent, and the searches may stop once the two top keys add up
-  // to the best meeting length found.
-  const float* ps = Graph.internalPoint(s);
+  // Average potential pi(v) = (|v - t| - h_S(v)) / 2 with h_S the Euclidean distance to
+  // the nearest source: keys g_f + pi forward and g_b - pi backward are both consistent,
+  // and the searches may stop once the two top keys add up to the best meeting length
+  // found. Past a few sources h_S costs more than it saves and is dropped (0 is a
+  // consistent bound too).
   const float* pt = Graph.internalPoint(t);
+  const bool boundSources = sources.size() <= 8;
   auto potential = [&](Index v) {
     const float* p = Graph.internalPoint(v);
-    return 0.5 * (euclid(p, pt) - euclid(p, ps));
+    double hs = 0;
+    if (boundSources)
+    {
+      hs = Infinity;
+      for (Index s : sources)
+      {
+        hs = std::min(hs, euclid(p, Graph.internalPoint(s)));
+      }
+    }
+    return 0.5 * (euclid(p, pt) - hs);
   };
 
-  MinHeap heaps[2] = { makeHeap(1024), makeHeap(1024) };
   Side* sides[2] = { &Forward, &Backward };
   const double sign[2] = { 1.0, -1.0 };
-  sides[0]->Distance[s] = 0;
-  sides[1]->Distance[t] = 0;
-  Touched.push_back(s);
+  auto push = [](Side& side, double key, Index v) {
+    side.Heap.push_back({ key, v });
+    std::push_heap(side.Heap.begin(), side.Heap.end(), std::greater<HeapEntry>());
+  };
+  auto popTop = [](Side& side) {
+    std::pop_heap(side.Heap.begin(), side.Heap.end(), std::greater<HeapEntry>());
+    side.Heap.pop_back();
+  };
+  for (Index s : sources)
+  {
+    Forward.Distance[s] = 0;
+    Forward.Parent[s] = s; // a source is its own parent: the path walk stops there
+    Touched.push_back(s);
+    push(Forward, potential(s), s);
+  }
+  Backward.Distance[t] = 0;
   Touched.push_back(t);
-  heaps[0].push({ potential(s), s });
-  heaps[1].push({ -potential(t), t });
+  push(Backward, -potential(t), t);
 
   double best = Infinity;
-  Index meetFrom = s, meetTo = t; // best path: s ~> meetFrom -> meetTo ~> t
-  auto dropStale = [&](int d) {
-    while (!heaps[d].empty() && sides[d]->Settled[heaps[d].top().Vertex])
+  Index meetFrom = sources[0], meetTo = t; // best path: source ~> meetFrom -> meetTo ~> t
+  auto dropStale = [&](Side& side) {
+    while (!side.Heap.empty() && side.Settled[side.Heap.front().Vertex])
     {
-      heaps[d].pop();
+      popTop(side);
     }
   };
   for (;;)
   {
-    dropStale(0);
-    dropStale(1);
-    if (heaps[0].empty() || heaps[1].empty() || heaps[0].top().Key + heaps[1].top().Key >= best)
+    dropStale(Forward);
+    dropStale(Backward);
+    if (Forward.Heap.empty() || Backward.Heap.empty() ||
+      Forward.Heap.front().Key + Backward.Heap.front().Key >= best)
     {
       break;
     }
     // Advance the side with the smaller frontier key.
-    const int d = heaps[0].top().Key <= heaps[1].top().Key ? 0 : 1;
+    const int d = Forward.Heap.front().Key <= Backward.Heap.front().Key ? 0 : 1;
     Side& me = *sides[d];
     Side& other = *sides[1 - d];
-    const Index v = heaps[d].top().Vertex;
-    heaps[d].pop();
+    const Index v = me.Heap.front().Vertex;
+    popTop(me);
     me.Settled[v] = 1;
     ++path.Settled;
     const double gv = me.Distance[v];
@@ -213,7 +238,7 @@ GraphPath PointToPointSearch::find(Index source, Index target)
         }
         me.Distance[*w] = gw;
         me.Parent[*w] = v;
-        heaps[d].push({ gw + sign[d] * potential(*w), *w });
+        push(me, gw + sign[d] * potential(*w), *w);
       }
       if (other.Distance[*w] < Infinity && gw + other.Distance[*w] < best)
       {
@@ -224,36 +249,32 @@ GraphPath PointToPointSearch::find(Index source, Index target)
     }
   }
 
-  // s ~> meetFrom via forward parents, meetTo ~> t via backward parents.
-  std::vector<Index> head;
+  // source ~> meetFrom via forward parents, meetTo ~> t via backward parents.
+  Chain.clear();
   for (Index v = meetFrom;; v = Forward.Parent[v])
   {
-    head.push_back(v);
-    if (v == s)
+    Chain.push_back(v);
+    if (Forward.Parent[v] == v)
     {
       break;
     }
   }
-  std::reverse(head.begin(), head.end());
-  if (meetTo != meetFrom)
+  std::reverse(Chain.begin(), Chain.end());
+  for (Index v = meetTo;; v = Backward.Parent[v])
   {
-    for (Index v = meetTo;; v = Backward.Parent[v])
+    Chain.push_back(v);
+    if (v == t)
     {
-      head.push_back(v);
-      if (v == t)
-      {
-        break;
-      }
+      break;
     }
   }
-  path.Length = 0;
-  path.Vertices.reserve(head.size());
-  for (std::size_t i = 0; i < head.size(); ++i)
+  path.Vertices.reserve(Chain.size());
+  for (std::size_t i = 0; i < Chain.size(); ++i)
   {
-    path.Vertices.push_back(Graph.inputId(head[i]));
+    path.Vertices.push_back(Graph.inputId(Chain[i]));
     if (i > 0)
     {
-      path.Length += Graph.length(head[i - 1], head[i]);
+      path.Length += Graph.length(Chain[i - 1], Chain[i]);
     }
   }
   return path;

@@ -35,22 +35,35 @@ class PointToPointSearch
 public:
   explicit PointToPointSearch(const SurfelGraph& graph);
 
-  // Shortest path from source to target (input ids). When they are in different
-  // components, returns Reachable = false without searching. Throws on ids out of range.
-  GraphPath find(SurfelGraph::Index source, SurfelGraph::Index target);
+  // Shortest path from the nearest of the sources to the target (input ids). When no
+  // source shares the target's component, returns Reachable = false without searching.
+  // Throws on ids out of range or an empty source list.
+  GraphPath find(const std::vector<SurfelGraph::Index>& sources, SurfelGraph::Index target);
+  GraphPath find(SurfelGraph::Index source, SurfelGraph::Index target)
+  {
+    return find(std::vector<SurfelGraph::Index>{ source }, target);
+  }
 
 private:
+  struct HeapEntry
+  {
+    double Key;
+    SurfelGraph::Index Vertex;
+    bool operator>(const HeapEntry& o) const { return Key > o.Key; }
+  };
   struct Side
   {
     std::vector<double> Distance;
     std::vector<SurfelGraph::Index> Parent;
     std::vector<char> Settled;
+    std::vector<HeapEntry> Heap; // binary min-heap (std::push_heap with greater)
   };
   void reset();
 
   const SurfelGraph& Graph;
   Side Forward, Backward;
   std::vector<SurfelGraph::Index> Touched;
+  std::vector<SurfelGraph::Index> Chain;
 };
 
 // Checks an input id against the vertex count, naming the role ("source", "target").

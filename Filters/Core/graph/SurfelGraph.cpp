@@ -3,6 +3,7 @@
 
 #include "common/Error.h"
 #include "common/KdTree.h"
+#include "common/MortonOrder.h"
 #include "common/Parallel.h"
 #include "common/Validate.h"
 
@@ -18,53 +19,6 @@ namespace surfelkit
 namespace
 {
 const char* const Who = "Surfel Graph";
-
-// Spreads the low 21 bits of v so that two zero bits separate each (Morton interleave).
-std::uint64_t spreadBits(std::uint64_t v)
-{
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-
-// Input ids sorted along a Morton curve of the bounding box.
-std::vector<SurfelGraph::Index> mortonOrder(const float* p, std::size_t n)
-{
-  std::array<float, 3> lo{ p[0], p[1], p[2] }, hi = lo;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    for (int d = 0; d < 3; ++d)
-    {
-      lo[d] = std::min(lo[d], p[3 * i + d]);
-      hi[d] = std::max(hi[d], p[3 * i + d]);
-    }
-  }
-  const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-30f });
-  const double scale = double((1 << 21) - 1) / extent;
-  std::vector<std::pair<std::uint64_t, SurfelGraph::Index>> keyed(n);
-  parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned) {
-    for (std::size_t i = b; i < e; ++i)
-    {
-      std::uint64_t code = 0;
-      for (int d = 0; d < 3; ++d)
-      {
-        code |= spreadBits(static_cast<std::uint64_t>((p[3 * i + d] - lo[d]) * scale)) << d;
-      }
-      keyed[i] = { code, static_cast<SurfelGraph::Index>(i) };
-    }
-  });
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<SurfelGraph::Index> order(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    order[i] = keyed[i].second;
-  }
-  return order;
-}
 
 // Linear-interpolated quantile of a sorted sample (the usual "type 7" definition).
 float quantile(const float* sorted, std::size_t n, double q)
@@ -385,21 +339,6 @@ void SurfelGraph::finish(std::vector<Index>&& offsets, std::vector<Index>&& targ
           Component[*w] = c;
           queue.push_back(*w);
         }
-      }
-    }
-  }
-}
-
-void SurfelGraph::forEachEdge(const std::function<void(Index, Index, float)>& visit) const
-{
-  for (Index v = 0; v + 1 < Offsets.size(); ++v)
-  {
-    for (const Index* w = neighborsBegin(v); w != neighborsEnd(v); ++w)
-    {
-      const Index a = Order[v], b = Order[*w];
-      if (a < b)
-      {
-        visit(a, b, static_cast<float>(length(v, *w)));
       }
     }
   }

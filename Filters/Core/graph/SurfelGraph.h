@@ -55,7 +55,20 @@ public:
   std::size_t componentCount() const { return ComponentCount; }
 
   // Calls visit(i, j, length) once per undirected edge, i < j, in input ids.
-  void forEachEdge(const std::function<void(Index, Index, float)>& visit) const;
+  template <class Visit>
+  void forEachEdge(Visit&& visit) const
+  {
+    for (Index v = 0; v + 1 < Offsets.size(); ++v)
+    {
+      for (const Index* w = neighborsBegin(v); w != neighborsEnd(v); ++w)
+      {
+        if (Order[v] < Order[*w])
+        {
+          visit(Order[v], Order[*w], static_cast<float>(length(v, *w)));
+        }
+      }
+    }
+  }
 
   // Internal (Morton-ordered) layout, for the shortest-path code.
   Index internalId(Index inputId) const { return Rank[inputId]; }

@@ -3,6 +3,7 @@
 
 #include "common/Error.h"
 #include "common/KdTree.h"
+#include "common/MortonOrder.h"
 #include "common/Parallel.h"
 #include "common/Validate.h"
 
@@ -155,57 +156,6 @@ std::vector<std::uint32_t> propagateOrientation(const float* points, std::size_t
     }
   }
   return component;
-}
-
-// Morton (z-order) permutation of the points: neighbours then sit close in memory, so
-// the kNN queries and the propagation walk cache-friendly memory (on a randomly ordered
-// million points this halves the run time).
-std::vector<std::uint32_t> mortonOrder(const float* points, std::size_t n)
-{
-  float lo[3], hi[3];
-  for (int c = 0; c < 3; ++c)
-  {
-    lo[c] = hi[c] = points[c];
-  }
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      lo[c] = std::min(lo[c], points[3 * i + c]);
-      hi[c] = std::max(hi[c], points[3 * i + c]);
-    }
-  }
-  const float extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-30f });
-  // Spreads the low 21 bits of x to every third bit.
-  auto spread = [](std::uint64_t x) {
-    x &= 0x1fffff;
-    x = (x | x << 32) & 0x1f00000000ffffULL;
-    x = (x | x << 16) & 0x1f0000ff0000ffULL;
-    x = (x | x << 8) & 0x100f00f00f00f00fULL;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-    x = (x | x << 2) & 0x1249249249249249ULL;
-    return x;
-  };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
-  parallelChunks(n, [&](std::size_t begin, std::size_t end, unsigned) {
-    for (std::size_t i = begin; i < end; ++i)
-    {
-      std::uint64_t code = 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        const auto q = static_cast<std::uint64_t>((points[3 * i + c] - lo[c]) / extent * 2097151.f);
-        code |= spread(q) << c;
-      }
-      keyed[i] = { code, static_cast<std::uint32_t>(i) };
-    }
-  });
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> order(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    order[i] = keyed[i].second;
-  }
-  return order;
 }
 
 void orientOutward(const float* points, std::size_t n, const std::vector<std::uint32_t>& component,
