@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Shared by the file I/O tests: scratch files under SURFELKIT_TEST_OUTPUT and a check
-// that an expression fails with a surfelkit::Error whose message names the problem.
+// Shared by the file I/O tests: scratch files under SURFELKIT_TEST_OUTPUT, a check
+// that an expression fails with a surfelkit::Error whose message names the problem, and
+// the checks every reader's file handling must pass.
 #include "common/Error.h"
+#include "io/Endian.h"
 
 #include <gtest/gtest.h>
 
@@ -56,6 +58,25 @@ inline std::string expectError(const std::function<void()>& run,
   }
   ADD_FAILURE() << "expected a surfelkit::Error";
   return std::string();
+}
+
+// Writes bytes to the scratch file name; its path.
+inline std::string scratchFile(const std::string& name, const std::string& bytes)
+{
+  const std::string path = scratch(name);
+  writeBytes(path, bytes);
+  return path;
+}
+
+// What every reader does with a file that does not exist: read throws naming the file
+// (and the reason), canRead answers no without throwing.
+template <class Read, class CanRead>
+void expectMissingFileRejected(const std::string& name, Read read, CanRead canRead)
+{
+  const std::string missing = scratch(name);
+  std::filesystem::remove(missing);
+  expectError([&] { read(missing); }, { "cannot open", missing, "No such file" });
+  EXPECT_FALSE(canRead(missing));
 }
 
 // Leftover temporary files of an atomic write of path ("<name>.tmp.*"); with remove,

@@ -85,6 +85,16 @@ TEST(OffIO, NormalsColoursAndHomogeneousVariants)
   EXPECT_EQ(st.colors, (std::vector<std::uint8_t>{ 4, 5, 6 }));
 }
 
+TEST(OffIO, HomogeneousWMustBeFiniteAndNonZero)
+{
+  // x/w with w = 0 would be an infinite point; the file is wrong, so say where.
+  expectError([] { parseOff("4OFF\n2 0 0\n1 2 3 1\n2 4 6 0\n", "w.off"); },
+    { "w.off, line 4", "vertex 1", "'0'", "finite non-zero" });
+  expectError([] { parseOff("4OFF\n1 0 0\n1 2 3 nan\n", "w.off"); }, { "line 3", "'nan'" });
+  expectError([] { parseOff("4OFF\n1 0 0\n1 2 3 inf\n", "w.off"); }, { "line 3", "'inf'" });
+  expectError([] { parseOff("4OFF\n1 0 0\n1 2 3 -0.0\n", "w.off"); }, { "line 3", "'-0.0'" });
+}
+
 TEST(OffIO, ErrorsNameTheLine)
 {
   expectError([] { parseOff("", "e.off"); }, { "e.off", "line 1", "empty" });
@@ -128,24 +138,13 @@ TEST(OffIO, ErrorsNameTheLine)
 
 TEST(OffIO, FilesOnDisk)
 {
-  const std::string path = scratch("disk.off");
-  writeBytes(path, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 2 1 0\n");
-  const SurfelSet s = readOff(path);
-  EXPECT_EQ(s.faceIndices, (std::vector<std::int64_t>{ 2, 1, 0 }));
+  const std::string path = iotest::scratchFile("disk.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 2 1 0\n");
+  EXPECT_EQ(readOff(path).faceIndices, (std::vector<std::int64_t>{ 2, 1, 0 }));
   EXPECT_TRUE(canReadOff(path));
-
-  const std::string headerless = scratch("headerless.off");
-  writeBytes(headerless, "# comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 2 1 0\n");
-  EXPECT_TRUE(canReadOff(headerless));
-
-  const std::string ply = scratch("not-off.off");
-  writeBytes(ply, "ply\nformat ascii 1.0\n");
-  EXPECT_FALSE(canReadOff(ply));
-
-  const std::string missing = scratch("missing.off");
-  std::filesystem::remove(missing);
-  expectError([&] { readOff(missing); }, { "cannot open", missing });
-  EXPECT_FALSE(canReadOff(missing));
+  EXPECT_TRUE(canReadOff(
+    iotest::scratchFile("headerless.off", "# comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 2 1 0\n")));
+  EXPECT_FALSE(canReadOff(iotest::scratchFile("not-off.off", "ply\nformat ascii 1.0\n")));
+  iotest::expectMissingFileRejected("missing.off", readOff, canReadOff);
 }
 
 TEST(OffIO, SmallDataFileInTheRepository)

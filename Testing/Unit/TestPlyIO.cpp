@@ -27,14 +27,6 @@ using iotest::writeBytes;
 
 namespace
 {
-bool hostIsLittleEndian()
-{
-  const std::uint16_t one = 1;
-  unsigned char first;
-  std::memcpy(&first, &one, 1);
-  return first == 1;
-}
-
 // Writes PLY bodies value by value in any of the three encodings, independently of
 // the writer under test, so that the reader is checked against bytes laid out by hand.
 class PlyBuilder
@@ -498,10 +490,7 @@ TEST(PlyIO, HugeCountInCorruptHeaderFailsCleanly)
 
 TEST(PlyIO, MissingFile)
 {
-  const std::string path = scratch("does-not-exist.ply");
-  std::filesystem::remove(path);
-  expectError([&] { readPly(path); }, { "cannot open", path, "No such file" });
-  EXPECT_FALSE(canReadPly(path));
+  iotest::expectMissingFileRejected("does-not-exist.ply", readPly, canReadPly);
 }
 
 TEST(PlyIO, CanReadChecksTheMagic)
@@ -509,9 +498,7 @@ TEST(PlyIO, CanReadChecksTheMagic)
   const std::string ply = scratch("magic.ply");
   writePly(ply, awkwardSurfels(false, false, false));
   EXPECT_TRUE(canReadPly(ply));
-  const std::string off = scratch("magic-not.ply");
-  writeBytes(off, "OFF\n0 0 0\n");
-  EXPECT_FALSE(canReadPly(off));
+  EXPECT_FALSE(canReadPly(iotest::scratchFile("magic-not.ply", "OFF\n0 0 0\n")));
 }
 
 TEST(PlyIO, WriterRejectsInconsistentArraysAndKeepsTheOldFile)

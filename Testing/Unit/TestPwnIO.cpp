@@ -68,22 +68,12 @@ TEST(PwnIO, ErrorsNameTheLine)
 
 TEST(PwnIO, FilesOnDisk)
 {
-  const std::string path = scratch("disk.pwn");
-  writeBytes(path, "1 2 3 0 0 1\n");
+  const std::string path = iotest::scratchFile("disk.pwn", "1 2 3 0 0 1\n");
   EXPECT_EQ(readPwn(path).normals, (std::vector<float>{ 0, 0, 1 }));
   EXPECT_TRUE(canReadPwn(path));
-
-  const std::string counted = scratch("counted.xyz");
-  writeBytes(counted, "1\n1 2 3\n");
-  EXPECT_TRUE(canReadPwn(counted));
-
-  const std::string off = scratch("not-points.xyz");
-  writeBytes(off, "OFF\n3 1 0\n");
-  EXPECT_FALSE(canReadPwn(off));
-
-  const std::string missing = scratch("missing.xyz");
-  std::filesystem::remove(missing);
-  expectError([&] { readPwn(missing); }, { "cannot open", missing });
+  EXPECT_TRUE(canReadPwn(iotest::scratchFile("counted.xyz", "1\n1 2 3\n")));
+  EXPECT_FALSE(canReadPwn(iotest::scratchFile("not-points.xyz", "OFF\n3 1 0\n")));
+  iotest::expectMissingFileRejected("missing.xyz", readPwn, canReadPwn);
 }
 
 TEST(PwnIO, SmallDataFileInTheRepository)

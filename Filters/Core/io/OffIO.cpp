@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "OffIO.h"
 
+#include "Color.h"
 #include "TextFile.h"
 #include "common/Error.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace surfelkit
@@ -58,16 +60,6 @@ double number(const TextLines& lines, std::string_view token, const std::string&
     lines.fail("expected a number for " + what + ", got '" + std::string(token) + "'");
   }
   return value;
-}
-
-std::uint8_t colorComponent(double value, bool unitRange)
-{
-  const double scaled = unitRange ? value * 255.0 : value;
-  if (!(scaled > 0.0))
-  {
-    return 0;
-  }
-  return scaled >= 255.0 ? 255 : static_cast<std::uint8_t>(scaled + 0.5);
 }
 } // namespace
 
@@ -152,6 +144,13 @@ SurfelSet parseOff(std::string_view content, const std::string& name)
     {
       xyzw[c] = number(lines, tokens[c], what);
     }
+    // 4OFF stores x y z w for the point (x/w, y/w, z/w): w = 0 is a point at infinity
+    // and a non-finite w gives NaN, neither of which is a surfel centre.
+    if (variant.homogeneous && (xyzw[3] == 0.0 || !std::isfinite(xyzw[3])))
+    {
+      lines.fail(what + ": the homogeneous coordinate w is '" + std::string(tokens[3]) +
+        "', expected a finite non-zero number");
+    }
     for (int c = 0; c < 3; ++c)
     {
       out.points.push_back(static_cast<float>(xyzw[c] / xyzw[3]));
@@ -180,7 +179,7 @@ SurfelSet parseOff(std::string_view content, const std::string& name)
       }
       for (std::size_t c = 0; c < 3; ++c)
       {
-        out.colors.push_back(colorComponent(number(lines, tokens[next + c], what + " colour"), unitRange));
+        out.colors.push_back(colorByte(number(lines, tokens[next + c], what + " colour"), unitRange));
       }
     }
   }
@@ -239,12 +238,10 @@ SurfelSet parseOff(std::string_view content, const std::string& name)
 
 bool canReadOff(const std::string& path)
 {
-  // The first content line, as parseOff sees it; the prefix is long enough for
-  // comment blocks at the top of a file.
-  const std::string prefix = readFilePrefix(path, 4096);
-  TextLines lines(prefix, path);
+  // The first content line, as parseOff sees it.
+  std::string prefix;
   std::vector<std::string_view> tokens;
-  if (!lines.next(tokens))
+  if (!firstContentLine(path, prefix, tokens))
   {
     return false;
   }

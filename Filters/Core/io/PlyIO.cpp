@@ -2,6 +2,8 @@
 #include "PlyIO.h"
 
 #include "AtomicFile.h"
+#include "Color.h"
+#include "Endian.h"
 #include "TextFile.h"
 #include "common/Error.h"
 
@@ -76,14 +78,6 @@ std::size_t sizeOf(Scalar type)
 bool isFloat(Scalar type)
 {
   return type == Scalar::Float32 || type == Scalar::Float64;
-}
-
-bool hostIsLittleEndian()
-{
-  const std::uint16_t one = 1;
-  unsigned char first;
-  std::memcpy(&first, &one, 1);
-  return first == 1;
 }
 
 struct Property
@@ -501,12 +495,7 @@ Role roleOf(const std::string& element, const Property& property)
 std::uint8_t toColor(double value, Scalar type)
 {
   // Float colours are conventionally in [0, 1], integer ones in [0, 255].
-  const double scaled = isFloat(type) ? value * 255.0 : value;
-  if (!(scaled > 0.0)) // also maps NaN to 0
-  {
-    return 0;
-  }
-  return scaled >= 255.0 ? 255 : static_cast<std::uint8_t>(scaled + 0.5);
+  return colorByte(value, isFloat(type));
 }
 
 // Integers as integers ("7", not "7.000000"), so messages quote what the file says.

@@ -66,10 +66,9 @@ SurfelSet parsePwn(std::string_view content, const std::string& name)
 
 bool canReadPwn(const std::string& path)
 {
-  const std::string prefix = readFilePrefix(path, 4096);
-  TextLines lines(prefix, path);
+  std::string prefix;
   std::vector<std::string_view> tokens;
-  if (!lines.next(tokens))
+  if (!firstContentLine(path, prefix, tokens))
   {
     return false;
   }

@@ -52,6 +52,14 @@ std::string readFilePrefix(const std::string& path, std::size_t maxBytes)
   return prefix;
 }
 
+bool firstContentLine(const std::string& path, std::string& prefix, std::vector<std::string_view>& tokens)
+{
+  // Long enough for comment blocks at the top of a file.
+  prefix = readFilePrefix(path, 4096);
+  TextLines lines(prefix, path);
+  return lines.next(tokens);
+}
+
 TextLines::TextLines(std::string_view text, std::string name)
   : Text(text)
   , Name(std::move(name))

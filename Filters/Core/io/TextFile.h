@@ -16,6 +16,11 @@ std::string readFileContent(const std::string& path);
 // the CanReadFile checks, which must be cheap and must not throw.
 std::string readFilePrefix(const std::string& path, std::size_t maxBytes);
 
+// The tokens of the first content line within the first bytes of a file, as TextLines
+// splits it: what the CanReadFile checks of the line formats look at. False when the
+// file cannot be read or has no content there. The tokens point into prefix.
+bool firstContentLine(const std::string& path, std::string& prefix, std::vector<std::string_view>& tokens);
+
 // Lines of a text with '#' comments and blank lines dropped, split at white space.
 class TextLines
 {
