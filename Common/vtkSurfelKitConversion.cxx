@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSurfelKitConversion.h"
 
+#include "common/Error.h"
+#include "io/Color.h"
+
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
@@ -10,23 +13,40 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <string>
+
 namespace
 {
-// Float storage of a tuple array with the given component count: the array's own
-// memory when it is already float, else a converted copy.
-const float* FloatStorage(vtkDataArray* array, int components, std::vector<float>& copy)
+// Throws when a point array does not have one tuple per point: Core reads count
+// tuples through the raw pointer, so a short array would be read out of bounds.
+void RequireOneTuplePerPoint(vtkDataArray* array, const char* name, vtkIdType points)
+{
+  if (array->GetNumberOfTuples() != points)
+  {
+    throw surfelkit::Error("the '" + std::string(name) + "' point array has " +
+      std::to_string(array->GetNumberOfTuples()) + " tuples, but the input has " +
+      std::to_string(points) + " points");
+  }
+}
+
+// Float storage of a point array with the given component count: the array's own
+// memory when it is already float, else a converted copy. An array with another
+// component count is not the array Core wants (e.g. a 3-vector called 'Radius'), so
+// it is treated as absent and the Core checks name what is missing.
+const float* FloatStorage(vtkDataArray* array, const char* name, int components,
+  vtkIdType points, std::vector<float>& copy)
 {
   if (!array || array->GetNumberOfComponents() != components)
   {
     return nullptr;
   }
+  RequireOneTuplePerPoint(array, name, points);
   if (auto* f = vtkFloatArray::FastDownCast(array))
   {
     return f->GetPointer(0);
   }
-  const vtkIdType n = array->GetNumberOfTuples();
-  copy.resize(static_cast<std::size_t>(n) * components);
-  for (vtkIdType i = 0; i < n; ++i)
+  copy.resize(static_cast<std::size_t>(points) * components);
+  for (vtkIdType i = 0; i < points; ++i)
   {
     for (int c = 0; c < components; ++c)
     {
@@ -42,6 +62,55 @@ vtkDataArray* NormalsOf(vtkPolyData* input)
   vtkDataArray* normals = pd->GetArray("Normals");
   return normals ? normals : pd->GetNormals();
 }
+
+// The colour array of the data contract: the array named 'RGB', else active scalars
+// only when they are unsigned char (a float 3-vector as active scalars is some field,
+// not a colour). Null when there is none.
+vtkDataArray* ColorsOf(vtkPolyData* input)
+{
+  vtkPointData* pd = input->GetPointData();
+  if (vtkDataArray* rgb = pd->GetArray("RGB"))
+  {
+    return rgb;
+  }
+  vtkDataArray* scalars = pd->GetScalars();
+  return scalars && scalars->GetDataType() == VTK_UNSIGNED_CHAR ? scalars : nullptr;
+}
+
+// A named point array holding a copy of values (components per tuple).
+template <class Array, class Value>
+vtkSmartPointer<Array> NewPointArray(const char* name, int components, const std::vector<Value>& values)
+{
+  auto array = vtkSmartPointer<Array>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
+
+// Colours as bytes by the one Core rule (surfelkit::colorByte): integer arrays hold
+// 0..255, floating-point ones 0..1; RGBA keeps RGB.
+void CopyColors(vtkDataArray* rgb, vtkIdType points, std::vector<std::uint8_t>& out)
+{
+  const char* name = rgb->GetName() ? rgb->GetName() : "RGB";
+  const int components = rgb->GetNumberOfComponents();
+  if (components != 3 && components != 4)
+  {
+    throw surfelkit::Error("the colour point array '" + std::string(name) + "' has " +
+      std::to_string(components) + " components, expected 3 (RGB) or 4 (RGBA)");
+  }
+  RequireOneTuplePerPoint(rgb, name, points);
+  const bool unitRange = rgb->GetDataType() == VTK_FLOAT || rgb->GetDataType() == VTK_DOUBLE;
+  out.resize(3 * static_cast<std::size_t>(points));
+  for (vtkIdType i = 0; i < points; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out[3 * i + c] = surfelkit::colorByte(rgb->GetComponent(i, c), unitRange);
+    }
+  }
+}
 } // namespace
 
 void vtkSurfelKitConversion::Borrow(vtkPolyData* input, BorrowedSurfels& out)
@@ -51,10 +120,12 @@ void vtkSurfelKitConversion::Borrow(vtkPolyData* input, BorrowedSurfels& out)
   {
     return;
   }
-  out.View.count = static_cast<std::size_t>(input->GetNumberOfPoints());
-  out.View.points = FloatStorage(input->GetPoints()->GetData(), 3, out.PointCopy);
-  out.View.normals = FloatStorage(NormalsOf(input), 3, out.NormalCopy);
-  out.View.radii = FloatStorage(input->GetPointData()->GetArray("Radius"), 1, out.RadiusCopy);
+  const vtkIdType n = input->GetNumberOfPoints();
+  out.View.count = static_cast<std::size_t>(n);
+  out.View.points = FloatStorage(input->GetPoints()->GetData(), "Points", 3, n, out.PointCopy);
+  out.View.normals = FloatStorage(NormalsOf(input), "Normals", 3, n, out.NormalCopy);
+  out.View.radii =
+    FloatStorage(input->GetPointData()->GetArray("Radius"), "Radius", 1, n, out.RadiusCopy);
 }
 
 void vtkSurfelKitConversion::ToSurfelSet(vtkPolyData* input, surfelkit::SurfelSet& out)
@@ -76,27 +147,9 @@ void vtkSurfelKitConversion::ToSurfelSet(vtkPolyData* input, surfelkit::SurfelSe
   {
     out.radii.assign(b.View.radii, b.View.radii + n);
   }
-  vtkDataArray* rgb = input->GetPointData()->GetArray("RGB");
-  if (!rgb)
+  if (vtkDataArray* rgb = ColorsOf(input))
   {
-    rgb = input->GetPointData()->GetScalars();
-  }
-  if (rgb && rgb->GetNumberOfComponents() >= 3 && rgb->GetNumberOfTuples() == static_cast<vtkIdType>(n))
-  {
-    out.colors.resize(3 * n);
-    const bool isChar = rgb->GetDataType() == VTK_UNSIGNED_CHAR;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        double v = rgb->GetComponent(static_cast<vtkIdType>(i), c);
-        if (!isChar)
-        {
-          v *= 255.0; // float colours are taken to be in [0, 1]
-        }
-        out.colors[3 * i + c] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v + 0.5));
-      }
-    }
+    CopyColors(rgb, static_cast<vtkIdType>(n), out.colors);
   }
   vtkCellArray* polys = input->GetPolys();
   if (polys && polys->GetNumberOfCells() > 0)
@@ -145,29 +198,15 @@ vtkSmartPointer<vtkPolyData> vtkSurfelKitConversion::ToPolyData(const surfelkit:
   vtkPointData* pd = output->GetPointData();
   if (s.hasNormals())
   {
-    vtkNew<vtkFloatArray> normals;
-    normals->SetName("Normals");
-    normals->SetNumberOfComponents(3);
-    normals->SetNumberOfTuples(n);
-    std::copy(s.normals.begin(), s.normals.end(), normals->GetPointer(0));
-    pd->SetNormals(normals);
+    pd->SetNormals(NewPointArray<vtkFloatArray>("Normals", 3, s.normals));
   }
   if (s.hasRadii())
   {
-    vtkNew<vtkFloatArray> radius;
-    radius->SetName("Radius");
-    radius->SetNumberOfTuples(n);
-    std::copy(s.radii.begin(), s.radii.end(), radius->GetPointer(0));
-    pd->AddArray(radius);
+    pd->AddArray(NewPointArray<vtkFloatArray>("Radius", 1, s.radii));
   }
   if (s.hasColors())
   {
-    vtkNew<vtkUnsignedCharArray> rgb;
-    rgb->SetName("RGB");
-    rgb->SetNumberOfComponents(3);
-    rgb->SetNumberOfTuples(n);
-    std::copy(s.colors.begin(), s.colors.end(), rgb->GetPointer(0));
-    pd->SetScalars(rgb);
+    pd->SetScalars(NewPointArray<vtkUnsignedCharArray>("RGB", 3, s.colors));
   }
   return output;
 }

@@ -33,8 +33,10 @@ public:
   };
 
   /// Points the view at the polydata's points, its `Normals` (or active normals) and
-  /// `Radius` arrays. Missing arrays leave the view's pointer null; the Core checks
-  /// (surfelkit::requireNormals ...) then name the problem.
+  /// `Radius` arrays. Missing arrays (or ones with another component count) leave the
+  /// view's pointer null; the Core checks (surfelkit::requireNormals ...) then name the
+  /// problem. Throws surfelkit::Error naming the array and both counts when an array
+  /// does not have one tuple per point, since Core would read past its end.
   static void Borrow(vtkPolyData* input, BorrowedSurfels& out);
 
   /// A new surfel polydata from a Core set: points, vertex cells (or polygons when the
@@ -42,6 +44,10 @@ public:
   static vtkSmartPointer<vtkPolyData> ToPolyData(const surfelkit::SurfelSet& surfels);
 
   /// Fills a Core set from a polydata (points, normals, radii, colours, polygons).
+  /// Colours come from the array named `RGB`, else from unsigned-char active scalars
+  /// (never from other active scalars, which are data, not colours): integer arrays as
+  /// 0..255, floating-point ones as 0..1, clamped, NaN as 0. Throws surfelkit::Error
+  /// as Borrow does, and for a colour array of the wrong shape.
   static void ToSurfelSet(vtkPolyData* input, surfelkit::SurfelSet& out);
 
   /// One vertex cell per point, so that a point set renders.

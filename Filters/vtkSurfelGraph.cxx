@@ -26,7 +26,6 @@ int vtkSurfelGraph::RequestData(vtkInformation*, vtkInformationVector** inputVec
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
   vtkSurfelKitConversion::BorrowedSurfels surfels;
-  vtkSurfelKitConversion::Borrow(input, surfels);
   surfelkit::SurfelGraphOptions options;
   options.NeighborCount = this->NeighborCount;
   options.UseSurfelRadius = this->UseSurfelRadius;
@@ -37,6 +36,7 @@ int vtkSurfelGraph::RequestData(vtkInformation*, vtkInformationVector** inputVec
 
   try
   {
+    vtkSurfelKitConversion::Borrow(input, surfels);
     const auto graph = surfelkit::SurfelGraph::build(
       surfels.View, options, [this](double f) { this->UpdateProgress(0.9 * f); });
 
