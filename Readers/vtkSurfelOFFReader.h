@@ -9,41 +9,33 @@
  * every point gets a vertex cell. Errors name the offending line.
  *
  * The output follows the SurfelKit surfel-set convention (see vtkSurfelKitConversion).
+ *
+ * @sa vtkSurfelFileReader
  */
 #ifndef vtkSurfelOFFReader_h
 #define vtkSurfelOFFReader_h
 
 #include "SurfelKitReadersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSurfelFileReader.h"
 
-class SURFELKITREADERS_EXPORT vtkSurfelOFFReader : public vtkPolyDataAlgorithm
+class SURFELKITREADERS_EXPORT vtkSurfelOFFReader : public vtkSurfelFileReader
 {
 public:
   static vtkSurfelOFFReader* New();
-  vtkTypeMacro(vtkSurfelOFFReader, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The OFF file to read. Required.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
+  vtkTypeMacro(vtkSurfelOFFReader, vtkSurfelFileReader);
 
   /**
-   * 1 when the file starts like a OFF file, else 0. Looks at the first bytes only.
+   * 1 when the file starts like an OFF file, else 0. Looks at the first bytes only.
    */
   static int CanReadFile(const char* fileName);
 
 protected:
-  vtkSurfelOFFReader();
-  ~vtkSurfelOFFReader() override;
+  vtkSurfelOFFReader() = default;
+  ~vtkSurfelOFFReader() override = default;
 
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-
-  char* FileName = nullptr;
+#ifndef __VTK_WRAP__
+  void ReadSurfels(const char* fileName, surfelkit::SurfelSet& out) override;
+#endif
 
 private:
   vtkSurfelOFFReader(const vtkSurfelOFFReader&) = delete;

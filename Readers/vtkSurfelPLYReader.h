@@ -11,27 +11,20 @@
  * byte offset (binary) where the problem is.
  *
  * The output follows the SurfelKit surfel-set convention (see vtkSurfelKitConversion).
+ *
+ * @sa vtkSurfelFileReader
  */
 #ifndef vtkSurfelPLYReader_h
 #define vtkSurfelPLYReader_h
 
 #include "SurfelKitReadersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSurfelFileReader.h"
 
-class SURFELKITREADERS_EXPORT vtkSurfelPLYReader : public vtkPolyDataAlgorithm
+class SURFELKITREADERS_EXPORT vtkSurfelPLYReader : public vtkSurfelFileReader
 {
 public:
   static vtkSurfelPLYReader* New();
-  vtkTypeMacro(vtkSurfelPLYReader, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The PLY file to read. Required.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
+  vtkTypeMacro(vtkSurfelPLYReader, vtkSurfelFileReader);
 
   /**
    * 1 when the file starts like a PLY file, else 0. Looks at the first bytes only.
@@ -39,13 +32,12 @@ public:
   static int CanReadFile(const char* fileName);
 
 protected:
-  vtkSurfelPLYReader();
-  ~vtkSurfelPLYReader() override;
+  vtkSurfelPLYReader() = default;
+  ~vtkSurfelPLYReader() override = default;
 
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-
-  char* FileName = nullptr;
+#ifndef __VTK_WRAP__
+  void ReadSurfels(const char* fileName, surfelkit::SurfelSet& out) override;
+#endif
 
 private:
   vtkSurfelPLYReader(const vtkSurfelPLYReader&) = delete;

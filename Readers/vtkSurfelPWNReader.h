@@ -8,41 +8,33 @@
  * the `Normals` array; every point gets a vertex cell. Errors name the offending line.
  *
  * The output follows the SurfelKit surfel-set convention (see vtkSurfelKitConversion).
+ *
+ * @sa vtkSurfelFileReader
  */
 #ifndef vtkSurfelPWNReader_h
 #define vtkSurfelPWNReader_h
 
 #include "SurfelKitReadersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSurfelFileReader.h"
 
-class SURFELKITREADERS_EXPORT vtkSurfelPWNReader : public vtkPolyDataAlgorithm
+class SURFELKITREADERS_EXPORT vtkSurfelPWNReader : public vtkSurfelFileReader
 {
 public:
   static vtkSurfelPWNReader* New();
-  vtkTypeMacro(vtkSurfelPWNReader, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The XYZ/PWN file to read. Required.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
+  vtkTypeMacro(vtkSurfelPWNReader, vtkSurfelFileReader);
 
   /**
-   * 1 when the file starts like a XYZ/PWN file, else 0. Looks at the first bytes only.
+   * 1 when the file starts like an XYZ/PWN file, else 0. Looks at the first bytes only.
    */
   static int CanReadFile(const char* fileName);
 
 protected:
-  vtkSurfelPWNReader();
-  ~vtkSurfelPWNReader() override;
+  vtkSurfelPWNReader() = default;
+  ~vtkSurfelPWNReader() override = default;
 
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-
-  char* FileName = nullptr;
+#ifndef __VTK_WRAP__
+  void ReadSurfels(const char* fileName, surfelkit::SurfelSet& out) override;
+#endif
 
 private:
   vtkSurfelPWNReader(const vtkSurfelPWNReader&) = delete;
