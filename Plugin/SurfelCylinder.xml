@@ -1,6 +1,6 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
-    <SourceProxy name="SurfelCylinder" class="vtkSurfelCylinderSource" label="Surfel Cylinder">
+    <SourceProxy name="SurfelCylinder" base_proxygroup="surfelkit_base" base_proxyname="AnalyticSurfelSourceBase" class="vtkSurfelCylinderSource" label="Surfel Cylinder">
       <Documentation short_help="Surfels of an open cylinder about the z axis." long_help="Surfels of an open cylinder about the z axis.">
         The thesis' cylinder test surface: equal angles around times equidistant rings along, outward normals, no caps. The defaults are the thesis' 50 m x 50 m cylinder of 5002 surfels; its 30 m x 30 m one has 201 x 60 = 12060. Geodesics on it are straight lines on the unrolled cylinder. Each surfel's Radius is the largest distance to its neighbours in the generating triangulation, so the disks reach their neighbours' centres and overlap without holes. The output is a surfel set: points, vertex cells, point arrays Normals and Radius.
       </Documentation>
@@ -20,27 +20,14 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Height of the cylinder.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="NoiseLevel" command="SetNoiseLevel" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="1000" />
-        <Documentation>Noise along the normals in percent of each surfel's radius: every surfel moves by U[-1, 1] * NoiseLevel / 100 * r (the thesis uses 50 and 100).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="NormalJitter" command="SetNormalJitter" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="180" />
-        <Documentation>Largest tilt of each normal in degrees, about a uniform random azimuth (the thesis uses 10).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="OutlierFraction" command="SetOutlierFraction" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="10" />
-        <Documentation>Extra outlier surfels as a fraction of the surfel count: copies of random surfels moved along the normal by U[-2r, 2r] (200 % noise).</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" />
-        <Documentation>Seed of all random perturbations: the same seed always gives the same surfels.</Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Perturbation">
-        <Property name="NoiseLevel" />
-        <Property name="NormalJitter" />
-        <Property name="OutlierFraction" />
-        <Property name="Seed" />
+      <!-- The base proxy's properties come first in the panel (ParaView merges base
+           definitions before the derived ones), so these get a heading of their own
+           rather than appearing to belong to the Perturbation group above them. -->
+      <PropertyGroup label="Cylinder">
+        <Property name="ResolutionAround" />
+        <Property name="ResolutionAlong" />
+        <Property name="Diameter" />
+        <Property name="Height" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="SurfelKit" />

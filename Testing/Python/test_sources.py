@@ -23,6 +23,15 @@ def surfels(proxy):
 
 # Sphere: 4 * 4^level + 2 surfels on the sphere, radial normals.
 sphere = SurfelSphere()
+# The perturbation properties come from the shared base proxy (surfelkit_base,
+# AnalyticSurfelSourceBase): every source must still have them, and their group.
+for source in (sphere, SurfelPlane(), SurfelCylinder()):
+    listed = source.ListProperties()
+    for name in ("NoiseLevel", "NormalJitter", "OutlierFraction", "Seed"):
+        assert name in listed, (source.GetXMLName(), name, listed)
+    groups = [source.SMProxy.GetPropertyGroup(i).GetXMLLabel()
+              for i in range(source.SMProxy.GetNumberOfPropertyGroups())]
+    assert "Perturbation" in groups, (source.GetXMLName(), groups)
 _, xyz, normals, radius = surfels(sphere)
 assert len(xyz) == 4098, len(xyz)
 assert np.allclose(np.linalg.norm(xyz, axis=1), 1.0, atol=1e-6)
