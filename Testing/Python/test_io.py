@@ -85,6 +85,15 @@ for file_type, name in ((2, "binary"), (1, "ascii")):
     check_surfels(skt.fetch(SurfelPLYReader(FileName=path)), "written %s" % name)
     Delete(writer)
 
+# Without FileType the writer writes binary (little endian), like vtkPLYWriter.
+default_path = scratch("written-default.ply")
+writer = SurfelPLYWriter(Input=reader, FileName=default_path)
+writer.UpdatePipeline()
+with open(default_path, "rb") as f:
+    expect_in(b"format binary_little_endian 1.0\n", f.read(60), "default file type header")
+check_surfels(skt.fetch(SurfelPLYReader(FileName=default_path)), "written by default")
+Delete(writer)
+
 # --- OFF Reader: a closed tetrahedron -----------------------------------------------------
 off = skt.fetch(OFFReader(FileName=data("tetrahedron.off")))
 if off.GetNumberOfPoints() != 4 or off.GetNumberOfPolys() != 4 or off.GetNumberOfVerts() != 0:
