@@ -3,6 +3,7 @@
 #include "common/Error.h"
 #include "graph/ShortestPaths.h"
 #include "graph/SurfelGraph.h"
+#include "surfaces/AnalyticSurfaces.h"
 
 #include <gtest/gtest.h>
 
@@ -221,5 +222,29 @@ TEST(ShortestPaths, PointToPointFromSeveralSourcesTakesTheNearest)
         }
       }
     }
+  }
+}
+
+TEST(ShortestPaths, ThreadedDistanceFieldEqualsSerial)
+{
+  // Large enough for the automatic choice to use threads; both runs must agree exactly
+  // and match the plane's Euclidean distances within the graph's metrication error.
+  const SurfelSet plane = makePlane(700, 700);
+  const auto g = SurfelGraph::build(plane.view());
+  const auto serial = distanceField(g, { 1234, 240000 }, 1);
+  const auto threaded = distanceField(g, { 1234, 240000 }, 2);
+  ASSERT_EQ(serial.size(), threaded.size());
+  std::size_t differing = 0;
+  for (std::size_t v = 0; v < serial.size(); ++v)
+  {
+    differing += serial[v] != threaded[v] ? 1 : 0;
+  }
+  EXPECT_EQ(differing, 0u);
+  auto at = [&](std::size_t i) { return Eigen::Vector3d(plane.points[3 * i], plane.points[3 * i + 1], 0); };
+  for (std::size_t v = 0; v < serial.size(); v += 997)
+  {
+    const double exact = std::min((at(v) - at(1234)).norm(), (at(v) - at(240000)).norm());
+    EXPECT_GE(threaded[v], exact * (1 - 1e-6));
+    EXPECT_LE(threaded[v], exact * 1.03 + 1e-12);
   }
 }

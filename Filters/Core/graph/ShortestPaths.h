@@ -2,8 +2,9 @@
 #pragma once
 // Shortest paths on a SurfelGraph: the fast geodesics of thesis section 2.3.2.
 //
-// distanceField: Dijkstra from one or several sources to every vertex (binary heap with
-// lazy deletion, in the graph's Morton order for locality).
+// distanceField: Dijkstra's distances from one or several sources to every vertex, by
+// delta-stepping (buckets as wide as the shortest edge, in the graph's Morton order for
+// locality; two threads on large graphs).
 // PointToPointSearch: bidirectional A* with the Euclidean distance as the lower bound
 // (average potentials, so both searches share one consistent reduced length); it settles
 // a small region around the straight segment instead of the whole surface. Its
@@ -18,9 +19,10 @@
 namespace surfelkit
 {
 // Geodesic distance (sum of edge lengths) from the nearest source to every vertex, in
-// input ids; +infinity where no source is reachable. Throws on ids out of range or an
-// empty source list.
-std::vector<double> distanceField(const SurfelGraph& graph, const std::vector<SurfelGraph::Index>& sources);
+// input ids; +infinity where no source is reachable. threads = 0 picks a count by graph
+// size. Throws on ids out of range or an empty source list.
+std::vector<double> distanceField(
+  const SurfelGraph& graph, const std::vector<SurfelGraph::Index>& sources, unsigned threads = 0);
 
 struct GraphPath
 {
