@@ -5,8 +5,8 @@
 #include "vtkSurfelGraph.h"
 #include "vtkSurfelSphereSource.h"
 
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
+#include "PipelineTestHelpers.h"
+
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
@@ -20,34 +20,7 @@
 #include <cstdio>
 #include <string>
 
-namespace
-{
-int failures = 0;
-#define CHECK(cond)                                                                                \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);                \
-      ++failures;                                                                                  \
-    }                                                                                              \
-  } while (0)
-
-// Collects the error messages an algorithm reports.
-struct ErrorLog
-{
-  std::string Text;
-  vtkNew<vtkCallbackCommand> Callback;
-  explicit ErrorLog(vtkObject* watched)
-  {
-    Callback->SetClientData(this);
-    Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* message) {
-      static_cast<ErrorLog*>(self)->Text += static_cast<const char*>(message);
-    });
-    watched->AddObserver(vtkCommand::ErrorEvent, Callback);
-  }
-};
-} // namespace
+using pipelinetest::ErrorLog;
 
 int main(int, char*[])
 {
@@ -152,5 +125,5 @@ int main(int, char*[])
     duplicate->GetPoints()->SetPoint(11, p);
     CHECK(geodesicsError(duplicate).find("points 10 and 11 are duplicates") != std::string::npos);
   }
-  return failures == 0 ? 0 : 1;
+  return pipelinetest::failures == 0 ? 0 : 1;
 }
