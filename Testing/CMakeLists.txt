@@ -37,11 +37,22 @@ find_program(SURFELKIT_PVBATCH NAMES pvbatch REQUIRED)
 file(GLOB surfelkit_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
 foreach (test_script IN LISTS surfelkit_python_tests)
   get_filename_component(test_name "${test_script}" NAME_WE)
-  add_test(NAME "Python.${test_name}"
-    COMMAND "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering "${test_script}")
-  set_tests_properties("Python.${test_name}" PROPERTIES
-    ENVIRONMENT "SURFELKIT_PLUGIN=$<TARGET_FILE:SurfelKit>;SURFELKIT_TEST_OUTPUT=${SURFELKIT_TEST_OUTPUT};SURFELKIT_BASELINE_DIR=${SURFELKIT_BASELINE_DIR};SURFELKIT_DATA_DIR=${SURFELKIT_DATA_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python"
-    TIMEOUT 300)
+  # The same script through pvpython and through pvbatch (the batch executable loads
+  # plugins the same way but has no client).
+  foreach (runner IN ITEMS pvpython pvbatch)
+    if (runner STREQUAL "pvpython")
+      set(runner_program "${SURFELKIT_PVPYTHON}")
+    else ()
+      set(runner_program "${SURFELKIT_PVBATCH}")
+    endif ()
+    # Each runner writes its scratch files apart, so both may run at once.
+    file(MAKE_DIRECTORY "${SURFELKIT_TEST_OUTPUT}/${runner}")
+    add_test(NAME "Python.${runner}.${test_name}"
+      COMMAND "${runner_program}" --force-offscreen-rendering "${test_script}")
+    set_tests_properties("Python.${runner}.${test_name}" PROPERTIES
+      ENVIRONMENT "SURFELKIT_PLUGIN=$<TARGET_FILE:SurfelKit>;SURFELKIT_TEST_OUTPUT=${SURFELKIT_TEST_OUTPUT}/${runner};SURFELKIT_BASELINE_DIR=${SURFELKIT_BASELINE_DIR};SURFELKIT_DATA_DIR=${SURFELKIT_DATA_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python"
+      TIMEOUT 300)
+  endforeach ()
 endforeach ()
 
 # Benchmarks print one JSON object each; they are programs, never pass/fail tests.
