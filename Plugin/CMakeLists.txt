@@ -9,4 +9,6 @@ paraview_add_plugin(SurfelKit
     "${PROJECT_SOURCE_DIR}/Readers/vtk.module"
     "${PROJECT_SOURCE_DIR}/Writers/vtk.module"
   SERVER_MANAGER_XML ${surfelkit_xmls}
+  SOURCES SurfelSplatDefaults.cxx
   XML_DOCUMENTATION OFF)
+target_link_libraries(SurfelKit PRIVATE ParaView::RemotingServerManager ParaView::RemotingCore VTK::CommonCore)

@@ -39,6 +39,7 @@
       <Hints>
         <ShowInMenu category="SurfelKit" />
         <RepresentationType view="RenderView" type="Point Gaussian" />
+        <SurfelSplats />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -39,6 +39,7 @@
       <Hints>
         <ShowInMenu category="SurfelKit" />
         <RepresentationType view="RenderView" type="Point Gaussian" port="0" />
+        <SurfelSplats port="0" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -16,7 +16,6 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="off" file_description="SurfelKit OFF mesh" />
-        <RepresentationType view="RenderView" type="Point Gaussian" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -19,6 +19,7 @@
       <Hints>
         <ReaderFactory extensions="ply" file_description="SurfelKit surfel PLY" />
         <RepresentationType view="RenderView" type="Point Gaussian" />
+        <SurfelSplats />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -22,6 +22,7 @@
       <Hints>
         <ShowInMenu category="SurfelKit" />
         <RepresentationType view="RenderView" type="Point Gaussian" />
+        <SurfelSplats />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -69,13 +69,8 @@ try:
     view.UseColorPaletteForBackground = 0
 except AttributeError:
     pass
+# SurfelKit outputs show as disks scaled by their Radius (Point Gaussian) by default.
 splats = Show(OutputPort(geodesics, 0), view)
-splats.SetRepresentationType("Point Gaussian")
-splats.ShaderPreset = "Plain circle"
-splats.ScaleByArray = 1
-splats.SetScaleArray = ["POINTS", "Radius"]
-splats.UseScaleFunction = 0
-splats.GaussianRadius = 1.0
 ColorBy(splats, ("POINTS", "GeodesicDistance"))
 splats.LookupTable = GetColorTransferFunction("GeodesicDistance")
 splats.LookupTable.ApplyPreset("Viridis (matplotlib)", True)

@@ -89,4 +89,11 @@ assert np.isnan(d3[half:]).all() and np.isfinite(d3[:half]).all()
 text = skt.expect_error(lambda: GraphGeodesics(Input=ExtractSurface(Input=two), SourceIds=[0],
                                                TargetId=half + 3).UpdatePipeline())
 assert "not reachable" in text, text
+
+# Surfels show as disks of their own radius; outputs without radii (the path) do not.
+shown = Show(sphere)
+assert shown.Representation == "Point Gaussian", shown.Representation
+assert shown.ScaleByArray == 1 and list(shown.SetScaleArray) == ["POINTS", "Radius"], shown.SetScaleArray
+assert shown.UseScaleFunction == 0 and shown.GaussianRadius == 1.0 and shown.ShaderPreset == "Plain circle"
+assert Show(OutputPort(geo, 1)).ScaleByArray == 0
 print("ok")
