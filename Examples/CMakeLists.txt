@@ -7,6 +7,6 @@ if (SURFELKIT_BUILD_TESTING)
     add_test(NAME "Example.${example_name}"
       COMMAND "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering "${example}"
               --plugin "$<TARGET_FILE:SurfelKit>" --output "${CMAKE_BINARY_DIR}/Testing/Temporary/${example_name}.png")
-    set_tests_properties("Example.${example_name}" PROPERTIES TIMEOUT 300)
+    set_tests_properties("Example.${example_name}" PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_display)
   endforeach ()
 endif ()

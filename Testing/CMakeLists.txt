@@ -29,6 +29,7 @@ foreach (test_source IN LISTS surfelkit_cxx_tests)
   add_test(NAME "Cxx.${test_name}"
     COMMAND ${test_name} -T "${SURFELKIT_TEST_OUTPUT}" -V "${SURFELKIT_BASELINE_DIR}/${test_name}.png"
             -D "${SURFELKIT_DATA_DIR}")
+  set_tests_properties("Cxx.${test_name}" PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()
 
 # pvpython tests: every proxy through the loaded plugin.
@@ -51,7 +52,9 @@ foreach (test_script IN LISTS surfelkit_python_tests)
       COMMAND "${runner_program}" --force-offscreen-rendering "${test_script}")
     set_tests_properties("Python.${runner}.${test_name}" PROPERTIES
       ENVIRONMENT "SURFELKIT_PLUGIN=$<TARGET_FILE:SurfelKit>;SURFELKIT_TEST_OUTPUT=${SURFELKIT_TEST_OUTPUT}/${runner};SURFELKIT_BASELINE_DIR=${SURFELKIT_BASELINE_DIR};SURFELKIT_DATA_DIR=${SURFELKIT_DATA_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python"
-      TIMEOUT 300)
+      TIMEOUT 300
+      # Two OpenGL clients opening windows on one Xvfb at once can fail to connect.
+      RESOURCE_LOCK x_display)
   endforeach ()
 endforeach ()
 
