@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "common/Error.h"
+#include "geodesics/MlsSurface.h"
+#include "surfaces/AnalyticSurfaces.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace surfelkit;
+using Eigen::Vector3d;
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+// Points within +-offset of the unit sphere, uniform in direction.
+std::vector<Vector3d> pointsNearUnitSphere(int count, double offset, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> shift(-offset, offset);
+  std::vector<Vector3d> points;
+  for (int i = 0; i < count; ++i)
+  {
+    Vector3d d(gauss(rng), gauss(rng), gauss(rng));
+    points.push_back(d.normalized() * (1.0 + shift(rng)));
+  }
+  return points;
+}
+
+// The radius of the MLS surface of a densely sampled sphere of radius 1: with Gaussian
+// weights exp(-|p - q|^2 / h^2) the weighted average of the sphere points seen from
+// q = rho u is a von Mises-Fisher mean, E[cos] = coth(k) - 1/k with k = 2 rho / h^2, and
+// the projection's fixed point is rho = E[cos]: the surface shrinks by about h^2 / 2
+// (the 3 h cut-off changes this by far less than 1e-6 here).
+double mlsSphereRadius(double h)
+{
+  double rho = 1.0;
+  for (int i = 0; i < 50; ++i)
+  {
+    const double k = 2.0 * rho / (h * h);
+    rho = 1.0 / std::tanh(k) - 1.0 / k;
+  }
+  return rho;
+}
+} // namespace
+
+TEST(MlsSurface, SphereProjectionLandsOnTheMlsSphereWithRadialNormals)
+{
+  const SurfelSet sphere = makeSphere(6);
+  const MlsSurface surface(sphere.view());
+  const double h = surface.bandwidth();
+  const double expectedRadius = mlsSphereRadius(h);
+  // The documented operator is not interpolating: on the unit sphere it sits h^2 / 2
+  // inside (1.8e-3 at level 6, h = 0.06); see mlsSphereRadius.
+  EXPECT_NEAR(expectedRadius, 1.0 - h * h / 2, 0.05 * h * h);
+
+  // Within 10 degrees of the six octahedron vertices Loop's sampling gets up to 4x denser;
+  // the uneven weights there pull the average outwards by up to ~5e-4 (measured).
+  double worstRadius = 0, worstRadiusNearVertices = 0, worstAngle = 0;
+  int far = 0;
+  for (const Vector3d& q : pointsNearUnitSphere(1000, 0.02, 7))
+  {
+    Vector3d p, n;
+    ASSERT_TRUE(surface.project(q, p, &n));
+    const double error = std::abs(p.norm() - expectedRadius);
+    const double toVertex = std::acos(std::min(1.0, p.normalized().cwiseAbs().maxCoeff())) * 180 / Pi;
+    if (toVertex > 10)
+    {
+      worstRadius = std::max(worstRadius, error);
+      ++far;
+    }
+    else
+    {
+      worstRadiusNearVertices = std::max(worstRadiusNearVertices, error);
+    }
+    EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+    worstAngle = std::max(worstAngle, std::acos(std::min(1.0, n.dot(p.normalized()))) * 180 / Pi);
+    // Projecting a projected point again stays put.
+    Vector3d again;
+    ASSERT_TRUE(surface.project(p, again));
+    EXPECT_LT((again - p).norm(), 1e-6 * h);
+  }
+  EXPECT_GT(far, 800);
+  EXPECT_LT(worstRadius, 1e-4);
+  EXPECT_LT(worstRadiusNearVertices, 1e-3);
+  EXPECT_LT(worstAngle, 1.0);
+}
+
+TEST(MlsSurface, SphereShrinkageFallsWithTheSquareOfTheBandwidth)
+{
+  // Level 7 halves the radii, hence h: the distance to the unit sphere drops about 4x.
+  double deviation[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    const SurfelSet sphere = makeSphere(6 + k);
+    const MlsSurface surface(sphere.view());
+    Vector3d p;
+    ASSERT_TRUE(surface.project(Vector3d(0.3, -0.5, 0.81).normalized(), p));
+    deviation[k] = 1.0 - p.norm();
+    EXPECT_GT(deviation[k], 0);
+    EXPECT_LT(deviation[k], 0.55 * surface.bandwidth() * surface.bandwidth());
+  }
+  EXPECT_NEAR(deviation[0] / deviation[1], 4.0, 0.2);
+}
+
+TEST(MlsSurface, NormalsFollowTheSurfelOrientation)
+{
+  // Inward-pointing surfel normals give inward MLS normals.
+  SurfelSet sphere = makeSphere(5);
+  for (float& c : sphere.normals)
+  {
+    c = -c;
+  }
+  const MlsSurface surface(sphere.view());
+  Vector3d p, n;
+  ASSERT_TRUE(surface.project(Vector3d(0.1, 0.7, -0.72), p, &n));
+  EXPECT_LT(n.dot(p.normalized()), -0.9998);
+}
+
+TEST(MlsSurface, PlaneProjectionIsExact)
+{
+  const SurfelSet plane = makePlane(41, 41, 2.0);
+  const MlsSurface surface(plane.view());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> xy(-0.9, 0.9), z(-0.05, 0.05);
+  for (int i = 0; i < 200; ++i)
+  {
+    const Vector3d q(xy(rng), xy(rng), z(rng));
+    Vector3d p, n;
+    ASSERT_TRUE(surface.project(q, p, &n));
+    EXPECT_NEAR(p.z(), 0.0, 1e-12);
+    EXPECT_NEAR(p.x(), q.x(), 1e-12); // moved along the normal only
+    EXPECT_NEAR(p.y(), q.y(), 1e-12);
+    EXPECT_NEAR(n.z(), 1.0, 1e-12);
+  }
+}
+
+TEST(MlsSurface, NoSupportReturnsFalseAndLeavesTheOutputAlone)
+{
+  const SurfelSet plane = makePlane(11, 11, 1.0);
+  const MlsSurface surface(plane.view());
+  const double h = surface.bandwidth();
+  Vector3d p(7, 8, 9), n(1, 2, 3);
+  EXPECT_FALSE(surface.project(Vector3d(0, 0, 3.01 * h), p, &n));
+  EXPECT_EQ(p, Vector3d(7, 8, 9));
+  EXPECT_EQ(n, Vector3d(1, 2, 3));
+  EXPECT_FALSE(surface.project(Vector3d(10, 10, 0), p));
+  EXPECT_TRUE(surface.project(Vector3d(0, 0, 2.9 * h), p, &n));
+  EXPECT_NEAR(p.z(), 0.0, 1e-12);
+}
+
+TEST(MlsSurface, BadInputThrows)
+{
+  SurfelSet sphere = makeSphere(2);
+  SurfelView noNormals = sphere.view();
+  noNormals.normals = nullptr;
+  EXPECT_THROW(MlsSurface{ noNormals }, Error);
+  SurfelView noRadii = sphere.view();
+  noRadii.radii = nullptr;
+  EXPECT_THROW(MlsSurface{ noRadii }, Error);
+  EXPECT_THROW(MlsSurface{ SurfelView{} }, Error);
+  MlsOptions badBandwidth;
+  badBandwidth.BandwidthFactor = 0;
+  EXPECT_THROW(MlsSurface(sphere.view(), badBandwidth), Error);
+  sphere.radii[5] = -1;
+  EXPECT_THROW(MlsSurface{ sphere.view() }, Error);
+}
