@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// A moving-least-squares surface over a surfel set (point-set surface in the sense of
+// Alexa et al. / Levin), used two ways: as the surface model of the energy-minimising
+// geodesics (distance = distance to the projection) and by the Hofer-Pottmann baseline.
+//
+// Projection of q: iterate q <- q - ((q - a) . n) n, where a and n are the Gaussian-
+// weighted average position and normal of the surfels near q (weights
+// exp(-|p_i - q|^2 / h^2)), until the step is below Tolerance * h. The bandwidth h is
+// BandwidthFactor times the mean surfel radius (the "stated bandwidth rule"); surfels
+// beyond 3 h are ignored.
+#include "common/KdTree.h"
+#include "common/SurfelSet.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace surfelkit
+{
+struct MlsOptions
+{
+  double BandwidthFactor = 2.0; // h = factor * mean surfel radius
+  int MaxIterations = 20;
+  double Tolerance = 1e-7; // relative to h
+};
+
+class MlsSurface
+{
+public:
+  // Needs points, normals and radii; throws surfelkit::Error otherwise. The surfel
+  // arrays must outlive the surface.
+  MlsSurface(const SurfelView& surfels, const MlsOptions& options = {});
+
+  // Projects q onto the surface; normal (optional) receives the unit surface normal
+  // there. Returns false when no surfel lies within 3 h of q (q is left unchanged).
+  bool project(const Eigen::Vector3d& q, Eigen::Vector3d& projected, Eigen::Vector3d* normal = nullptr) const;
+
+  double bandwidth() const { return Bandwidth; }
+
+private:
+  SurfelView Surfels;
+  MlsOptions Options;
+  KdTree Tree;
+  double Bandwidth = 0;
+};
+} // namespace surfelkit
