@@ -65,3 +65,14 @@ foreach (bench_source IN LISTS surfelkit_benchmarks)
   add_executable(${bench_name} "${bench_source}")
   target_link_libraries(${bench_name} PRIVATE SurfelKitCore)
 endforeach ()
+
+# Exact polyhedral geodesics on real meshes (ground truth for BenchRealMeshGeodesics),
+# only when CGAL is there: it is GPL, header-only, and never part of the plugin, so a
+# machine without libcgal-dev just skips this one program.
+find_package(CGAL QUIET)
+if (CGAL_FOUND)
+  add_executable(ExactMeshGeodesics "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/cgal/ExactMeshGeodesics.cpp")
+  target_link_libraries(ExactMeshGeodesics PRIVATE CGAL::CGAL)
+else ()
+  message(STATUS "CGAL not found: ExactMeshGeodesics (real-mesh ground truth) is not built")
+endif ()

@@ -14,6 +14,9 @@ packages=(
   libavutil-dev libswscale-dev libexpat1-dev libboost-dev libx11-dev libxt-dev
   libjsoncpp-dev libpugixml-dev libprotobuf-dev libcgns-dev libexodusii-dev
   python3-numpy xvfb xauth libgl1-mesa-dri
+  # CGAL (header-only, GPL): ground truth for the real-mesh geodesic benchmark only,
+  # never linked into the plugin; without it that one program is skipped.
+  libcgal-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Ground truth for the real-mesh geodesic benchmark: exact polyhedral geodesic distances
+// between seeded random vertex pairs of a triangle mesh, by CGAL's
+// Surface_mesh_shortest_path (Xin-Wang / Chen-Han style exact algorithm on the mesh).
+//
+//   ExactMeshGeodesics MESH.off [--sources S] [--targets T] [--seed K] > exact.tsv
+//
+// Prints a TSV: '#' comment lines (mesh, counts, timing), then `source target distance`
+// per pair (0-based vertex ids in file order, the order SurfelKit's OFF reader uses).
+// S random sources (default 10), each with T random targets (default 10): one sequence
+// tree per source answers all its targets, which is what makes exact geodesics on
+// 40 K-vertex meshes affordable. Pairs CGAL cannot join (other component) are left out.
+//
+// CGAL's Surface_mesh_shortest_path is GPL-3: this program is a separate benchmark tool,
+// never linked into SurfelKit's libraries or plugin (those stay BSD-3-Clause).
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+#include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <string>
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Traits = CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>;
+using ShortestPath = CGAL::Surface_mesh_shortest_path<Traits>;
+using Vertex = Mesh::Vertex_index;
+
+int main(int argc, char* argv[])
+{
+  std::string file;
+  int sources = 10, targets = 10;
+  unsigned long long seed = 1;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--sources" && i + 1 < argc)
+    {
+      sources = std::stoi(argv[++i]);
+    }
+    else if (a == "--targets" && i + 1 < argc)
+    {
+      targets = std::stoi(argv[++i]);
+    }
+    else if (a == "--seed" && i + 1 < argc)
+    {
+      seed = std::stoull(argv[++i]);
+    }
+    else if (file.empty() && a[0] != '-')
+    {
+      file = a;
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (file.empty())
+  {
+    std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K]\n", argv[0]);
+    return 2;
+  }
+
+  Mesh mesh;
+  std::ifstream in(file);
+  // read_OFF straight into the Surface_mesh (no soup repair) keeps the vertices in
+  // file order, so the ids printed here are the ids of SurfelKit's OFF reader.
+  if (!in || !CGAL::IO::read_OFF(in, mesh) || mesh.number_of_vertices() == 0)
+  {
+    std::fprintf(stderr, "error: cannot read %s as a polygon mesh\n", file.c_str());
+    return 1;
+  }
+  if (!CGAL::is_triangle_mesh(mesh))
+  {
+    std::fprintf(stderr, "error: %s is not a pure triangle mesh\n", file.c_str());
+    return 1;
+  }
+
+  const std::size_t n = mesh.number_of_vertices();
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  std::printf("# mesh\t%s\n# vertices\t%zu\n# faces\t%zu\n", file.c_str(), n, std::size_t(mesh.number_of_faces()));
+  std::printf("source\ttarget\tdistance\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  int written = 0;
+  for (int s = 0; s < sources; ++s)
+  {
+    const Vertex source(static_cast<Mesh::size_type>(pick(rng)));
+    ShortestPath shortest(mesh);
+    shortest.add_source_point(source);
+    shortest.build_sequence_tree();
+    for (int t = 0; t < targets; ++t)
+    {
+      const Vertex target(static_cast<Mesh::size_type>(pick(rng)));
+      if (target == source)
+      {
+        continue;
+      }
+      // A negative distance means no path (target in another component).
+      const double d = shortest.shortest_distance_to_source_points(target).first;
+      if (!(d > 0) || !std::isfinite(d))
+      {
+        continue;
+      }
+      std::printf("%u\t%u\t%.17g\n", unsigned(source), unsigned(target), d);
+      ++written;
+    }
+    std::fprintf(stderr, "ExactMeshGeodesics: %s source %d/%d\n", file.c_str(), s + 1, sources);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("# pairs\t%d\n# seconds\t%.3f\n", written, seconds);
+  return 0;
+}
