@@ -1,0 +1,423 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "geodesics/GeodesicSolver.h"
+
+#include "common/Error.h"
+#include "common/Validate.h"
+#include "geodesics/HoferPottmann.h"
+#include "geodesics/PathEnergy.h"
+#include "graph/ShortestPaths.h"
+#include "graph/SurfelGraph.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace surfelkit
+{
+namespace
+{
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+const char* const Who = "Energy Geodesic";
+
+double polylineLength(const std::vector<Vec3>& path)
+{
+  double length = 0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+  {
+    length += (path[i] - path[i - 1]).norm();
+  }
+  return length;
+}
+
+// Solves P z = g for the block-tridiagonal approximation of the Hessian of L + alpha D:
+// diagonal blocks 4 I + 2 alpha n n^T, off-diagonal blocks -2 I (interior points only).
+// L alone makes the problem as ill-conditioned as a 1-D Laplacian (condition ~ n^2);
+// with this preconditioner the conjugate gradients need a few dozen iterations whatever
+// the number of control points. Block Thomas elimination, O(n).
+void precondition(const std::vector<Vec3>& g, const std::vector<Vec3>& normals, double alpha, std::vector<Vec3>& z)
+{
+  const std::size_t m = g.size();
+  z.assign(m, Vec3::Zero());
+  if (m < 3)
+  {
+    return;
+  }
+  const std::size_t n = m - 2;
+  std::vector<Mat3> inverse(n);
+  std::vector<Vec3> y(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const Vec3& nk = normals[k + 1];
+    Mat3 b = 4.0 * Mat3::Identity() + 2.0 * alpha * nk * nk.transpose();
+    Vec3 r = g[k + 1];
+    if (k > 0)
+    {
+      b -= 4.0 * inverse[k - 1];
+      r += 2.0 * inverse[k - 1] * y[k - 1];
+    }
+    inverse[k] = b.inverse();
+    y[k] = r;
+  }
+  z[n] = inverse[n - 1] * y[n - 1];
+  for (std::size_t k = n - 1; k-- > 0;)
+  {
+    z[k + 1] = inverse[k] * (y[k] + 2.0 * z[k + 2]);
+  }
+}
+
+// Minimum of phi on t > 0 by Brent's method (parabolic steps, golden sections) after an
+// adaptive bracketing that grows or shrinks the trial step from `step`; returns the
+// step taken and phi there.
+template <class Phi>
+double lineMinimum(Phi&& phi, double phi0, double step, double& best)
+{
+  constexpr double golden = 1.618033988749895, cgold = 0.3819660112501051;
+  double a = 0, fa = phi0;
+  double b = step, fb = phi(b);
+  // Shrink until the trial step decreases phi, or give up (no descent along d).
+  int shrink = 0;
+  while (fb >= fa && shrink < 30)
+  {
+    b *= 0.25;
+    fb = phi(b);
+    ++shrink;
+  }
+  if (fb >= fa)
+  {
+    best = fa;
+    return 0;
+  }
+  double c = b * golden + b, fc = phi(c);
+  for (int grow = 0; fc < fb && grow < 40; ++grow)
+  {
+    a = b;
+    fa = fb;
+    b = c;
+    fb = fc;
+    c = b + golden * (b - a);
+    fc = phi(c);
+  }
+  // Brent on [a, c] with b inside, phi(b) < phi(a), phi(c).
+  double x = b, w = b, v = b, fx = fb, fw = fb, fv = fb;
+  double lo = a, hi = c, d = 0, e = 0;
+  for (int it = 0; it < 40; ++it)
+  {
+    const double mid = 0.5 * (lo + hi);
+    const double tol = 1e-2 * std::abs(x) + 1e-12;
+    if (std::abs(x - mid) <= 2 * tol - 0.5 * (hi - lo))
+    {
+      break;
+    }
+    bool golden_step = true;
+    if (std::abs(e) > tol)
+    {
+      const double r = (x - w) * (fx - fv), q0 = (x - v) * (fx - fw);
+      double pp = (x - v) * q0 - (x - w) * r, q = 2 * (q0 - r);
+      if (q > 0)
+      {
+        pp = -pp;
+      }
+      q = std::abs(q);
+      if (std::abs(pp) < std::abs(0.5 * q * e) && pp > q * (lo - x) && pp < q * (hi - x))
+      {
+        e = d;
+        d = pp / q;
+        golden_step = false;
+      }
+    }
+    if (golden_step)
+    {
+      e = x >= mid ? lo - x : hi - x;
+      d = cgold * e;
+    }
+    const double u = std::abs(d) >= tol ? x + d : x + (d > 0 ? tol : -tol);
+    const double fu = phi(u);
+    if (fu <= fx)
+    {
+      (u >= x ? lo : hi) = x;
+      v = w;
+      fv = fw;
+      w = x;
+      fw = fx;
+      x = u;
+      fx = fu;
+    }
+    else
+    {
+      (u < x ? lo : hi) = u;
+      if (fu <= fw || w == x)
+      {
+        v = w;
+        fv = fw;
+        w = u;
+        fw = fu;
+      }
+      else if (fu <= fv || v == x || v == w)
+      {
+        v = u;
+        fv = fu;
+      }
+    }
+  }
+  best = fx;
+  return x;
+}
+
+struct MinimiseResult
+{
+  int Iterations = 0;
+  bool Converged = false;
+};
+
+// Preconditioned Polak-Ribiere conjugate gradients (PR+, restarted when the direction
+// stops descending) on the interior points of path.
+MinimiseResult minimise(PathEnergy& energy, std::vector<Vec3>& path, double alpha, double tolerance, int maxIterations)
+{
+  MinimiseResult result;
+  if (path.size() < 3)
+  {
+    result.Converged = true;
+    return result;
+  }
+  std::vector<Vec3> g, normals, z, d, trial(path.size());
+  double f = energy.evaluate(path, &g, &normals);
+  precondition(g, normals, alpha, z);
+  d.resize(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i)
+  {
+    d[i] = -z[i];
+  }
+  double gz = 0;
+  for (std::size_t i = 0; i < path.size(); ++i)
+  {
+    gz += g[i].dot(z[i]);
+  }
+  double step = 1.0;
+  for (int it = 0; it < maxIterations; ++it)
+  {
+    result.Iterations = it + 1;
+    auto phi = [&](double t) {
+      for (std::size_t i = 0; i < path.size(); ++i)
+      {
+        trial[i] = path[i] + t * d[i];
+      }
+      return energy.evaluate(trial, nullptr, nullptr);
+    };
+    double fNew;
+    const double t = lineMinimum(phi, f, step, fNew);
+    if (t <= 0)
+    {
+      result.Converged = true; // no descent left along the preconditioned gradient
+      break;
+    }
+    step = t;
+    for (std::size_t i = 0; i < path.size(); ++i)
+    {
+      path[i] += t * d[i];
+    }
+    const double fOld = f;
+    std::vector<Vec3> gOld = g, zOld = z;
+    f = energy.evaluate(path, &g, &normals);
+    if (2.0 * std::abs(fOld - f) <= tolerance * (std::abs(fOld) + std::abs(f)) + 1e-300)
+    {
+      result.Converged = true;
+      break;
+    }
+    precondition(g, normals, alpha, z);
+    double gzNew = 0, gzOld = 0, descent = 0;
+    for (std::size_t i = 0; i < path.size(); ++i)
+    {
+      gzNew += g[i].dot(z[i]);
+      gzOld += g[i].dot(zOld[i]);
+    }
+    const double beta = std::max(0.0, (gzNew - gzOld) / gz);
+    gz = gzNew;
+    for (std::size_t i = 0; i < path.size(); ++i)
+    {
+      d[i] = -z[i] + beta * d[i];
+      descent += d[i].dot(g[i]);
+    }
+    if (descent >= 0)
+    {
+      for (std::size_t i = 0; i < path.size(); ++i)
+      {
+        d[i] = -z[i];
+      }
+    }
+  }
+  return result;
+}
+
+// Up-sampling of thesis 2.4.3/2.4.4: the midpoints beside a vertex where the path turns
+// by more than the curvature threshold, and the midpoints farther from the surface than
+// mean + k * sd of all midpoint distances. Returns whether points were added.
+bool upsample(std::vector<Vec3>& path, PathEnergy& energy, double curvatureDegrees, double distanceK)
+{
+  const std::size_t segments = path.size() - 1;
+  if (segments < 1)
+  {
+    return false;
+  }
+  std::vector<char> split(segments, 0);
+  const double cosLimit = std::cos(curvatureDegrees * M_PI / 180.0);
+  for (std::size_t i = 1; i + 1 < path.size(); ++i)
+  {
+    const Vec3 a = path[i] - path[i - 1], b = path[i + 1] - path[i];
+    const double denominator = a.norm() * b.norm();
+    if (denominator > 0 && a.dot(b) / denominator < cosLimit)
+    {
+      split[i - 1] = split[i] = 1;
+    }
+  }
+  const std::vector<double> distance = energy.midpointDistances(path);
+  double mean = 0, sq = 0;
+  for (double x : distance)
+  {
+    mean += x;
+    sq += x * x;
+  }
+  mean /= double(segments);
+  const double sd = std::sqrt(std::max(0.0, sq / double(segments) - mean * mean));
+  for (std::size_t i = 0; i < segments; ++i)
+  {
+    if (distance[i] > mean + distanceK * sd && distance[i] > 0)
+    {
+      split[i] = 1;
+    }
+  }
+  std::vector<Vec3> denser;
+  denser.reserve(path.size() + segments);
+  bool added = false;
+  for (std::size_t i = 0; i < segments; ++i)
+  {
+    denser.push_back(path[i]);
+    if (split[i])
+    {
+      denser.push_back(0.5 * (path[i] + path[i + 1]));
+      added = true;
+    }
+  }
+  denser.push_back(path.back());
+  path.swap(denser);
+  return added;
+}
+} // namespace
+
+struct GeodesicSolver::Impl
+{
+  SurfelView Surfels;
+  GeodesicOptions Options;
+  SurfelGraph Graph;
+  std::unique_ptr<PointToPointSearch> Search;
+  std::unique_ptr<MlsSurface> Mls;
+  std::unique_ptr<SurfaceDistance> Distance;
+};
+
+GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options)
+  : P(std::make_unique<Impl>())
+{
+  requirePoints(surfels, Who);
+  requireNormals(surfels, Who);
+  requireRadii(surfels, Who);
+  if (!(options.Alpha >= 0) || !(options.Beta >= 0))
+  {
+    throw Error(std::string(Who) + ": Alpha and Beta must be non-negative.");
+  }
+  P->Surfels = surfels;
+  P->Options = options;
+  P->Graph = SurfelGraph::build(surfels);
+  P->Search = std::make_unique<PointToPointSearch>(P->Graph);
+  const bool needsMls = options.Method == GeodesicMethod::HoferPottmann || options.Surface == SurfaceModel::MLS;
+  if (needsMls)
+  {
+    P->Mls = std::make_unique<MlsSurface>(surfels, options.Mls);
+  }
+  if (options.Surface == SurfaceModel::MLS)
+  {
+    P->Distance = std::make_unique<MlsDistance>(*P->Mls);
+  }
+  else
+  {
+    double meanRadius = 0;
+    for (std::size_t i = 0; i < surfels.count; ++i)
+    {
+      meanRadius += surfels.radii[i];
+    }
+    meanRadius /= double(surfels.count);
+    // Candidates are refreshed once a point has moved half a mean surfel radius.
+    P->Distance = std::make_unique<DiskDistance>(surfels, 0.5 * meanRadius);
+  }
+}
+
+GeodesicSolver::~GeodesicSolver() = default;
+
+GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
+{
+  const SurfelView& s = P->Surfels;
+  requireVertexId(P->Graph, start, "start");
+  requireVertexId(P->Graph, end, "end");
+  const GraphPath initial = P->Search->find(start, end);
+  if (!initial.Reachable)
+  {
+    throw Error("the start surfel " + std::to_string(start) + " and the end surfel " + std::to_string(end) +
+      " lie in different components of the surfel graph: no geodesic joins them.");
+  }
+  GeodesicResult result;
+  for (std::uint32_t id : initial.Vertices)
+  {
+    result.InitialPath.emplace_back(s.points[3 * id], s.points[3 * id + 1], s.points[3 * id + 2]);
+  }
+  result.InitialLength = polylineLength(result.InitialPath);
+  std::vector<Vec3> path = result.InitialPath;
+  const GeodesicOptions& o = P->Options;
+  if (path.size() < 2)
+  {
+    result.Path = path;
+    result.Converged = true;
+    return result;
+  }
+
+  if (o.Method == GeodesicMethod::HoferPottmann)
+  {
+    HoferPottmannResult hp = hoferPottmann(*P->Mls, path, o.Tolerance, o.MaxIterations);
+    result.Path = std::move(hp.Path);
+    result.Iterations = hp.Iterations;
+    result.Converged = hp.Converged;
+    result.Length = polylineLength(result.Path);
+    return result;
+  }
+
+  // Control points: one round of up-sampling on the graph path, then minimise; the
+  // multi-resolution variant alternates up-sampling and minimisation.
+  const int rounds = o.MultiResolution ? std::max(1, o.MaxRefinements) : 1;
+  double previousLength = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < rounds; ++round)
+  {
+    {
+      PathEnergy probe(*P->Distance, o.Alpha, o.Beta, path.size());
+      if (!upsample(path, probe, o.CurvatureThreshold, o.DistanceThreshold) && round > 0)
+      {
+        break;
+      }
+    }
+    PathEnergy energy(*P->Distance, o.Alpha, o.Beta, path.size());
+    const MinimiseResult m = minimise(energy, path, o.Alpha, o.Tolerance, o.MaxIterations);
+    result.Iterations += m.Iterations;
+    result.Converged = m.Converged;
+    const double length = polylineLength(path);
+    if (std::abs(previousLength - length) <= o.Tolerance * length)
+    {
+      break;
+    }
+    previousLength = length;
+  }
+  result.Path = std::move(path);
+  result.Length = polylineLength(result.Path);
+  return result;
+}
+} // namespace surfelkit

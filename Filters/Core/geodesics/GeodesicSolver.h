@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Accurate geodesics between two surfels (thesis section 2.4): starting from the eSIG
+// shortest path, a piecewise-linear path v_0 .. v_{n+1} with fixed endpoints minimises
+//   E(P) = sum |v_{i+1} - v_i|^2 + Alpha sum d^2(v_i) + Beta sum d^2(m_i)^2 / |v_{i+1} - v_i|^2
+// (m_i the segment midpoints, d the distance to the surface model: the nearest surfel
+// disk, or the MLS surface), by Polak-Ribiere conjugate gradients with a Brent line
+// search. Control points are added at midpoints where the path turns sharply or a
+// midpoint lies far from the surface. The Hofer-Pottmann method on the MLS surface is
+// the baseline, from the same initial path.
+#include "common/SurfelSet.h"
+#include "geodesics/MlsSurface.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace surfelkit
+{
+enum class SurfaceModel
+{
+  Surfels, // distance to the nearest surfel disk
+  MLS      // distance to the MLS projection
+};
+
+enum class GeodesicMethod
+{
+  Energy,       // this thesis
+  HoferPottmann // the HP baseline on the MLS surface (ignores SurfaceModel)
+};
+
+struct GeodesicOptions
+{
+  double Alpha = 0.7;
+  double Beta = 0.7;
+  SurfaceModel Surface = SurfaceModel::Surfels;
+  GeodesicMethod Method = GeodesicMethod::Energy;
+  double Tolerance = 1e-7;          // stop when the relative energy (HP: length) change is below
+  int MaxIterations = 500;          // conjugate-gradient iterations (HP: sweeps)
+  double CurvatureThreshold = 1.0;  // degrees: a sharper turn at a vertex adds the midpoints beside it
+  double DistanceThreshold = 1.0;   // k: a midpoint farther than mean + k * sd from the surface is added
+  bool MultiResolution = false;     // thesis 2.4.4: minimise, up-sample, repeat
+  int MaxRefinements = 4;           // up-sampling rounds of the multi-resolution scheme
+  MlsOptions Mls;
+};
+
+struct GeodesicResult
+{
+  std::vector<Eigen::Vector3d> Path;        // v_0 .. v_{n+1}
+  std::vector<Eigen::Vector3d> InitialPath; // the eSIG shortest path
+  double Length = 0;
+  double InitialLength = 0;
+  int Iterations = 0;
+  bool Converged = false;
+};
+
+class GeodesicSolver
+{
+public:
+  // Builds what the options need (eSIG, kd-tree of the disks, MLS surface) once; the
+  // surfel arrays must outlive the solver. Throws surfelkit::Error on bad input.
+  GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options = {});
+  ~GeodesicSolver();
+
+  // The geodesic between two surfels (input ids). Throws surfelkit::Error on ids out of
+  // range and when the two lie in different components of the eSIG.
+  GeodesicResult solve(std::uint32_t start, std::uint32_t end);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> P;
+};
+} // namespace surfelkit

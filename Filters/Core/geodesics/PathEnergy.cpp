@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "geodesics/PathEnergy.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace surfelkit
+{
+using Vec3 = Eigen::Vector3d;
+
+DiskDistance::DiskDistance(const SurfelView& s, double refresh)
+  : Tree(s.points, s.count)
+  , Refresh2(refresh * refresh)
+{
+  All.resize(s.count);
+  for (std::size_t i = 0; i < s.count; ++i)
+  {
+    All[i].Centre = Vec3(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
+    All[i].Normal = Vec3(s.normals[3 * i], s.normals[3 * i + 1], s.normals[3 * i + 2]).normalized();
+    All[i].Radius = s.radii[i];
+  }
+}
+
+double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, CandidateCache& cache) const
+{
+  if ((q - cache.Anchor).squaredNorm() > Refresh2)
+  {
+    const float query[3] = { float(q.x()), float(q.y()), float(q.z()) };
+    std::uint32_t ids[CandidateCache::Size];
+    float d2[CandidateCache::Size];
+    cache.Count = Tree.knn(query, CandidateCache::Size, ids, d2);
+    for (std::size_t k = 0; k < cache.Count; ++k)
+    {
+      cache.Disks[k] = All[ids[k]];
+    }
+    cache.Anchor = q;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 closest = q;
+  std::size_t bestK = 0;
+  for (std::size_t k = 0; k < cache.Count; ++k)
+  {
+    const Disk& disk = cache.Disks[k];
+    const Vec3 w = q - disk.Centre;
+    const double h = w.dot(disk.Normal);
+    Vec3 u = w - h * disk.Normal;
+    const double rho2 = u.squaredNorm();
+    if (rho2 > disk.Radius * disk.Radius)
+    {
+      u *= disk.Radius / std::sqrt(rho2);
+    }
+    const Vec3 p = disk.Centre + u;
+    const double d2 = (q - p).squaredNorm();
+    if (d2 < best)
+    {
+      best = d2;
+      closest = p;
+      bestK = k;
+    }
+  }
+  if (gradient)
+  {
+    *gradient = 2.0 * (q - closest);
+  }
+  if (normal)
+  {
+    *normal = cache.Count ? cache.Disks[bestK].Normal : Vec3(Vec3::UnitZ());
+  }
+  return cache.Count ? best : 0.0;
+}
+
+double MlsDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, CandidateCache&) const
+{
+  Vec3 p, n;
+  if (!Mls.project(q, p, &n))
+  {
+    p = q; // no support: no pull (the path runs near the surfels, so this is rare)
+    n = Vec3::UnitZ();
+  }
+  if (gradient)
+  {
+    *gradient = 2.0 * (q - p);
+  }
+  if (normal)
+  {
+    *normal = n;
+  }
+  return (q - p).squaredNorm();
+}
+
+PathEnergy::PathEnergy(const SurfaceDistance& model, double alpha, double beta, std::size_t points)
+  : Model(model)
+  , Alpha(alpha)
+  , Beta(beta)
+  , PointCache(points)
+  , MidCache(points > 0 ? points - 1 : 0)
+{
+}
+
+double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradient, std::vector<Vec3>* normals)
+{
+  const std::size_t m = v.size();
+  if (gradient)
+  {
+    gradient->assign(m, Vec3::Zero());
+    normals->assign(m, Vec3::UnitZ());
+  }
+  double energy = 0;
+  Vec3 g, n;
+  for (std::size_t i = 0; i + 1 < m; ++i)
+  {
+    const Vec3 e = v[i + 1] - v[i];
+    const double s = std::max(e.squaredNorm(), 1e-300);
+    energy += s;
+    const double D = Model.squared(0.5 * (v[i] + v[i + 1]), gradient ? &g : nullptr, nullptr, MidCache[i]);
+    energy += Beta * D * D / s;
+    if (gradient)
+    {
+      // |e|^2 gives -2e on v_i and +2e on v_{i+1}; U_i = D^2 / s gives D G / s on each
+      // (the midpoint moves by half as much) and +-2 D^2 e / s^2 through the length.
+      (*gradient)[i] += -2.0 * e + Beta * (D * g / s + 2.0 * D * D * e / (s * s));
+      (*gradient)[i + 1] += 2.0 * e + Beta * (D * g / s - 2.0 * D * D * e / (s * s));
+    }
+  }
+  for (std::size_t i = 1; i + 1 < m; ++i)
+  {
+    energy += Alpha * Model.squared(v[i], gradient ? &g : nullptr, gradient ? &n : nullptr, PointCache[i]);
+    if (gradient)
+    {
+      (*gradient)[i] += Alpha * g;
+      (*normals)[i] = n;
+    }
+  }
+  if (gradient && m > 0)
+  {
+    (*gradient)[0].setZero();
+    (*gradient)[m - 1].setZero();
+  }
+  return energy;
+}
+
+std::vector<double> PathEnergy::midpointDistances(const std::vector<Vec3>& v)
+{
+  std::vector<double> d(v.size() > 0 ? v.size() - 1 : 0);
+  for (std::size_t i = 0; i + 1 < v.size(); ++i)
+  {
+    d[i] = std::sqrt(Model.squared(0.5 * (v[i] + v[i + 1]), nullptr, nullptr, MidCache[i]));
+  }
+  return d;
+}
+} // namespace surfelkit

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The energy of thesis section 2.4.1 over a piecewise-linear path with fixed endpoints,
+//   E(P) = sum_i |v_{i+1} - v_i|^2 + Alpha sum_i d^2(v_i) + Beta sum_i d^2(m_i)^2 / |v_{i+1} - v_i|^2,
+// with its analytic gradient, for two surface models: the nearest surfel disk and the
+// MLS surface. Used by GeodesicSolver; public so that tests can check the gradient.
+#include "common/KdTree.h"
+#include "common/SurfelSet.h"
+#include "geodesics/MlsSurface.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace surfelkit
+{
+// A surfel disk in the form the distance evaluation wants: unit normal, in double so
+// that the energy is smooth down to the minimiser's tolerance (float centres would make
+// it a staircase at 1e-7).
+struct Disk
+{
+  Eigen::Vector3d Centre, Normal;
+  double Radius;
+};
+
+// The nearest disks of an evaluation point, copied here and kept while the point stays
+// close to where they were found: the minimiser moves points by small steps, so most
+// evaluations need no kd-tree query and touch no memory outside the cache.
+struct CandidateCache
+{
+  static constexpr std::size_t Size = 8;
+  Eigen::Vector3d Anchor = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  std::array<Disk, Size> Disks;
+  std::size_t Count = 0;
+};
+
+// Squared distance to a surface model, its gradient and the surface normal nearby.
+class SurfaceDistance
+{
+public:
+  virtual ~SurfaceDistance() = default;
+  virtual double squared(const Eigen::Vector3d& q, Eigen::Vector3d* gradient, Eigen::Vector3d* normal,
+    CandidateCache& cache) const = 0;
+};
+
+// Distance to the nearest surfel disk (centre c, unit normal n, radius r): the closest
+// point of a disk is c + u min(1, r / |u|) with u the in-plane part of q - c, and the
+// gradient of the squared distance is 2 (q - closest). Candidates are the 8 nearest
+// centres, refreshed once q has moved farther than `refresh` from where they were found.
+class DiskDistance final : public SurfaceDistance
+{
+public:
+  DiskDistance(const SurfelView& surfels, double refresh);
+  double squared(const Eigen::Vector3d& q, Eigen::Vector3d* gradient, Eigen::Vector3d* normal,
+    CandidateCache& cache) const override;
+
+private:
+  KdTree Tree;
+  std::vector<Disk> All;
+  double Refresh2;
+};
+
+// Distance to the MLS projection; the projection is the nearest surface point to first
+// order, so the gradient of the squared distance is 2 (q - projection).
+class MlsDistance final : public SurfaceDistance
+{
+public:
+  explicit MlsDistance(const MlsSurface& mls)
+    : Mls(mls)
+  {
+  }
+  double squared(const Eigen::Vector3d& q, Eigen::Vector3d* gradient, Eigen::Vector3d* normal,
+    CandidateCache& cache) const override;
+
+private:
+  const MlsSurface& Mls;
+};
+
+class PathEnergy
+{
+public:
+  // points: the number of path points (endpoints included) the caches are sized for.
+  PathEnergy(const SurfaceDistance& model, double alpha, double beta, std::size_t points);
+
+  // Energy of the path; with gradient, also dE/dv of every point (zero at the fixed
+  // endpoints) and the surface normal near each point (for the preconditioner).
+  double evaluate(const std::vector<Eigen::Vector3d>& path, std::vector<Eigen::Vector3d>* gradient,
+    std::vector<Eigen::Vector3d>* normals);
+
+  // Distances of the segment midpoints to the surface (for up-sampling).
+  std::vector<double> midpointDistances(const std::vector<Eigen::Vector3d>& path);
+
+private:
+  const SurfaceDistance& Model;
+  double Alpha, Beta;
+  std::vector<CandidateCache> PointCache, MidCache;
+};
+} // namespace surfelkit
