@@ -306,6 +306,79 @@ bool upsample(std::vector<Vec3>& path, PathEnergy& energy, double curvatureDegre
   path.swap(denser);
   return added;
 }
+
+// Curvature of the path at each vertex measured over a window of at least `window` arc
+// length on each side: the turning angle between the chords to the window ends, over
+// their mean length. Noise of the surfels bends a minimised path at the scale of the
+// surfel spacing; over a window of two radii it averages out, the surface's own
+// curvature does not.
+std::vector<double> windowedCurvature(const std::vector<Vec3>& path, double window)
+{
+  const std::size_t m = path.size();
+  std::vector<double> arc(m, 0.0), kappa(m, 0.0);
+  for (std::size_t i = 1; i < m; ++i)
+  {
+    arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
+  }
+  std::size_t back = 0, ahead = 0;
+  for (std::size_t i = 1; i + 1 < m; ++i)
+  {
+    while (back + 1 < i && arc[i] - arc[back + 1] >= window)
+    {
+      ++back;
+    }
+    ahead = std::max(ahead, i + 1);
+    while (ahead + 1 < m && arc[ahead] - arc[i] < window)
+    {
+      ++ahead;
+    }
+    const Vec3 a = path[i] - path[back], b = path[ahead] - path[i];
+    const double la = a.norm(), lb = b.norm();
+    if (la > 0 && lb > 0)
+    {
+      const double angle = std::acos(std::clamp(a.dot(b) / (la * lb), -1.0, 1.0));
+      kappa[i] = angle / (0.5 * (la + lb));
+    }
+  }
+  if (m > 2)
+  {
+    kappa[0] = kappa[1];
+    kappa[m - 1] = kappa[m - 2];
+  }
+  return kappa;
+}
+
+// Multi-resolution step (thesis 2.4.4) with a bias model: on a surface of curvature k a
+// minimised path with spacing s sits inside the surface by about (s k)^2 / alpha of the
+// radius, so it is too short by that fraction. Segments whose turn s k exceeds the
+// threshold are split; `predictedGain` receives the length increase the split should
+// bring if the path only lost its bias (it lets the caller reject a refinement that
+// instead made the path follow surfel noise).
+bool refine(std::vector<Vec3>& path, double window, double thresholdRadians, double alpha, double& predictedGain)
+{
+  const std::vector<double> kappa = windowedCurvature(path, window);
+  std::vector<Vec3> denser;
+  denser.reserve(2 * path.size());
+  double length = 0, bias = 0;
+  bool added = false;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+  {
+    const double s = (path[i + 1] - path[i]).norm();
+    const double turn = s * std::max(kappa[i], kappa[i + 1]);
+    length += s;
+    denser.push_back(path[i]);
+    if (turn > thresholdRadians)
+    {
+      denser.push_back(0.5 * (path[i] + path[i + 1]));
+      bias += s * 0.75 * turn * turn / std::max(alpha, 1e-9); // halving s removes 3/4 of it
+      added = true;
+    }
+  }
+  denser.push_back(path.back());
+  path.swap(denser);
+  predictedGain = length > 0 ? bias / length : 0;
+  return added;
+}
 } // namespace
 
 struct GeodesicSolver::Impl
@@ -316,6 +389,7 @@ struct GeodesicSolver::Impl
   std::unique_ptr<PointToPointSearch> Search;
   std::unique_ptr<MlsSurface> Mls;
   std::unique_ptr<SurfaceDistance> Distance;
+  double MeanRadius = 0;
 };
 
 GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options)
@@ -341,14 +415,14 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   {
     P->Distance = std::make_unique<MlsDistance>(*P->Mls);
   }
-  else
+  for (std::size_t i = 0; i < surfels.count; ++i)
   {
-    double meanRadius = 0;
-    for (std::size_t i = 0; i < surfels.count; ++i)
-    {
-      meanRadius += surfels.radii[i];
-    }
-    meanRadius /= double(surfels.count);
+    P->MeanRadius += surfels.radii[i];
+  }
+  P->MeanRadius /= double(surfels.count);
+  const double meanRadius = P->MeanRadius;
+  if (options.Surface == SurfaceModel::Surfels)
+  {
     // Candidates are refreshed once a point has moved half a mean surfel radius.
     P->Distance = std::make_unique<DiskDistance>(surfels, 0.5 * meanRadius);
   }
@@ -392,29 +466,42 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
     return result;
   }
 
-  // Control points: one round of up-sampling on the graph path, then minimise; the
-  // multi-resolution variant alternates up-sampling and minimisation.
-  const int rounds = o.MultiResolution ? std::max(1, o.MaxRefinements) : 1;
-  double previousLength = std::numeric_limits<double>::infinity();
-  for (int round = 0; round < rounds; ++round)
+  // Control points from the thesis' rules on the graph path, then minimise.
   {
-    {
-      PathEnergy probe(*P->Distance, o.Alpha, o.Beta, path.size());
-      if (!upsample(path, probe, o.CurvatureThreshold, o.DistanceThreshold) && round > 0)
-      {
-        break;
-      }
-    }
+    PathEnergy probe(*P->Distance, o.Alpha, o.Beta, path.size());
+    upsample(path, probe, o.CurvatureThreshold, o.DistanceThreshold);
+  }
+  {
     PathEnergy energy(*P->Distance, o.Alpha, o.Beta, path.size());
     const MinimiseResult m = minimise(energy, path, o.Alpha, o.Tolerance, o.MaxIterations);
-    result.Iterations += m.Iterations;
+    result.Iterations = m.Iterations;
     result.Converged = m.Converged;
-    const double length = polylineLength(path);
-    if (std::abs(previousLength - length) <= o.Tolerance * length)
+  }
+  // Multi-resolution: split where the surface curves, minimise again, and keep the
+  // finer path only while its length grows no more than removing the bias explains.
+  for (int round = 0; o.MultiResolution && round < o.MaxRefinements; ++round)
+  {
+    std::vector<Vec3> finer = path;
+    double predicted = 0;
+    if (!refine(finer, 2.0 * P->MeanRadius, o.CurvatureThreshold * M_PI / 180.0, o.Alpha, predicted))
     {
       break;
     }
-    previousLength = length;
+    PathEnergy energy(*P->Distance, o.Alpha, o.Beta, finer.size());
+    const MinimiseResult m = minimise(energy, finer, o.Alpha, o.Tolerance, o.MaxIterations);
+    const double before = polylineLength(path), after = polylineLength(finer);
+    const double gain = (after - before) / before;
+    if (gain > 2.0 * predicted + 10.0 * o.Tolerance)
+    {
+      break; // the finer path follows surfel noise: keep the coarser one
+    }
+    result.Iterations += m.Iterations;
+    result.Converged = m.Converged;
+    path.swap(finer);
+    if (std::abs(gain) <= o.Tolerance)
+    {
+      break;
+    }
   }
   result.Path = std::move(path);
   result.Length = polylineLength(result.Path);

@@ -40,10 +40,10 @@ struct GeodesicOptions
   GeodesicMethod Method = GeodesicMethod::Energy;
   double Tolerance = 1e-7;          // stop when the relative energy (HP: length) change is below
   int MaxIterations = 500;          // conjugate-gradient iterations (HP: sweeps)
-  double CurvatureThreshold = 1.0;  // degrees: a sharper turn at a vertex adds the midpoints beside it
+  double CurvatureThreshold = 0.5;  // degrees: a sharper turn at a vertex adds the midpoints beside it
   double DistanceThreshold = 1.0;   // k: a midpoint farther than mean + k * sd from the surface is added
-  bool MultiResolution = false;     // thesis 2.4.4: minimise, up-sample, repeat
-  int MaxRefinements = 4;           // up-sampling rounds of the multi-resolution scheme
+  bool MultiResolution = true;      // thesis 2.4.4: minimise, up-sample, repeat (see GeodesicSolver.cpp)
+  int MaxRefinements = 6;           // up-sampling rounds of the multi-resolution scheme
   MlsOptions Mls;
 };
 
