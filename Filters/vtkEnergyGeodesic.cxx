@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkEnergyGeodesic.h"
+
+#include "vtkSurfelKitConversion.h"
+
+#include "common/Error.h"
+#include "common/Validate.h"
+#include "geodesics/GeodesicSolver.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <string>
+#include <utility>
+
+vtkStandardNewMacro(vtkEnergyGeodesic);
+
+namespace
+{
+const char* const Who = "Energy Geodesic";
+
+// Polylines with their per-path arrays, filled path by path and then moved into a
+// vtkPolyData: the same layout serves the geodesics and the initial paths.
+struct PolylineBuilder
+{
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkCellArray> Lines;
+  vtkNew<vtkDoubleArray> Length;
+
+  PolylineBuilder()
+  {
+    this->Points->SetDataTypeToDouble(); // paths leave the float surfel centres
+    this->Length->SetName("Length");
+  }
+
+  void add(const std::vector<Eigen::Vector3d>& path, double length)
+  {
+    this->Lines->InsertNextCell(static_cast<vtkIdType>(path.size()));
+    for (const Eigen::Vector3d& p : path)
+    {
+      this->Lines->InsertCellPoint(this->Points->InsertNextPoint(p.x(), p.y(), p.z()));
+    }
+    this->Length->InsertNextValue(length);
+  }
+
+  // Length goes to the field data (the documented path contract, one tuple per path)
+  // and to the cell data (so paths can be coloured by it).
+  void fill(vtkPolyData* output)
+  {
+    output->SetPoints(this->Points);
+    output->SetLines(this->Lines);
+    output->GetFieldData()->AddArray(this->Length);
+    output->GetCellData()->AddArray(this->Length);
+  }
+};
+
+void checkId(vtkIdType id, vtkIdType count, const char* which)
+{
+  if (id < 0 || id >= count)
+  {
+    throw surfelkit::Error(std::string(which) + " id " + std::to_string(id) + " is out of range: the input has " +
+      std::to_string(count) + " surfels (ids 0.." + std::to_string(count - 1) + ").");
+  }
+}
+} // namespace
+
+vtkEnergyGeodesic::vtkEnergyGeodesic()
+{
+  this->SetNumberOfOutputPorts(2);
+  // One source of truth for the defaults: Core's options.
+  const surfelkit::GeodesicOptions defaults;
+  this->Alpha = defaults.Alpha;
+  this->Beta = defaults.Beta;
+  this->SurfaceModel = defaults.Surface == surfelkit::SurfaceModel::MLS ? MLS : SURFELS;
+  this->Method = defaults.Method == surfelkit::GeodesicMethod::HoferPottmann ? HOFER_POTTMANN : ENERGY;
+  this->Tolerance = defaults.Tolerance;
+  this->MaxIterations = defaults.MaxIterations;
+  this->CurvatureThreshold = defaults.CurvatureThreshold;
+  this->DistanceThreshold = defaults.DistanceThreshold;
+  this->MultiResolution = defaults.MultiResolution;
+  this->MaxRefinements = defaults.MaxRefinements;
+  this->MlsBandwidth = defaults.Mls.BandwidthFactor;
+}
+
+vtkEnergyGeodesic::~vtkEnergyGeodesic() = default;
+
+void vtkEnergyGeodesic::AddIdPair(vtkIdType start, vtkIdType end)
+{
+  this->IdPairs.push_back(start);
+  this->IdPairs.push_back(end);
+  this->Modified();
+}
+
+void vtkEnergyGeodesic::RemoveAllIdPairs()
+{
+  if (!this->IdPairs.empty())
+  {
+    this->IdPairs.clear();
+    this->Modified();
+  }
+}
+
+int vtkEnergyGeodesic::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* initialOutput = vtkPolyData::GetData(outputVector, 1);
+
+  surfelkit::GeodesicOptions options;
+  options.Alpha = this->Alpha;
+  options.Beta = this->Beta;
+  options.Surface = this->SurfaceModel == MLS ? surfelkit::SurfaceModel::MLS : surfelkit::SurfaceModel::Surfels;
+  options.Method =
+    this->Method == HOFER_POTTMANN ? surfelkit::GeodesicMethod::HoferPottmann : surfelkit::GeodesicMethod::Energy;
+  options.Tolerance = this->Tolerance;
+  options.MaxIterations = this->MaxIterations;
+  options.CurvatureThreshold = this->CurvatureThreshold;
+  options.DistanceThreshold = this->DistanceThreshold;
+  options.MultiResolution = this->MultiResolution;
+  options.MaxRefinements = this->MaxRefinements;
+  options.Mls.BandwidthFactor = this->MlsBandwidth;
+
+  try
+  {
+    std::vector<std::pair<vtkIdType, vtkIdType>> pairs;
+    if (this->IdPairs.empty())
+    {
+      pairs.emplace_back(this->StartId, this->EndId);
+    }
+    for (std::size_t i = 0; i + 1 < this->IdPairs.size(); i += 2)
+    {
+      pairs.emplace_back(this->IdPairs[i], this->IdPairs[i + 1]);
+    }
+
+    vtkSurfelKitConversion::BorrowedSurfels surfels;
+    vtkSurfelKitConversion::Borrow(input, surfels);
+    surfelkit::requirePoints(surfels.View, Who);
+    surfelkit::requireNormals(surfels.View, Who);
+    surfelkit::requireRadii(surfels.View, Who);
+    // Ids are checked here, before the narrowing to Core's 32-bit ids could wrap a
+    // negative or huge id into a valid one, and before the (costly) solver is built.
+    const vtkIdType n = input->GetNumberOfPoints();
+    for (const auto& [start, end] : pairs)
+    {
+      checkId(start, n, "start");
+      checkId(end, n, "end");
+    }
+
+    // The eSIG, kd-tree and MLS surface depend only on the input and the options,
+    // which are fixed during this update: build them once for all pairs.
+    surfelkit::GeodesicSolver solver(surfels.View, options);
+    const double setupShare = 0.1;
+    this->UpdateProgress(setupShare);
+
+    PolylineBuilder geodesics, initial;
+    vtkNew<vtkDoubleArray> initialLength;
+    initialLength->SetName("InitialLength");
+    vtkNew<vtkIntArray> iterations;
+    iterations->SetName("Iterations");
+    vtkNew<vtkUnsignedCharArray> converged;
+    converged->SetName("Converged");
+    vtkNew<vtkIdTypeArray> startIds, endIds;
+    startIds->SetName("StartId");
+    endIds->SetName("EndId");
+
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+    {
+      // ParaView's abort button stops a long batch; the paths done so far are kept.
+      if (this->GetAbortExecute())
+      {
+        break;
+      }
+      const auto [start, end] = pairs[k];
+      const surfelkit::GeodesicResult result =
+        solver.solve(static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(end));
+      geodesics.add(result.Path, result.Length);
+      initial.add(result.InitialPath, result.InitialLength);
+      initialLength->InsertNextValue(result.InitialLength);
+      iterations->InsertNextValue(result.Iterations);
+      converged->InsertNextValue(result.Converged ? 1 : 0);
+      startIds->InsertNextValue(start);
+      endIds->InsertNextValue(end);
+      this->UpdateProgress(setupShare + (1.0 - setupShare) * double(k + 1) / double(pairs.size()));
+    }
+
+    geodesics.fill(output);
+    output->GetFieldData()->AddArray(initialLength);
+    output->GetCellData()->AddArray(initialLength);
+    output->GetCellData()->AddArray(iterations);
+    output->GetCellData()->AddArray(converged);
+    output->GetCellData()->AddArray(startIds);
+    output->GetCellData()->AddArray(endIds);
+    initial.fill(initialOutput);
+  }
+  catch (const surfelkit::Error& error)
+  {
+    // Core's input checks already name the filter; its other messages do not.
+    const std::string text = error.what();
+    vtkErrorMacro(<< (text.rfind(Who, 0) == 0 ? text : std::string(Who) + ": " + text));
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkEnergyGeodesic::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "StartId: " << this->StartId << "\n";
+  os << indent << "EndId: " << this->EndId << "\n";
+  os << indent << "IdPairs:";
+  for (std::size_t i = 0; i + 1 < this->IdPairs.size(); i += 2)
+  {
+    os << " (" << this->IdPairs[i] << ", " << this->IdPairs[i + 1] << ")";
+  }
+  os << "\n" << indent << "Alpha: " << this->Alpha << "\n";
+  os << indent << "Beta: " << this->Beta << "\n";
+  os << indent << "SurfaceModel: " << (this->SurfaceModel == MLS ? "MLS" : "Surfels") << "\n";
+  os << indent << "Method: " << (this->Method == HOFER_POTTMANN ? "Hofer-Pottmann" : "Energy") << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "CurvatureThreshold: " << this->CurvatureThreshold << "\n";
+  os << indent << "DistanceThreshold: " << this->DistanceThreshold << "\n";
+  os << indent << "MultiResolution: " << this->MultiResolution << "\n";
+  os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
+  os << indent << "MlsBandwidth: " << this->MlsBandwidth << "\n";
+}

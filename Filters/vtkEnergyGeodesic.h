@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkEnergyGeodesic
+ * @brief   accurate geodesics between surfels: energy-minimising piecewise-linear paths
+ *
+ * Computes the geodesic between two surfels of the input (thesis section 2.4). The eSIG
+ * shortest path is the initial path; its interior points then move to minimise
+ *
+ *   E(P) = sum |v_{i+1} - v_i|^2 + Alpha sum d^2(v_i) + Beta sum d^4(m_i) / |v_{i+1} - v_i|^2
+ *
+ * where d is the distance to the surface model (SurfaceModel: the nearest surfel disk,
+ * or the MLS surface) and m_i are the segment midpoints, by Polak-Ribiere conjugate
+ * gradients. Control points are added at midpoints where the path turns by more than
+ * CurvatureThreshold or a midpoint lies farther from the surface than DistanceThreshold
+ * standard deviations above the mean. Method Hofer-Pottmann runs the baseline of Hofer
+ * and Pottmann on the MLS surface from the same initial path instead.
+ *
+ * One pair (StartId, EndId) or a batch (AddIdPair; a non-empty batch replaces
+ * StartId/EndId). The surface model is built once per update and shared by the pairs.
+ *
+ * Output port 0: one polyline per pair (in order), with the field arrays `Length` and
+ * `InitialLength` (one tuple per pair) and the cell arrays `Length`, `InitialLength`,
+ * `Iterations`, `Converged`, `StartId` and `EndId`.
+ * Output port 1: the eSIG initial paths as polylines, with `Length` as field and cell
+ * array.
+ *
+ * Input: a surfel set (points with `Normals` and `Radius` point arrays). Ids out of
+ * range, start and end in different components of the eSIG, an empty input or missing
+ * normals or radii are errors.
+ *
+ * @sa vtkGraphGeodesics vtkSurfelGraph
+ */
+#ifndef vtkEnergyGeodesic_h
+#define vtkEnergyGeodesic_h
+
+#include "SurfelKitFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+#include <vector>
+
+class SURFELKITFILTERS_EXPORT vtkEnergyGeodesic : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkEnergyGeodesic* New();
+  vtkTypeMacro(vtkEnergyGeodesic, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Values of SurfaceModel.
+  enum SurfaceModels
+  {
+    SURFELS = 0, ///< distance to the nearest surfel disk
+    MLS = 1      ///< distance to the MLS projection
+  };
+
+  /// Values of Method.
+  enum Methods
+  {
+    ENERGY = 0,        ///< energy minimisation (this thesis)
+    HOFER_POTTMANN = 1 ///< the Hofer-Pottmann baseline on the MLS surface
+  };
+
+  ///@{
+  /**
+   * Point ids of the start and end surfel (defaults 0 and 1). Used when no id pairs
+   * are given.
+   */
+  vtkSetMacro(StartId, vtkIdType);
+  vtkGetMacro(StartId, vtkIdType);
+  vtkSetMacro(EndId, vtkIdType);
+  vtkGetMacro(EndId, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * A batch of (start, end) pairs, one output polyline each; when non-empty it
+   * replaces StartId/EndId.
+   */
+  void AddIdPair(vtkIdType start, vtkIdType end);
+  void RemoveAllIdPairs();
+  int GetNumberOfIdPairs() const { return static_cast<int>(this->IdPairs.size() / 2); }
+  ///@}
+
+  ///@{
+  /**
+   * alpha: weight of the squared distances of the path points to the surface
+   * (thesis: 0.7).
+   */
+  vtkSetClampMacro(Alpha, double, 0.0, 1e6);
+  vtkGetMacro(Alpha, double);
+  ///@}
+
+  ///@{
+  /**
+   * beta: weight of the midpoint term d^4(m_i) / |v_{i+1} - v_i|^2 (thesis: 0.7).
+   */
+  vtkSetClampMacro(Beta, double, 0.0, 1e6);
+  vtkGetMacro(Beta, double);
+  ///@}
+
+  ///@{
+  /**
+   * The surface the distance d refers to: SURFELS (nearest surfel disk, default) or
+   * MLS (the moving-least-squares projection). Ignored by HOFER_POTTMANN, which always
+   * works on the MLS surface.
+   */
+  vtkSetClampMacro(SurfaceModel, int, SURFELS, MLS);
+  vtkGetMacro(SurfaceModel, int);
+  ///@}
+
+  ///@{
+  /**
+   * ENERGY (default) or HOFER_POTTMANN (the baseline).
+   */
+  vtkSetClampMacro(Method, int, ENERGY, HOFER_POTTMANN);
+  vtkGetMacro(Method, int);
+  ///@}
+
+  ///@{
+  /**
+   * Stop when the relative change of the energy (Hofer-Pottmann: of the length) falls
+   * below this (default 1e-7).
+   */
+  vtkSetClampMacro(Tolerance, double, 0.0, 1.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Cap on conjugate-gradient iterations (Hofer-Pottmann: sweeps), default 500.
+   */
+  vtkSetClampMacro(MaxIterations, int, 1, 1000000);
+  vtkGetMacro(MaxIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Degrees: a sharper turn of the path at a vertex adds control points at the
+   * midpoints beside it; the multi-resolution rounds split where the path turns by
+   * more than this over a window of two mean surfel radii (default 0.5).
+   */
+  vtkSetClampMacro(CurvatureThreshold, double, 0.0, 180.0);
+  vtkGetMacro(CurvatureThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * k: a midpoint farther from the surface than mean + k * standard deviation of the
+   * midpoint distances gets a control point (default 1).
+   */
+  vtkSetClampMacro(DistanceThreshold, double, 0.0, 1e6);
+  vtkGetMacro(DistanceThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Thesis 2.4.4: minimise, add control points where the path curves, minimise again,
+   * up to MaxRefinements rounds; a finer path is kept only while it does not start to
+   * follow surfel noise (default on).
+   */
+  vtkSetMacro(MultiResolution, bool);
+  vtkGetMacro(MultiResolution, bool);
+  vtkBooleanMacro(MultiResolution, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Up-sampling rounds of the multi-resolution scheme (default 6).
+   */
+  vtkSetClampMacro(MaxRefinements, int, 0, 100);
+  vtkGetMacro(MaxRefinements, int);
+  ///@}
+
+  ///@{
+  /**
+   * MLS bandwidth h as a multiple of the mean surfel radius (default 2).
+   */
+  vtkSetClampMacro(MlsBandwidth, double, 1e-3, 1e3);
+  vtkGetMacro(MlsBandwidth, double);
+  ///@}
+
+protected:
+  vtkEnergyGeodesic();
+  ~vtkEnergyGeodesic() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkIdType StartId = 0;
+  vtkIdType EndId = 1;
+  std::vector<vtkIdType> IdPairs; // start, end, start, end, ...
+  // Defaults are those of surfelkit::GeodesicOptions (the constructor copies them).
+  double Alpha;
+  double Beta;
+  int SurfaceModel;
+  int Method;
+  double Tolerance;
+  int MaxIterations;
+  double CurvatureThreshold;
+  double DistanceThreshold;
+  bool MultiResolution;
+  int MaxRefinements;
+  double MlsBandwidth;
+
+private:
+  vtkEnergyGeodesic(const vtkEnergyGeodesic&) = delete;
+  void operator=(const vtkEnergyGeodesic&) = delete;
+};
+
+#endif

@@ -1,0 +1,120 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="EnergyGeodesic" class="vtkEnergyGeodesic" label="Energy Geodesic">
+      <Documentation
+        short_help="Accurate geodesics between surfels by energy minimisation."
+        long_help="Geodesic polylines between pairs of surfels: the eSIG shortest path, refined by minimising length plus distance-to-surface terms.">
+        The accurate geodesics of thesis section 2.4. Starting from the eSIG shortest path
+        between the start and end surfel, the interior points of a piecewise-linear path
+        move to minimise E = sum |v_(i+1) - v_i|^2 + alpha sum d^2(v_i) + beta sum
+        d^4(m_i) / |v_(i+1) - v_i|^2, where d is the distance to the surface model (the
+        nearest surfel disk, or the MLS surface) and m_i are the segment midpoints;
+        control points are added where the path turns sharply or a midpoint lies far
+        from the surface. Method Hofer-Pottmann runs that baseline on the MLS surface
+        instead. The first output holds one polyline per pair with the field arrays
+        Length and InitialLength (one tuple per pair, in order) and the cell arrays
+        Length, InitialLength, Iterations, Converged, StartId and EndId; the second
+        output holds the eSIG initial paths with Length, so both can be shown together.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A surfel set: points with Normals and Radius point arrays.</Documentation>
+      </InputProperty>
+      <OutputPort name="Geodesic" index="0" />
+      <OutputPort name="Initial Path" index="1" />
+      <IdTypeVectorProperty name="StartId" command="SetStartId" number_of_elements="1" default_values="0">
+        <Documentation>Point id of the surfel the geodesic starts at (used when IdPairs is empty).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="EndId" command="SetEndId" number_of_elements="1" default_values="1">
+        <Documentation>Point id of the surfel the geodesic ends at (used when IdPairs is empty).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="IdPairs" command="AddIdPair" clean_command="RemoveAllIdPairs"
+        repeat_command="1" number_of_elements_per_command="2" number_of_elements="0">
+        <Documentation>A batch of (start, end) point-id pairs, one polyline each; when given, they replace StartId and EndId.</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Energy" />
+          <Entry value="1" text="Hofer-Pottmann" />
+        </EnumerationDomain>
+        <Documentation>Energy: the energy minimisation of the thesis. Hofer-Pottmann: the baseline that moves each vertex towards the midpoint of its neighbours in the tangent plane of the MLS surface and projects it back.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SurfaceModel" command="SetSurfaceModel" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Surfels" />
+          <Entry value="1" text="MLS" />
+        </EnumerationDomain>
+        <Documentation>The surface the distance d refers to: Surfels (the nearest surfel disk) or MLS (the projection onto the moving-least-squares surface). Hofer-Pottmann always uses the MLS surface.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.7">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>alpha: weight of the squared distances of the path points to the surface (thesis: 0.7).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="0.7">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>beta: weight of the midpoint term d^4(m_i) / |v_(i+1) - v_i|^2, which keeps segments from cutting through the surface (thesis: 0.7).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-7"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Stop when the relative change of the energy (Hofer-Pottmann: of the length) falls below this.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="500"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>Cap on the conjugate-gradient iterations (Hofer-Pottmann: sweeps); the cell array Converged tells whether the tolerance was reached first.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CurvatureThreshold" command="SetCurvatureThreshold" number_of_elements="1"
+        default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>Degrees: where the path turns more sharply at a vertex, control points are added at the midpoints beside it; the multi-resolution rounds split where it turns by more than this over two mean surfel radii.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DistanceThreshold" command="SetDistanceThreshold" number_of_elements="1"
+        default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>k: a midpoint farther from the surface than the mean plus k standard deviations of the midpoint distances gets a control point.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MultiResolution" command="SetMultiResolution" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Thesis 2.4.4: minimise, add control points where the path curves, and minimise again, up to MaxRefinements rounds; a finer path is kept only while it does not start following surfel noise.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxRefinements" command="SetMaxRefinements" number_of_elements="1" default_values="6"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>Up-sampling rounds of the multi-resolution scheme.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="MultiResolution" value="1" /></Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MlsBandwidth" command="SetMlsBandwidth" number_of_elements="1" default_values="2"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="1000" />
+        <Documentation>Bandwidth h of the MLS surface's Gaussian weights as a multiple of the mean surfel radius (used by SurfaceModel MLS and by Hofer-Pottmann).</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Energy">
+        <Property name="Alpha" />
+        <Property name="Beta" />
+      </PropertyGroup>
+      <PropertyGroup label="Convergence and refinement">
+        <Property name="Tolerance" />
+        <Property name="MaxIterations" />
+        <Property name="CurvatureThreshold" />
+        <Property name="DistanceThreshold" />
+        <Property name="MultiResolution" />
+        <Property name="MaxRefinements" />
+        <Property name="MlsBandwidth" />
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="SurfelKit" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

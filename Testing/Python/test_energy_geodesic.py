@@ -1,0 +1,123 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""pvpython test of the Energy Geodesic proxy: every SurfaceModel x Method against the
+exact great-circle distance, batches of id pairs, the trivial path and bad input."""
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403
+
+import surfelkit_testing as skt
+
+skt.load_plugin(globals())
+
+sphere = SurfelSphere(SubdivisionLevel=5)  # 4,098 surfels on the unit sphere
+points = np.asarray(skt.fetch(sphere).GetPoints().GetData())
+unit = points / np.linalg.norm(points, axis=1)[:, None]
+n = len(unit)
+assert n == 4098, n
+
+
+def exact(a, b):
+    return float(np.arccos(np.clip(unit[a] @ unit[b], -1.0, 1.0)))
+
+
+# Two surfels about 90 degrees apart in generic directions. Not along an octahedron
+# edge (e.g. from surfel 0): there the eSIG path is a chordal polyline of the great
+# circle itself, shorter than the arc, and the geodesic rightly comes out longer than it.
+a_dir = np.array([1.0, 2.0, 3.0]) / np.linalg.norm([1.0, 2.0, 3.0])
+start = int(np.argmax(unit @ a_dir))
+b_dir = np.cross(unit[start], [3.0, -1.0, 2.0])
+b_dir /= np.linalg.norm(b_dir)
+end = int(np.argmax(unit @ b_dir))
+assert abs(exact(start, end) - np.pi / 2) < 0.05, exact(start, end)
+
+
+def field(data, name, i=0):
+    array = data.GetFieldData().GetArray(name)
+    assert array is not None, "field array %r is missing" % name
+    return array.GetValue(i)
+
+
+def endpoints_match(line, a, b):
+    """The first and last polyline points are the start and end surfel centres."""
+    cell = line.GetCell(0)
+    first = np.asarray(line.GetPoint(cell.GetPointId(0)))
+    last = np.asarray(line.GetPoint(cell.GetPointId(cell.GetNumberOfPoints() - 1)))
+    return np.allclose(first, points[a], atol=1e-6) and np.allclose(last, points[b], atol=1e-6)
+
+
+# The MLS operator (Gaussian-weighted average position and normal, h = MlsBandwidth x
+# mean radius) is not interpolating: on the unit sphere its surface is the sphere of
+# radius 1 - h^2 / 2 (Core's MlsSurface test). Paths on it (Energy on MLS, and
+# Hofer-Pottmann always) are held to 0.5 % of the geodesic of that sphere; with the
+# default bandwidth at this sampling the shrinkage alone is 0.72 %, so 0.5 % of the
+# unit sphere's distance is out of their reach and only the surfel model is held to it.
+radius = np.asarray(skt.point_array(skt.fetch(sphere), "Radius"))
+h = 2.0 * float(radius.mean())  # MlsBandwidth default 2
+mls_scale = 1.0 - h * h / 2.0
+
+for model in ("Surfels", "MLS"):
+    for method in ("Energy", "Hofer-Pottmann"):
+        geo = EnergyGeodesic(Input=sphere, StartId=start, EndId=end, SurfaceModel=model, Method=method)
+        path = skt.fetch(geo, 0)
+        initial = skt.fetch(geo, 1)
+        length = field(path, "Length")
+        initial_length = field(path, "InitialLength")
+        on_mls = model == "MLS" or method == "Hofer-Pottmann"
+        g = exact(start, end) * (mls_scale if on_mls else 1.0)
+        rel = abs(length - g) / g
+        label = "%s/%s: length %.6f expected %.6f (unit sphere %.6f) initial %.6f" % (
+            model, method, length, g, exact(start, end), initial_length)
+        assert rel < 0.005, label
+        assert length <= initial_length, label
+        assert path.GetNumberOfLines() == 1 and initial.GetNumberOfLines() == 1, label
+        assert endpoints_match(path, start, end) and endpoints_match(initial, start, end), label
+        # The initial path on port 1 is the eSIG path the geodesic started from.
+        assert abs(field(initial, "Length") - initial_length) < 1e-9, label
+        assert path.GetCellData().GetArray("Length").GetValue(0) == length, label
+        assert path.GetCellData().GetArray("Iterations").GetValue(0) > 0, label
+        print(label)
+
+# A batch: one polyline and one Length tuple per pair, in order; StartId/EndId ignored.
+pairs = [(start, end), (10, 2000), (4097, 33)]
+batch = EnergyGeodesic(Input=sphere, StartId=5, EndId=6, IdPairs=[i for p in pairs for i in p])
+out = skt.fetch(batch, 0)
+init = skt.fetch(batch, 1)
+assert out.GetNumberOfLines() == 3 and init.GetNumberOfLines() == 3, (out.GetNumberOfLines(), init.GetNumberOfLines())
+lengths = out.GetFieldData().GetArray("Length")
+assert lengths.GetNumberOfTuples() == 3 and out.GetFieldData().GetArray("InitialLength").GetNumberOfTuples() == 3
+for k, (a, b) in enumerate(pairs):
+    assert abs(lengths.GetValue(k) - exact(a, b)) < 0.005 * exact(a, b), (k, lengths.GetValue(k), exact(a, b))
+    assert out.GetCellData().GetArray("StartId").GetValue(k) == a
+    assert out.GetCellData().GetArray("EndId").GetValue(k) == b
+# Clearing the batch brings StartId/EndId back.
+batch.IdPairs = []
+assert skt.fetch(batch, 0).GetNumberOfLines() == 1
+assert abs(field(skt.fetch(batch, 0), "Length") - exact(5, 6)) < 0.005 * exact(5, 6)
+
+# Identical start and end: the path is that one surfel, of length 0.
+same = skt.fetch(EnergyGeodesic(Input=sphere, StartId=7, EndId=7), 0)
+assert field(same, "Length") == 0.0 and field(same, "InitialLength") == 0.0
+
+# Bad input: one clear error naming the problem.
+text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=5000).UpdatePipeline())
+assert "end id 5000 is out of range" in text, text
+text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=-1, EndId=3).UpdatePipeline())
+assert "start id -1 is out of range" in text, text
+text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, IdPairs=[0, 1, 2, 9999]).UpdatePipeline())
+assert "end id 9999 is out of range" in text, text
+
+# Two disjoint sheets: no geodesic joins them.
+two = AppendDatasets(Input=[SurfelPlane(), Transform(Input=SurfelPlane())])
+two.Input[1].Transform.Translate = [5, 0, 0]
+sheets = ExtractSurface(Input=two)
+half = skt.fetch(sheets).GetNumberOfPoints() // 2
+text = skt.expect_error(lambda: EnergyGeodesic(Input=sheets, StartId=0, EndId=half + 3).UpdatePipeline())
+assert "different components" in text, text
+
+# Points without normals or radii are not surfels.
+no_normals = PassArrays(Input=sphere, PointDataArrays=["Radius"])
+text = skt.expect_error(lambda: EnergyGeodesic(Input=no_normals, StartId=0, EndId=1).UpdatePipeline())
+assert "normals" in text.lower(), text
+no_radii = PassArrays(Input=sphere, PointDataArrays=["Normals"])
+text = skt.expect_error(lambda: EnergyGeodesic(Input=no_radii, StartId=0, EndId=1).UpdatePipeline())
+assert "radi" in text.lower(), text
+print("ok")
