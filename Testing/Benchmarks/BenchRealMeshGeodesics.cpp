@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Accurate geodesics on real triangle meshes (issue 3): surfels at the mesh vertices,
+// scored against CGAL's exact polyhedral geodesic distances.
+//
+//   ExactMeshGeodesics MESH.off > MESH.tsv          (built only when CGAL is found)
+//   BenchRealMeshGeodesics MESH.off MESH.tsv [MESH2.off MESH2.tsv ...]
+//
+// The ground truth comes from a separate program so that this benchmark links only
+// SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
+// (vertex ids in file order).
+//
+// Two surfel sets per mesh:
+//  - "mesh": normal = area-weighted average of the incident face normals, radius = the
+//    longest incident edge (the rule of the analytic generators: a disk reaches all its
+//    neighbours, so the disks of a triangle cover it);
+//  - "estimated": Core's estimateSurfels on the vertex positions alone (PCA normals,
+//    covering radii), as for a scan without connectivity.
+// Per set, EG = |g* - g| / g against the exact distance g for the eSIG initial path
+// (Dijkstra) and for Energy on surfels: RMS and mean signed error in percent, mean time
+// per path. Prints one JSON object; progress to stderr.
+#include "common/Error.h"
+#include "geodesics/GeodesicSolver.h"
+#include "io/OffIO.h"
+#include "normals/EstimateSurfels.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace surfelkit;
+using Vec3 = Eigen::Vector3d;
+
+namespace
+{
+struct ExactPair
+{
+  std::uint32_t Source = 0, Target = 0;
+  double Distance = 0;
+};
+
+std::vector<ExactPair> readExact(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw Error("cannot open " + path);
+  }
+  std::vector<ExactPair> pairs;
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.empty() || line[0] == '#' || line.rfind("source", 0) == 0)
+    {
+      continue;
+    }
+    std::istringstream row(line);
+    ExactPair p;
+    if (!(row >> p.Source >> p.Target >> p.Distance))
+    {
+      throw Error(path + ": bad row '" + line + "'");
+    }
+    pairs.push_back(p);
+  }
+  return pairs;
+}
+
+// Surfels from the mesh itself (see the header comment for the rules).
+SurfelSet meshSurfels(const SurfelSet& mesh)
+{
+  const std::size_t n = mesh.size();
+  std::vector<Vec3> normal(n, Vec3::Zero());
+  std::vector<double> radius(n, 0.0);
+  auto p = [&](std::int64_t i) { return Vec3(mesh.points[3 * i], mesh.points[3 * i + 1], mesh.points[3 * i + 2]); };
+  for (std::size_t f = 0; f < mesh.faceCount(); ++f)
+  {
+    const std::int64_t begin = mesh.faceOffsets[f], end = mesh.faceOffsets[f + 1];
+    // Fan triangles of a polygon; the cross product's length is twice the area, which
+    // is the weight.
+    for (std::int64_t k = begin + 1; k + 1 < end; ++k)
+    {
+      const std::int64_t a = mesh.faceIndices[begin], b = mesh.faceIndices[k], c = mesh.faceIndices[k + 1];
+      const Vec3 w = (p(b) - p(a)).cross(p(c) - p(a));
+      normal[a] += w;
+      normal[b] += w;
+      normal[c] += w;
+    }
+    for (std::int64_t k = begin; k < end; ++k)
+    {
+      const std::int64_t a = mesh.faceIndices[k], b = mesh.faceIndices[k + 1 < end ? k + 1 : begin];
+      const double l = (p(a) - p(b)).norm();
+      radius[a] = std::max(radius[a], l);
+      radius[b] = std::max(radius[b], l);
+    }
+  }
+  SurfelSet s;
+  s.points = mesh.points;
+  s.normals.resize(3 * n);
+  s.radii.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (radius[i] <= 0 || normal[i].norm() <= 0)
+    {
+      throw Error("vertex " + std::to_string(i) + " belongs to no (non-degenerate) face: no surfel for it");
+    }
+    const Vec3 u = normal[i].normalized();
+    s.normals[3 * i] = float(u.x());
+    s.normals[3 * i + 1] = float(u.y());
+    s.normals[3 * i + 2] = float(u.z());
+    s.radii[i] = float(radius[i]);
+  }
+  return s;
+}
+
+double seconds(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Errors
+{
+  double Sum2 = 0, Sum = 0, Max = 0, Time = 0;
+  int Count = 0;
+  void add(double computed, double exact, double t)
+  {
+    const double e = (computed - exact) / exact;
+    Sum2 += e * e;
+    Sum += e;
+    Max = std::max(Max, std::abs(e));
+    Time += t;
+    ++Count;
+  }
+  std::string json() const
+  {
+    std::ostringstream o;
+    o.precision(4);
+    o << "{\"EG_percent\": " << 100 * std::sqrt(Sum2 / std::max(1, Count)) << ", \"mean_signed_percent\": "
+      << 100 * Sum / std::max(1, Count) << ", \"max_EG_percent\": " << 100 * Max;
+    if (Time > 0)
+    {
+      o << ", \"ms_per_path\": " << 1e3 * Time / std::max(1, Count);
+    }
+    o << "}";
+    return o.str();
+  }
+};
+
+std::string scoreSet(const std::string& name, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  GeodesicSolver solver(surfels.view());
+  const double setup = seconds(t0);
+  // A graph path of chords is a little shorter than the polyhedral geodesic wherever
+  // it skips curvature or fine relief, but one 5 % or more shorter must use an eSIG
+  // edge across a gap the mesh does not bridge (e.g. between an elephant's trunk and
+  // leg). Such pairs measure the graph's topology, not the path optimisation, so the
+  // others are also scored apart.
+  Errors dijkstra, energy, dijkstraClean, energyClean;
+  int failed = 0, shortcuts = 0;
+  for (const ExactPair& p : pairs)
+  {
+    const auto t1 = std::chrono::steady_clock::now();
+    try
+    {
+      const GeodesicResult r = solver.solve(p.Source, p.Target);
+      const double t = seconds(t1);
+      // The initial path is the eSIG search inside solve(); its time is not split out
+      // (BenchGraphGeodesics times the search alone).
+      dijkstra.add(r.InitialLength, p.Distance, 0.0);
+      energy.add(r.Length, p.Distance, t);
+      if (r.InitialLength < 0.95 * p.Distance)
+      {
+        ++shortcuts;
+      }
+      else
+      {
+        dijkstraClean.add(r.InitialLength, p.Distance, 0.0);
+        energyClean.add(r.Length, p.Distance, t);
+      }
+    }
+    catch (const Error& e)
+    {
+      // E.g. a pair the eSIG splits into two components although the mesh joins them.
+      std::fprintf(stderr, "  %s %u-%u: %s\n", name.c_str(), p.Source, p.Target, e.what());
+      ++failed;
+    }
+  }
+  std::ostringstream o;
+  o << "\"" << name << "\": {\"setup_s\": " << setup << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
+    << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
+    << ", \"dijkstra_over_energy_EG\": "
+    << (energy.Sum2 > 0 ? std::sqrt(dijkstra.Sum2 / energy.Sum2) : std::numeric_limits<double>::infinity())
+    << ", \"shortcut_pairs\": " << shortcuts << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
+    << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}}";
+  std::fprintf(stderr, "  %s: Dijkstra EG %.3f %%, Energy EG %.3f %%\n", name.c_str(),
+    100 * std::sqrt(dijkstra.Sum2 / std::max(1, dijkstra.Count)), 100 * std::sqrt(energy.Sum2 / std::max(1, energy.Count)));
+  return o.str();
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 3 || (argc - 1) % 2 != 0)
+  {
+    std::fprintf(stderr, "usage: %s MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n", argv[0]);
+    return 2;
+  }
+  std::vector<std::string> rows;
+  for (int i = 1; i + 1 < argc; i += 2)
+  {
+    const std::string meshFile = argv[i], exactFile = argv[i + 1];
+    std::fprintf(stderr, "BenchRealMeshGeodesics: %s\n", meshFile.c_str());
+    try
+    {
+      const SurfelSet mesh = readOff(meshFile);
+      const std::vector<ExactPair> pairs = readExact(exactFile);
+      for (const ExactPair& p : pairs)
+      {
+        if (p.Source >= mesh.size() || p.Target >= mesh.size())
+        {
+          throw Error(exactFile + " names vertex ids beyond the " + std::to_string(mesh.size()) +
+            " vertices of " + meshFile + ": not its ground truth");
+        }
+      }
+      Eigen::AlignedBox3d box;
+      for (std::size_t k = 0; k < mesh.size(); ++k)
+      {
+        box.extend(Vec3(mesh.points[3 * k], mesh.points[3 * k + 1], mesh.points[3 * k + 2]));
+      }
+      SurfelSet cloud;
+      cloud.points = mesh.points;
+      std::ostringstream o;
+      const std::string base = meshFile.substr(meshFile.find_last_of('/') + 1);
+      o << "{\"mesh\": \"" << base << "\", \"vertices\": " << mesh.size() << ", \"faces\": " << mesh.faceCount()
+        << ", \"bbox_diagonal\": " << box.diagonal().norm() << ",\n      " << scoreSet("mesh_surfels", meshSurfels(mesh), pairs)
+        << ",\n      " << scoreSet("estimated_surfels", estimateSurfels(cloud.view()), pairs) << "}";
+      rows.push_back(o.str());
+    }
+    catch (const Error& e)
+    {
+      std::fprintf(stderr, "  skipped: %s\n", e.what());
+      // Said in the JSON, not dropped: e.g. cow.off has duplicate vertices, which the eSIG rejects.
+      std::string reason = e.what();
+      std::replace(reason.begin(), reason.end(), '"', '\'');
+      rows.push_back("{\"mesh\": \"" + meshFile.substr(meshFile.find_last_of('/') + 1) + "\", \"skipped\": \"" +
+        reason + "\"}");
+    }
+  }
+  std::printf("{\n  \"benchmark\": \"real_mesh_geodesics\",\n  \"ground_truth\": \"CGAL Surface_mesh_shortest_path "
+              "(exact polyhedral geodesics)\",\n  \"notes\": \"EG = RMS of (g* - g) / g in percent over the pairs; "
+              "mean_signed < 0: shorter than the polyhedral geodesic\",\n  \"meshes\": [\n");
+  for (std::size_t i = 0; i < rows.size(); ++i)
+  {
+    std::printf("    %s%s\n", rows[i].c_str(), i + 1 < rows.size() ? "," : "");
+  }
+  std::printf("  ]\n}\n");
+  return 0;
+}
