@@ -44,15 +44,8 @@ def endpoints_match(line, a, b):
     return np.allclose(first, points[a], atol=1e-6) and np.allclose(last, points[b], atol=1e-6)
 
 
-# The MLS operator (Gaussian-weighted average position and normal, h = MlsBandwidth x
-# mean radius) is not interpolating: on the unit sphere its surface is the sphere of
-# radius 1 - h^2 / 2 (Core's MlsSurface test). Paths on it (Energy on MLS, and
-# Hofer-Pottmann always) are held to 0.5 % of the geodesic of that sphere; with the
-# default bandwidth at this sampling the shrinkage alone is 0.72 %, so 0.5 % of the
-# unit sphere's distance is out of their reach and only the surfel model is held to it.
-radius = np.asarray(skt.point_array(skt.fetch(sphere), "Radius"))
-h = 2.0 * float(radius.mean())  # MlsBandwidth default 2
-mls_scale = 1.0 - h * h / 2.0
+# The MLS surface fits spheres locally (Core's MlsSurface test), so every model and
+# method is held to 0.5 % of the unit sphere's geodesic.
 
 for model in ("Surfels", "MLS"):
     for method in ("Energy", "Hofer-Pottmann"):
@@ -61,11 +54,9 @@ for model in ("Surfels", "MLS"):
         initial = skt.fetch(geo, 1)
         length = field(path, "Length")
         initial_length = field(path, "InitialLength")
-        on_mls = model == "MLS" or method == "Hofer-Pottmann"
-        g = exact(start, end) * (mls_scale if on_mls else 1.0)
+        g = exact(start, end)
         rel = abs(length - g) / g
-        label = "%s/%s: length %.6f expected %.6f (unit sphere %.6f) initial %.6f" % (
-            model, method, length, g, exact(start, end), initial_length)
+        label = "%s/%s: length %.6f exact %.6f initial %.6f" % (model, method, length, g, initial_length)
         assert rel < 0.005, label
         assert length <= initial_length, label
         assert path.GetNumberOfLines() == 1 and initial.GetNumberOfLines() == 1, label

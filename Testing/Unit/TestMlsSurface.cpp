@@ -31,35 +31,16 @@ std::vector<Vector3d> pointsNearUnitSphere(int count, double offset, unsigned se
   return points;
 }
 
-// The radius of the MLS surface of a densely sampled sphere of radius 1: with Gaussian
-// weights exp(-|p - q|^2 / h^2) the weighted average of the sphere points seen from
-// q = rho u is a von Mises-Fisher mean, E[cos] = coth(k) - 1/k with k = 2 rho / h^2, and
-// the projection's fixed point is rho = E[cos]: the surface shrinks by about h^2 / 2
-// (the 3 h cut-off changes this by far less than 1e-6 here).
-double mlsSphereRadius(double h)
-{
-  double rho = 1.0;
-  for (int i = 0; i < 50; ++i)
-  {
-    const double k = 2.0 * rho / (h * h);
-    rho = 1.0 / std::tanh(k) - 1.0 / k;
-  }
-  return rho;
-}
 } // namespace
 
-TEST(MlsSurface, SphereProjectionLandsOnTheMlsSphereWithRadialNormals)
+TEST(MlsSurface, SphereProjectionLandsOnTheSphereWithRadialNormals)
 {
   const SurfelSet sphere = makeSphere(6);
   const MlsSurface surface(sphere.view());
   const double h = surface.bandwidth();
-  const double expectedRadius = mlsSphereRadius(h);
-  // The documented operator is not interpolating: on the unit sphere it sits h^2 / 2
-  // inside (1.8e-3 at level 6, h = 0.06); see mlsSphereRadius.
-  EXPECT_NEAR(expectedRadius, 1.0 - h * h / 2, 0.05 * h * h);
-
-  // Within 10 degrees of the six octahedron vertices Loop's sampling gets up to 4x denser;
-  // the uneven weights there pull the average outwards by up to ~5e-4 (measured).
+  const double expectedRadius = 1.0;
+  // Within 10 degrees of the six octahedron vertices Loop's sampling gets up to 4x
+  // denser; the bound there is looser.
   double worstRadius = 0, worstRadiusNearVertices = 0, worstAngle = 0;
   int far = 0;
   for (const Vector3d& q : pointsNearUnitSphere(1000, 0.02, 7))
@@ -90,21 +71,23 @@ TEST(MlsSurface, SphereProjectionLandsOnTheMlsSphereWithRadialNormals)
   EXPECT_LT(worstAngle, 1.0);
 }
 
-TEST(MlsSurface, SphereShrinkageFallsWithTheSquareOfTheBandwidth)
+TEST(MlsSurface, SphereFitDoesNotShrinkCurvedSurfaces)
 {
-  // Level 7 halves the radii, hence h: the distance to the unit sphere drops about 4x.
-  double deviation[2];
-  for (int k = 0; k < 2; ++k)
+  // A plane fit (weighted average and normal) would sit h^2 / 2 inside the unit sphere:
+  // 1.8e-3 at level 6 and 4.5e-4 at level 7; the sphere fit stays on it at both levels,
+  // and on a sphere of radius 3 too.
+  for (int level : { 6, 7 })
   {
-    const SurfelSet sphere = makeSphere(6 + k);
-    const MlsSurface surface(sphere.view());
-    Vector3d p;
-    ASSERT_TRUE(surface.project(Vector3d(0.3, -0.5, 0.81).normalized(), p));
-    deviation[k] = 1.0 - p.norm();
-    EXPECT_GT(deviation[k], 0);
-    EXPECT_LT(deviation[k], 0.55 * surface.bandwidth() * surface.bandwidth());
+    for (double radius : { 1.0, 3.0 })
+    {
+      const SurfelSet sphere = makeSphere(level, radius);
+      const MlsSurface surface(sphere.view());
+      Vector3d p;
+      ASSERT_TRUE(surface.project(radius * 1.01 * Vector3d(0.3, -0.5, 0.81).normalized(), p));
+      EXPECT_NEAR(p.norm(), radius, 1e-6 * radius) << "level " << level << " radius " << radius;
+      EXPECT_LT(1e-6 * radius, 0.1 * surface.bandwidth() * surface.bandwidth() / radius); // the test can tell
+    }
   }
-  EXPECT_NEAR(deviation[0] / deviation[1], 4.0, 0.2);
 }
 
 TEST(MlsSurface, NormalsFollowTheSurfelOrientation)

@@ -80,11 +80,12 @@ bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, 
         const float* ni = normals + 3 * std::size_t(i);
         candidates.push_back({ Eigen::Vector3d(double(p[0]) - centre.x(), double(p[1]) - centre.y(),
                                  double(p[2]) - centre.z()),
-          Eigen::Vector3d(ni[0], ni[1], ni[2]) });
+          Eigen::Vector3d(ni[0], ni[1], ni[2]).normalized() });
       });
       gathered = true;
     }
-    double weightSum = 0;
+    // Weighted moments of the neighbours in a frame centred at q.
+    double weightSum = 0, squareSum = 0, crossSum = 0;
     Eigen::Vector3d offsetSum = Eigen::Vector3d::Zero(); // sum w (p_i - q)
     Eigen::Vector3d normalSum = Eigen::Vector3d::Zero(); // sum w n_i
     double bestWeight = -1;
@@ -102,6 +103,8 @@ bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, 
       weightSum += w;
       offsetSum += w * d;
       normalSum += w * c.Normal;
+      squareSum += w * d2;
+      crossSum += w * d.dot(c.Normal);
       if (w > bestWeight)
       {
         bestWeight = w;
@@ -117,23 +120,44 @@ bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, 
       }
       break; // stepped out of support: keep the last supported point
     }
-    const Eigen::Vector3d& nearestNormal = best->Normal;
-    const double length = normalSum.norm();
-    // Opposite normals that cancel (two sheets seen from both sides): fall back to the
-    // closest surfel's normal.
-    Eigen::Vector3d nn = length > 0 ? Eigen::Vector3d(normalSum / length) : nearestNormal.normalized();
-    // The sum already has the surfels' orientation unless the neighbourhood straddles two
-    // sheets of opposite orientation; then follow the closest surfel.
-    if (nn.dot(nearestNormal) < 0)
+    // Algebraic sphere s(x) = u0 + u.x + u4 |x|^2 fitted to the weighted points and
+    // normals (Guennebaud and Gross' APSS): a plane fit (the weighted-average operator)
+    // shrinks curved surfaces by about h^2 k / 2, a sphere fit follows them.
+    const Eigen::Vector3d P = offsetSum / weightSum, N = normalSum / weightSum;
+    const double pp = squareSum / weightSum, pn = crossSum / weightSum;
+    const double spread = pp - P.squaredNorm();
+    const double u4 = spread > 1e-12 * h * h ? 0.5 * (pn - P.dot(N)) / spread : 0.0;
+    const Eigen::Vector3d u = N - 2.0 * u4 * P;
+    const double u0 = -u.dot(P) - u4 * pp;
+    Eigen::Vector3d x; // the projection of q (the frame's origin)
+    const double uu = u.squaredNorm();
+    const Eigen::Vector3d centreOfSphere = -u / (2.0 * u4);
+    const double radius2 = u4 != 0.0 ? centreOfSphere.squaredNorm() - u0 / u4 : -1.0;
+    if (std::abs(u4) * h < 1e-9 || radius2 <= 0 || !(uu > 0))
+    {
+      if (!(uu > 0))
+      {
+        break;
+      }
+      x = -u0 / uu * u; // planar fit
+    }
+    else
+    {
+      const double distance = centreOfSphere.norm();
+      x = centreOfSphere * (1.0 - std::sqrt(radius2) / distance);
+    }
+    Eigen::Vector3d nn = u + 2.0 * u4 * x;
+    const double length = nn.norm();
+    nn = length > 0 ? Eigen::Vector3d(nn / length) : best->Normal;
+    // Orientation from the closest surfel (the fit's gradient sign is arbitrary).
+    if (nn.dot(best->Normal) < 0)
     {
       nn = -nn;
     }
     n = nn;
     supported = true;
-    // q <- q - ((q - a) . n) n with a = q + offsetSum / weightSum.
-    const double step = -offsetSum.dot(n) / weightSum;
-    q -= step * n;
-    if (std::abs(step) <= stepTolerance)
+    q += x;
+    if (x.norm() <= stepTolerance)
     {
       break;
     }

@@ -4,11 +4,12 @@
 // Alexa et al. / Levin), used two ways: as the surface model of the energy-minimising
 // geodesics (distance = distance to the projection) and by the Hofer-Pottmann baseline.
 //
-// Projection of q: iterate q <- q - ((q - a) . n) n, where a and n are the Gaussian-
-// weighted average position and normal of the surfels near q (weights
-// exp(-|p_i - q|^2 / h^2)), until the step is below Tolerance * h. The bandwidth h is
-// BandwidthFactor times the mean surfel radius (the "stated bandwidth rule"); surfels
-// beyond 3 h are ignored.
+// Projection of q: fit an algebraic sphere to the surfels near q (positions and
+// normals, Gaussian weights exp(-|p_i - q|^2 / h^2); APSS, Guennebaud and Gross 2007),
+// move q to its closest point on it, and repeat until the step is below Tolerance * h.
+// A sphere fit follows curved surfaces where a plane fit shrinks them by h^2 k / 2. The
+// bandwidth h is BandwidthFactor times the mean surfel radius (the "stated bandwidth
+// rule"); surfels beyond 3 h are ignored.
 #include "common/KdTree.h"
 #include "common/SurfelSet.h"
 
