@@ -2,7 +2,7 @@
 // Accurate geodesics benchmark (issue 3): the thesis experiments of Tables 2.3-2.6 on
 // generated surfaces with exact geodesics.
 //
-//   BenchEnergyGeodesics [--pairs N] [--mls-pairs M] [--quick]
+//   BenchEnergyGeodesics [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--verbose]
 //
 // For every row (surface, sampling, perturbation) N seeded random surfel pairs (default
 // 100; --quick: fewer rows and 10 pairs, a smoke run) are solved by Energy on surfels,
@@ -17,12 +17,14 @@
 // surfels (Energy on surfels only, fewer pairs).
 //
 // Pairs: uniform over the noise-free samples (never an outlier), in one eSIG component,
-// and away from the cut locus (sphere: less than 170 degrees apart; cylinder: less than
+// at least 10 mean surfel radii apart (a neighbour pair's EP is its endpoints' noise
+// offset over a tiny length: one such pair dominated a row's RMS), and away from the cut locus (sphere: less than 170 degrees apart; cylinder: less than
 // 170 degrees around), where the geodesic is not unique and EP would compare against an
 // arbitrary one of two paths. For noisy rows the exact geodesic joins the projections of
 // the two noisy surfel centres onto the noise-free surface.
 //
-// Prints one JSON object on stdout; progress goes to stderr. Timings are wall-clock on
+// --only keeps the rows whose name contains TEXT; --verbose prints every pair's g, EG and
+// EP to stderr. Prints one JSON object on stdout; progress goes to stderr. Timings are wall-clock on
 // this machine (single thread per path).
 #include "geodesics/GeodesicSolver.h"
 #include "graph/ShortestPaths.h"
@@ -232,6 +234,8 @@ struct Score
   }
 };
 
+bool verbose = false;
+
 std::string runRow(const Row& row)
 {
   std::fprintf(stderr, "BenchEnergyGeodesics: %s ...\n", row.Name.c_str());
@@ -244,12 +248,18 @@ std::string runRow(const Row& row)
   PointToPointSearch search(graph);
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<std::size_t> pick(0, scene.Samples - 1);
+  double meanRadius = 0;
+  for (std::size_t i = 0; i < scene.Samples; ++i)
+  {
+    meanRadius += scene.Surfels.radii[i] / double(scene.Samples);
+  }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   for (int attempts = 0; int(pairs.size()) < row.Pairs && attempts < 1000 * row.Pairs; ++attempts)
   {
     const auto a = std::uint32_t(pick(rng)), b = std::uint32_t(pick(rng));
     if (a == b || graph.componentOfInternal(graph.internalId(a)) != graph.componentOfInternal(graph.internalId(b)) ||
-      scene.Ambiguous(point(scene.Surfels, a), point(scene.Surfels, b)))
+      scene.Ambiguous(point(scene.Surfels, a), point(scene.Surfels, b)) ||
+      scene.Exact(point(scene.Surfels, a), point(scene.Surfels, b)).length < 10.0 * meanRadius)
     {
       continue;
     }
@@ -325,6 +335,12 @@ std::string runRow(const Row& row)
       m.Result.add(std::abs(r.Length - g) / g,
         std::max(rmsToPolyline(r.Path, exact[k].path), rmsToPolyline(exact[k].path, r.Path)) / g, t, r.Path.size(),
         r.Iterations, r.Converged);
+      if (verbose)
+      {
+        std::fprintf(stderr, "  %s pair %zu (%u, %u): g %.6g, EG %.4g %%, EP %.4g %%, initial EG %.4g %%, %zu vertices\n",
+          m.Name, k, pairs[k].first, pairs[k].second, g, 100 * m.Result.EG.back(), 100 * m.Result.EP.back(),
+          100 * dijkstra.EG[k], r.Path.size());
+      }
     }
     std::fprintf(stderr, "  %s: EG %.4f %%, %.2f ms/path\n", m.Name, 100 * Score::rms(m.Result.EG),
       1e3 * Score::mean(m.Result.Seconds));
@@ -353,6 +369,7 @@ std::string runRow(const Row& row)
 int main(int argc, char* argv[])
 {
   int pairs = 100, mlsPairs = 20;
+  std::string only;
   bool quick = false, pairsGiven = false;
   for (int i = 1; i < argc; ++i)
   {
@@ -366,13 +383,21 @@ int main(int argc, char* argv[])
     {
       mlsPairs = std::max(0, std::atoi(argv[++i]));
     }
+    else if (a == "--only" && i + 1 < argc)
+    {
+      only = argv[++i];
+    }
+    else if (a == "--verbose")
+    {
+      verbose = true;
+    }
     else if (a == "--quick")
     {
       quick = true;
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--pairs N] [--mls-pairs M] [--quick]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--verbose]\n", argv[0]);
       return 2;
     }
   }
@@ -518,17 +543,23 @@ int main(int argc, char* argv[])
   std::vector<std::string> out, outTiming;
   for (const Row& r : rows)
   {
-    out.push_back(runRow(r));
+    if (r.Name.find(only) != std::string::npos)
+    {
+      out.push_back(runRow(r));
+    }
   }
   for (const Row& r : timing)
   {
-    outTiming.push_back(runRow(r));
+    if (r.Name.find(only) != std::string::npos)
+    {
+      outTiming.push_back(runRow(r));
+    }
   }
 
   std::printf("{\n  \"benchmark\": \"energy_geodesics\",\n  \"pairs\": %d,\n  \"quick\": %s,\n", pairs,
     quick ? "true" : "false");
   std::printf("  \"notes\": \"EG, EP: RMS over the pairs in percent (EP = thesis eq. 2.9); thesis_* are the "
-              "published figures of the same row; the thesis sphere 65,544 is our level 7 (65,538).\",\n");
+              "published figures of the same row; the thesis sphere 65,544 is our level 7 (65,538); pairs at least 10 mean radii apart, off the cut locus; energy_mls scores the first --mls-pairs pairs.\",\n");
   std::printf("  \"accuracy\": [\n");
   for (std::size_t i = 0; i < out.size(); ++i)
   {
