@@ -27,6 +27,7 @@
 // EP to stderr. Prints one JSON object on stdout; progress goes to stderr. Timings are wall-clock on
 // this machine (single thread per path).
 #include "geodesics/GeodesicSolver.h"
+#include "geodesics/Polyline.h"
 #include "graph/ShortestPaths.h"
 #include "graph/SurfelGraph.h"
 #include "surfaces/AnalyticSurfaces.h"
@@ -79,15 +80,6 @@ double rmsToPolyline(const std::vector<Vec3>& from, const std::vector<Vec3>& to)
   return std::sqrt(sum / double(from.size()));
 }
 
-double polylineLength(const std::vector<Vec3>& path)
-{
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i)
-  {
-    l += (path[i + 1] - path[i]).norm();
-  }
-  return l;
-}
 
 enum class Kind
 {

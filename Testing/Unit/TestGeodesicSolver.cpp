@@ -2,6 +2,7 @@
 // Energy-minimising geodesics: the analytic gradient against finite differences, and
 // the paths against exact geodesics of planes and spheres.
 #include "common/Error.h"
+#include "geodesics/Polyline.h"
 #include "geodesics/GeodesicSolver.h"
 #include "geodesics/PathEnergy.h"
 #include "surfaces/AnalyticSurfaces.h"
@@ -21,15 +22,6 @@ Vec3 pointOf(const SurfelSet& s, std::size_t i)
   return Vec3(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
 }
 
-double length(const std::vector<Vec3>& p)
-{
-  double l = 0;
-  for (std::size_t i = 1; i < p.size(); ++i)
-  {
-    l += (p[i] - p[i - 1]).norm();
-  }
-  return l;
-}
 
 // A wobbly path just off a noisy sphere: points, midpoints and segments in general
 // position relative to the disks (inside, outside and beyond the rims).

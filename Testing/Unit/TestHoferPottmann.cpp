@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "geodesics/HoferPottmann.h"
+#include "geodesics/Polyline.h"
 #include "surfaces/AnalyticSurfaces.h"
 
 #include <Eigen/Geometry>
@@ -16,15 +17,6 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-double polylineLength(const std::vector<Vector3d>& path)
-{
-  double length = 0;
-  for (std::size_t i = 1; i < path.size(); ++i)
-  {
-    length += (path[i] - path[i - 1]).norm();
-  }
-  return length;
-}
 
 // The exact geodesic's samples, interior ones pushed sideways by a smooth bump of the
 // given amplitude plus random jitter (both along `side`, then along the path direction).

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "geodesics/Polyline.h"
 #include "geodesics/GeodesicSolver.h"
 
 #include "common/Error.h"
@@ -24,15 +25,6 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 const char* const Who = "Energy Geodesic";
 
-double polylineLength(const std::vector<Vec3>& path)
-{
-  double length = 0;
-  for (std::size_t i = 1; i < path.size(); ++i)
-  {
-    length += (path[i] - path[i - 1]).norm();
-  }
-  return length;
-}
 
 // Solves P z = g for the block-tridiagonal approximation of the Hessian of L + alpha D:
 // diagonal blocks 4 I + 2 alpha n n^T, off-diagonal blocks -2 I (interior points only).

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "geodesics/Polyline.h"
 #include "geodesics/HoferPottmann.h"
 
 #include "common/Error.h"
@@ -8,19 +9,6 @@
 
 namespace surfelkit
 {
-namespace
-{
-double polylineLength(const std::vector<Eigen::Vector3d>& path)
-{
-  double length = 0;
-  for (std::size_t i = 1; i < path.size(); ++i)
-  {
-    length += (path[i] - path[i - 1]).norm();
-  }
-  return length;
-}
-} // namespace
-
 HoferPottmannResult hoferPottmann(
   const MlsSurface& surface, std::vector<Eigen::Vector3d> path, double tolerance, int maxIterations)
 {
