@@ -176,7 +176,7 @@ MinimiseResult minimise(PathEnergy& energy, std::vector<Vec3>& path, double alph
     result.Converged = true;
     return result;
   }
-  std::vector<Vec3> g, normals, z, d, trial(path.size());
+  std::vector<Vec3> g, normals, z, zOld, d, trial(path.size());
   double f = energy.evaluate(path, &g, &normals);
   precondition(g, normals, alpha, z);
   d.resize(path.size());
@@ -213,7 +213,7 @@ MinimiseResult minimise(PathEnergy& energy, std::vector<Vec3>& path, double alph
       path[i] += t * d[i];
     }
     const double fOld = f;
-    std::vector<Vec3> gOld = g, zOld = z;
+    zOld.swap(z); // z_k, for the Polak-Ribiere numerator g_{k+1} . (z_{k+1} - z_k)
     f = energy.evaluate(path, &g, &normals);
     if (2.0 * std::abs(fOld - f) <= tolerance * (std::abs(fOld) + std::abs(f)) + 1e-300)
     {
@@ -412,11 +412,10 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
     P->MeanRadius += surfels.radii[i];
   }
   P->MeanRadius /= double(surfels.count);
-  const double meanRadius = P->MeanRadius;
   if (options.Surface == SurfaceModel::Surfels)
   {
     // Candidates are refreshed once a point has moved half a mean surfel radius.
-    P->Distance = std::make_unique<DiskDistance>(surfels, 0.5 * meanRadius);
+    P->Distance = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius);
   }
 }
 
