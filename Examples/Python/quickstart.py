@@ -4,9 +4,9 @@
     pvpython --force-offscreen-rendering quickstart.py --plugin <build>/lib/paraview-plugins/SurfelKit/SurfelKit.so \
         [--level 6] [--output quickstart.png]
 
-Prints the graph size, a graph path length against the exact great-circle distance and
-the RMS error of the whole distance field, then renders the field as splats with the
-shortest path drawn in red."""
+Prints the graph size, a graph path length against the exact great-circle distance, the
+RMS error of the whole distance field and the energy-minimising geodesic's length, then
+renders the field as splats with the graph path in red and the accurate one in yellow."""
 import argparse
 import math
 import os
@@ -61,6 +61,15 @@ print("graph path %d -> %d: %d surfels, length %.5f, exact geodesic %.5f (error 
 print("distance field: RMS relative error %.4f over %d surfels (computed in %.3f s with the path)"
       % (rms, int(mask.sum()), geodesic_seconds))
 
+# The accurate geodesic between the same surfels: the graph path relaxed onto the disks.
+accurate = EnergyGeodesic(Input=sphere, StartId=source, EndId=target)
+start = time.perf_counter()
+accurate.UpdatePipeline()
+energy_seconds = time.perf_counter() - start
+energy_length = servermanager.Fetch(accurate, idx=0).GetFieldData().GetArray("Length").GetValue(0)
+print("energy-minimising path: length %.5f (error %+.4f %%, %.3f s including its setup)"
+      % (energy_length, 100 * (energy_length - exact_length) / exact_length, energy_seconds))
+
 view = CreateView("RenderView")
 view.ViewSize = [900, 900]
 view.OrientationAxesVisibility = 0
@@ -75,22 +84,32 @@ ColorBy(splats, ("POINTS", "GeodesicDistance"))
 splats.LookupTable = GetColorTransferFunction("GeodesicDistance")
 splats.LookupTable.ApplyPreset("Viridis (matplotlib)", True)
 splats.LookupTable.RescaleTransferFunction(0.0, math.pi)
-# The path runs along chords, just under the disks: lift it by 1 % to keep it in sight.
+# Splats face the camera and stand up to a radius off the sphere: lift the paths above them.
 lifted = Transform(Input=OutputPort(geodesics, 1))
-lifted.Transform.Scale = [1.01, 1.01, 1.01]
+lifted.Transform.Scale = [1.03, 1.03, 1.03]
 tube = Tube(Input=lifted, Radius=0.01, NumberofSides=12)
 line = Show(tube, view)
 line.ColorArrayName = ["POINTS", ""]
 line.AmbientColor = line.DiffuseColor = [0.85, 0.1, 0.1]
+lifted_accurate = Transform(Input=OutputPort(accurate, 0))
+lifted_accurate.Transform.Scale = [1.03, 1.03, 1.03]
+accurate_line = Show(Tube(Input=lifted_accurate, Radius=0.01, NumberofSides=12), view)
+accurate_line.ColorArrayName = ["POINTS", ""]
+accurate_line.AmbientColor = accurate_line.DiffuseColor = [1.0, 0.85, 0.2]
+# From above the paths' middle, tilted out of the great circle's plane so it shows as an arc.
 middle = points[source] + points[target]
 middle /= np.linalg.norm(middle)
-view.CameraPosition = list(4.0 * middle)
+across = np.cross(points[source], points[target])
+across /= np.linalg.norm(across)
+eye = middle + 0.6 * across
+view.CameraPosition = list(4.0 * eye / np.linalg.norm(eye))
 view.CameraFocalPoint = [0, 0, 0]
-view.CameraViewUp = list(np.cross(middle, points[target] - points[source]))
+view.CameraViewUp = list(across)
 Render(view)
 SaveScreenshot(args.output, view, ImageResolution=[900, 900])
 print("wrote", args.output)
 
 # The example doubles as a test: the figures must be those of a working eSIG.
-if not (rms < 0.05 and abs(length - exact_length) < 0.05 * exact_length and os.path.getsize(args.output) > 10000):
+if not (rms < 0.05 and abs(length - exact_length) < 0.05 * exact_length and
+        abs(energy_length - exact_length) < 0.1 * abs(length - exact_length) and os.path.getsize(args.output) > 10000):
     sys.exit("quickstart: the geodesic figures are off (see above)")
