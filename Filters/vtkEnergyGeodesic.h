@@ -136,8 +136,9 @@ public:
   ///@{
   /**
    * Degrees: a sharper turn of the path at a vertex adds control points at the
-   * midpoints beside it; the multi-resolution rounds split where the path turns by
-   * more than this over a window of two mean surfel radii (default 0.5).
+   * midpoints beside it; the multi-resolution rounds split a segment when its length
+   * times the path's curvature (measured over two mean surfel radii) exceeds it
+   * (default 0.5).
    */
   vtkSetClampMacro(CurvatureThreshold, double, 0.0, 180.0);
   vtkGetMacro(CurvatureThreshold, double);

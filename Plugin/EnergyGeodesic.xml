@@ -76,7 +76,7 @@
       <DoubleVectorProperty name="CurvatureThreshold" command="SetCurvatureThreshold" number_of_elements="1"
         default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="180" />
-        <Documentation>Degrees: where the path turns more sharply at a vertex, control points are added at the midpoints beside it; the multi-resolution rounds split where it turns by more than this over two mean surfel radii.</Documentation>
+        <Documentation>Degrees: where the path turns more sharply at a vertex, control points are added at the midpoints beside it; the multi-resolution rounds split a segment when its length times the path's curvature (measured over two mean surfel radii) exceeds it.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="DistanceThreshold" command="SetDistanceThreshold" number_of_elements="1"
         default_values="1" panel_visibility="advanced">

@@ -149,6 +149,23 @@ TEST(GeodesicSolver, SpherePathFollowsTheGreatCircle)
   EXPECT_LT(finalSquares, 0.05 * initialSquares); // RMS error at least 4.5x below the graph path
 }
 
+TEST(GeodesicSolver, CollapsedSegmentsKeepTheEnergyFinite)
+{
+  const SurfelSet s = makeSphere(4);
+  DiskDistance model(s.view(), 0.5 * s.radii[0]);
+  std::mt19937_64 rng(5);
+  std::vector<Vec3> path = wobblyPath(rng);
+  path[4] = path[5]; // two coincident control points
+  PathEnergy energy(model, 0.7, 0.7, 2); // caches sized too small on purpose: they grow
+  std::vector<Vec3> gradient;
+  const double e = energy.evaluate(path, &gradient, nullptr);
+  EXPECT_TRUE(std::isfinite(e));
+  for (const Vec3& g : gradient)
+  {
+    EXPECT_TRUE(g.allFinite());
+  }
+}
+
 TEST(GeodesicSolver, IdenticalEndsGiveLengthZero)
 {
   const SurfelSet s = makeSphere(4);
@@ -180,7 +197,15 @@ TEST(GeodesicSolver, DisconnectedEndsAndBadIdsAreRefused)
   {
     EXPECT_NE(std::string(e.what()).find("different components"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(solver.solve(0, 200), Error);
+  try
+  {
+    solver.solve(0, 200);
+    FAIL() << "no error";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("end id 200 is out of range"), std::string::npos) << e.what();
+  }
   SurfelSet bare = two;
   bare.normals.clear();
   EXPECT_THROW(GeodesicSolver(bare.view()), Error);

@@ -73,13 +73,13 @@ double lineMinimum(Phi&& phi, double phi0, double step, double& best)
   double b = step, fb = phi(b);
   // Shrink until the trial step decreases phi, or give up (no descent along d).
   int shrink = 0;
-  while (fb >= fa && shrink < 30)
+  while (!(fb < fa) && shrink < 30) // !(<) also shrinks away from NaN
   {
     b *= 0.25;
     fb = phi(b);
     ++shrink;
   }
-  if (fb >= fa)
+  if (!(fb < fa))
   {
     best = fa;
     return 0;
@@ -250,11 +250,11 @@ MinimiseResult minimise(PathEnergy& energy, std::vector<Vec3>& path, double alph
 // mean + k * sd of all midpoint distances. Returns whether points were added.
 bool upsample(std::vector<Vec3>& path, PathEnergy& energy, double curvatureDegrees, double distanceK)
 {
-  const std::size_t segments = path.size() - 1;
-  if (segments < 1)
+  if (path.size() < 2)
   {
     return false;
   }
+  const std::size_t segments = path.size() - 1;
   std::vector<char> split(segments, 0);
   const double cosLimit = std::cos(curvatureDegrees * M_PI / 180.0);
   for (std::size_t i = 1; i + 1 < path.size(); ++i)
@@ -496,6 +496,11 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
   }
   result.Path = std::move(path);
   result.Length = polylineLength(result.Path);
+  if (!std::isfinite(result.Length))
+  {
+    throw Error("the minimisation between surfels " + std::to_string(start) + " and " + std::to_string(end) +
+      " diverged (non-finite length); check the input for degenerate surfels.");
+  }
   return result;
 }
 } // namespace surfelkit

@@ -40,7 +40,10 @@ struct GeodesicOptions
   GeodesicMethod Method = GeodesicMethod::Energy;
   double Tolerance = 1e-7;          // stop when the relative energy (HP: length) change is below
   int MaxIterations = 500;          // conjugate-gradient iterations (HP: sweeps)
-  double CurvatureThreshold = 0.5;  // degrees: a sharper turn at a vertex adds the midpoints beside it
+  // Degrees. On the graph path: a sharper turn at a vertex adds the midpoints beside it.
+  // In the multi-resolution rounds: a segment is split when its length times the path's
+  // curvature (measured over two mean surfel radii) exceeds it.
+  double CurvatureThreshold = 0.5;
   double DistanceThreshold = 1.0;   // k: a midpoint farther than mean + k * sd from the surface is added
   bool MultiResolution = true;      // thesis 2.4.4: minimise, up-sample, repeat (see GeodesicSolver.cpp)
   int MaxRefinements = 6;           // up-sampling rounds of the multi-resolution scheme
@@ -66,7 +69,8 @@ public:
   ~GeodesicSolver();
 
   // The geodesic between two surfels (input ids). Throws surfelkit::Error on ids out of
-  // range and when the two lie in different components of the eSIG.
+  // range and when the two lie in different components of the eSIG. Not thread-safe:
+  // solve() reuses the solver's search workspace; use one solver per thread.
   GeodesicResult solve(std::uint32_t start, std::uint32_t end);
 
 private:

@@ -100,6 +100,16 @@ PathEnergy::PathEnergy(const SurfaceDistance& model, double alpha, double beta, 
 double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradient, std::vector<Vec3>* normals)
 {
   const std::size_t m = v.size();
+  if (PointCache.size() < m)
+  {
+    PointCache.resize(m);
+    MidCache.resize(m);
+  }
+  std::vector<Vec3> unusedNormals;
+  if (gradient && !normals)
+  {
+    normals = &unusedNormals;
+  }
   if (gradient)
   {
     gradient->assign(m, Vec3::Zero());
@@ -110,16 +120,23 @@ double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradi
   for (std::size_t i = 0; i + 1 < m; ++i)
   {
     const Vec3 e = v[i + 1] - v[i];
-    const double s = std::max(e.squaredNorm(), 1e-300);
+    const double s = e.squaredNorm();
     energy += s;
+    // U needs a segment to divide by: a collapsed one (coincident points) contributes
+    // nothing rather than 0/0.
+    if (s < 1e-30)
+    {
+      continue;
+    }
     const double D = Model.squared(0.5 * (v[i] + v[i + 1]), gradient ? &g : nullptr, nullptr, MidCache[i]);
-    energy += Beta * D * D / s;
+    const double ratio = D / s;
+    energy += Beta * D * ratio;
     if (gradient)
     {
       // |e|^2 gives -2e on v_i and +2e on v_{i+1}; U_i = D^2 / s gives D G / s on each
-      // (the midpoint moves by half as much) and +-2 D^2 e / s^2 through the length.
-      (*gradient)[i] += -2.0 * e + Beta * (D * g / s + 2.0 * D * D * e / (s * s));
-      (*gradient)[i + 1] += 2.0 * e + Beta * (D * g / s - 2.0 * D * D * e / (s * s));
+      // (the midpoint moves by half as much) and +-2 (D / s)^2 e through the length.
+      (*gradient)[i] += -2.0 * e + Beta * (ratio * g + 2.0 * ratio * ratio * e);
+      (*gradient)[i + 1] += 2.0 * e + Beta * (ratio * g - 2.0 * ratio * ratio * e);
     }
   }
   for (std::size_t i = 1; i + 1 < m; ++i)
@@ -141,6 +158,10 @@ double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradi
 
 std::vector<double> PathEnergy::midpointDistances(const std::vector<Vec3>& v)
 {
+  if (MidCache.size() < v.size())
+  {
+    MidCache.resize(v.size());
+  }
   std::vector<double> d(v.size() > 0 ? v.size() - 1 : 0);
   for (std::size_t i = 0; i + 1 < v.size(); ++i)
   {

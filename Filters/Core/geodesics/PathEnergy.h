@@ -82,11 +82,13 @@ private:
 class PathEnergy
 {
 public:
-  // points: the number of path points (endpoints included) the caches are sized for.
+  // points: the number of path points (endpoints included) the caches are sized for
+  // (they grow if a longer path comes).
   PathEnergy(const SurfaceDistance& model, double alpha, double beta, std::size_t points);
 
   // Energy of the path; with gradient, also dE/dv of every point (zero at the fixed
-  // endpoints) and the surface normal near each point (for the preconditioner).
+  // endpoints) and, when normals is given, the surface normal near each point (for the
+  // preconditioner).
   double evaluate(const std::vector<Eigen::Vector3d>& path, std::vector<Eigen::Vector3d>* gradient,
     std::vector<Eigen::Vector3d>* normals);
 

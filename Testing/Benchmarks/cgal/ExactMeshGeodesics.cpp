@@ -1,4 +1,5 @@
-// SPDX-License-Identifier: BSD-3-Clause
+// SPDX-License-Identifier: GPL-3.0-or-later
+// (this benchmark program links CGAL, which is GPL; it is never part of the plugin)
 // Ground truth for the real-mesh geodesic benchmark: exact polyhedral geodesic distances
 // between seeded random vertex pairs of a triangle mesh, by CGAL's
 // Surface_mesh_shortest_path (Xin-Wang / Chen-Han style exact algorithm on the mesh).
