@@ -21,8 +21,10 @@ cd "$dir"
 # previously downloaded package so that re-runs work offline.
 deb=$(ls libcgal-demo_*.deb 2>/dev/null | head -n 1 || true)
 if [ -z "$deb" ]; then
-  if ! apt-get download libcgal-demo; then
-    echo "error: 'apt-get download libcgal-demo' failed (no network, or run 'apt-get update' first)" >&2
+  # A machine that already had every package never ran apt-get update: refresh the
+  # package lists once before giving up.
+  if ! apt-get download libcgal-demo && ! { apt-get update -q && apt-get download libcgal-demo; }; then
+    echo "error: 'apt-get download libcgal-demo' failed (no network, or no Debian mirror configured)" >&2
     exit 1
   fi
   deb=$(ls libcgal-demo_*.deb | head -n 1)
