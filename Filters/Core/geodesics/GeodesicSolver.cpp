@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "geodesics/Polyline.h"
 #include "geodesics/GeodesicSolver.h"
 
 #include "common/Error.h"
 #include "common/Validate.h"
 #include "geodesics/HoferPottmann.h"
 #include "geodesics/PathEnergy.h"
+#include "geodesics/Polyline.h"
 #include "graph/ShortestPaths.h"
 #include "graph/SurfelGraph.h"
 
@@ -24,7 +24,6 @@ namespace
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 const char* const Who = "Energy Geodesic";
-
 
 // Solves P z = g for the block-tridiagonal approximation of the Hessian of L + alpha D:
 // diagonal blocks 4 I + 2 alpha n n^T, off-diagonal blocks -2 I (interior points only).

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "geodesics/Polyline.h"
 #include "geodesics/HoferPottmann.h"
 
 #include "common/Error.h"
+#include "geodesics/Polyline.h"
 
 #include <cmath>
 #include <cstddef>
