@@ -505,7 +505,8 @@ int main(int argc, char* argv[])
   }
 
   // Table 2.3 scale: Energy on surfels only, fewer pairs. The thesis' models there are
-  // scans (Igea 134,345; Dragon 1,279,519); planes of the same size stand in for them.
+  // scans (Igea 134,345; Dragon 1,279,519); planes of the same size and noisy spheres of
+  // similar size stand in for them.
   std::vector<Row> timing;
   {
     Row igea;
@@ -529,6 +530,25 @@ int main(int argc, char* argv[])
       dragon.Published.DijkstraSeconds = 0.218;
       dragon.Pairs = std::max(1, pairs / 10);
       timing.push_back(dragon);
+    }
+    // Planes are the easy case (no refinement round fires): curved, noisy spheres of the
+    // same scale show the cost where the path must bend and noise must be smoothed.
+    Row curved = igea;
+    curved.Surface = Kind::Sphere;
+    curved.A = 8;
+    curved.Perturb.NoiseLevel = 100;
+    curved.Perturb.NormalJitter = 10;
+    curved.Perturb.Seed = 11;
+    curved.Name = "sphere level 8 (262,146), 100 % noise: curved stand-in for Igea";
+    timing.push_back(curved);
+    if (!quick)
+    {
+      Row curvedLarge = curved;
+      curvedLarge.A = 9;
+      curvedLarge.Name = "sphere level 9 (1,048,578), 100 % noise: curved stand-in for Dragon";
+      curvedLarge.Published = timing[1].Published;
+      curvedLarge.Pairs = std::max(1, pairs / 10);
+      timing.push_back(curvedLarge);
     }
   }
 
