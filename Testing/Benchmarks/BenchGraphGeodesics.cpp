@@ -89,14 +89,16 @@ std::string performance(const Dataset& d, int repeats, int pairs)
       settled += double(search.find(s, t).Settled);
     }
   });
-  const double bytes = double(graph.memoryBytes() + sizeof(double) * view.count);
+  // Peak of a distance field: the graph, the working distances (Morton order) and the
+  // returned ones (input order) are alive together for a moment.
+  const double bytes = double(graph.memoryBytes() + 2 * sizeof(double) * view.count);
   std::ostringstream o;
   o << "{\"name\": \"" << d.Name << "\", \"kind\": \"" << d.Kind << "\", \"surfels\": " << view.count
     << ", \"build_s\": " << median(build) << ", \"edges\": " << graph.edgeCount()
     << ", \"edges_per_surfel\": " << double(graph.edgeCount()) / view.count
     << ", \"components\": " << graph.componentCount() << ", \"one_to_all_s\": " << median(oneToAll)
     << ", \"point_to_point_ms\": " << 1e3 * p2p / pairs << ", \"point_to_point_settled_fraction\": "
-    << settled / pairs / view.count << ", \"bytes_per_surfel_graph_and_distances\": " << bytes / view.count
+    << settled / pairs / view.count << ", \"peak_bytes_per_surfel_graph_and_distances\": " << bytes / view.count
     << "}";
   return o.str();
 }

@@ -34,7 +34,7 @@ assert edge_count(rough, PruneLongEdges=0) > pruned
 assert edge_count(rough, IQRFactor=0.0) < pruned < edge_count(rough, IQRFactor=3.0)
 assert edge_count(MaxNormalAngle=5.0) < edges
 assert edge_count(MaxNormalAngle=5.0, UseNormals=0) == edges
-assert edge_count(UseSurfelRadius=0) <= edges
+assert edge_count(UseSurfelRadius=0) < edges  # radii reach past the 4th neighbour here
 
 points = np.asarray(skt.point_array(skt.fetch(sphere), "Normals"))  # unit sphere: normal == position
 target = int(np.argmin(points @ points[0]))
