@@ -380,50 +380,85 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       }
     });
   }
-  // Groups of equal keys: their starts (counted per chunk, then placed), and per slot its
-  // group and the other slot of a manifold edge (None otherwise).
+  // Groups of equal keys are the edges: a manifold edge (two slots) gets its mates and
+  // is a crease when its dihedral angle exceeds theta_t; boundary (one slot) and
+  // non-manifold edges (three or more) are preserved. The angle is measured between
+  // consistently oriented normals, which needs no orientation yet: flipping either
+  // triangle changes the sign of both their normals' dot product and of the "slots
+  // run the same way" test, so the input orientation decides the same (a non-orientable
+  // pair counts the other way round). One pass over chunks of whole groups, so the
+  // edges come out in vertex-pair order.
   constexpr std::uint32_t None = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> groupOf(S), groupStart, mate(S, None);
+  std::vector<std::uint32_t> mate(S, None);
+  const double cosCrease = std::cos(creaseAngleDegrees * M_PI / 180.0);
+  std::vector<std::uint8_t> preservedSlot(S, 0);
   {
-    const auto starts = [&](std::size_t i) { return i == 0 || slots[i].first != slots[i - 1].first; };
-    const std::size_t groupChunks = chunksOf(S, 3 * PrepareGrain);
-    std::vector<std::uint32_t> groups(groupChunks + 1, 0);
-    forChunks(groupChunks, S, [&](std::size_t c, std::size_t begin, std::size_t end) {
-      std::uint32_t n = 0;
-      for (std::size_t i = begin; i < end; ++i)
+    struct Found
+    {
+      std::vector<std::array<std::uint32_t, 2>> edges;
+      std::size_t crease = 0, boundary = 0, nonManifold = 0;
+    };
+    const auto up = [&](std::uint32_t slot) {
+      const std::uint32_t t = slot / 3, k = slot % 3;
+      return mesh.triangles[t][k] < mesh.triangles[t][(k + 1) % 3];
+    };
+    // A chunk's groups: those that start in it.
+    const auto groupBegin = [&](std::size_t i) {
+      while (i > 0 && i < S && slots[i].first == slots[i - 1].first)
       {
-        n += starts(i);
+        ++i;
       }
-      groups[c + 1] = n;
-    });
-    std::partial_sum(groups.begin(), groups.end(), groups.begin());
-    groupStart.resize(groups.back() + 1);
-    groupStart.back() = static_cast<std::uint32_t>(S);
-    forChunks(groupChunks, S, [&](std::size_t c, std::size_t begin, std::size_t end) {
-      std::uint32_t g = groups[c] - 1; // the group begun before this chunk (none for chunk 0)
-      for (std::size_t i = begin; i < end; ++i)
+      return i;
+    };
+    std::vector<Found> found(chunksOf(S, 3 * PrepareGrain));
+    forChunks(found.size(), S, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      Found out; // moved in at the end: neighbouring chunks' entries share a cache line
+      for (std::size_t g = groupBegin(begin), next; g < groupBegin(end); g = next)
       {
-        if (starts(i))
+        next = g + 1;
+        while (next < S && slots[next].first == slots[g].first)
         {
-          groupStart[++g] = static_cast<std::uint32_t>(i);
+          ++next;
         }
-        groupOf[slots[i].second] = g;
-      }
-    });
-    const std::size_t G = groupStart.size() - 1;
-    forChunks(chunksOf(G, PrepareGrain), G, [&](std::size_t, std::size_t begin, std::size_t end) {
-      for (std::size_t g = begin; g < end; ++g)
-      {
-        if (groupStart[g + 1] - groupStart[g] == 2)
+        const std::uint32_t first = slots[g].second; // the lowest slot of the edge
+        if (next - g == 2)
         {
-          const std::uint32_t a = slots[groupStart[g]].second, b = slots[groupStart[g] + 1].second;
-          mate[a] = b;
-          mate[b] = a;
+          const std::uint32_t second = slots[g + 1].second;
+          mate[first] = second;
+          mate[second] = first;
+          double cosine = toVec(mesh.normals[first / 3]).dot(toVec(mesh.normals[second / 3]));
+          if (up(first) == up(second))
+          {
+            cosine = -cosine;
+          }
+          if (!(cosine < cosCrease))
+          {
+            continue;
+          }
+          ++out.crease;
+          preservedSlot[first] = preservedSlot[second] = 1;
         }
+        else
+        {
+          ++(next - g == 1 ? out.boundary : out.nonManifold);
+          for (std::size_t i = g; i < next; ++i)
+          {
+            preservedSlot[slots[i].second] = 1;
+          }
+        }
+        const std::uint32_t t = first / 3, k = first % 3;
+        out.edges.push_back({ mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3] });
       }
+      found[c] = std::move(out);
     });
+    for (const Found& f : found)
+    {
+      mesh.featureEdges.insert(mesh.featureEdges.end(), f.edges.begin(), f.edges.end());
+      mesh.creaseEdges += f.crease;
+      mesh.boundaryEdges += f.boundary;
+      mesh.nonManifoldEdges += f.nonManifold;
+    }
   }
-  const auto groupSize = [&](std::uint32_t g) { return groupStart[g + 1] - groupStart[g]; };
   // +1 when the slot runs from the lower to the higher vertex id, given the flip state.
   std::vector<std::uint8_t> flip(T, 0);
   const auto direction = [&](std::uint32_t slot) {
@@ -500,77 +535,6 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       flip[t] ^= flipComponent[component[t]];
     }
   });
-
-  // Preserved edges, with the dihedral angle measured between consistently oriented
-  // normals (a non-orientable pair counts the other way round). In chunks of slots
-  // (triangle order: neighbours' data is near), each edge decided by its lowest slot;
-  // the edges then put in vertex-pair order.
-  const double cosCrease = std::cos(creaseAngleDegrees * M_PI / 180.0);
-  std::vector<std::uint8_t> preservedSlot(S, 0);
-  {
-    struct Found
-    {
-      std::vector<std::pair<std::uint64_t, std::array<std::uint32_t, 2>>> edges;
-      std::size_t crease = 0, boundary = 0, nonManifold = 0;
-    };
-    std::vector<Found> found(chunksOf(S, 3 * PrepareGrain));
-    forChunks(found.size(), S, [&](std::size_t c, std::size_t begin, std::size_t end) {
-      Found out; // moved in at the end: neighbouring chunks' entries share a cache line
-      for (std::size_t slot = begin; slot < end; ++slot)
-      {
-        const std::uint32_t first = static_cast<std::uint32_t>(slot), second = mate[slot];
-        const std::uint32_t t = first / 3, k = first % 3;
-        if (second != None)
-        {
-          if (second < first)
-          {
-            continue;
-          }
-          const std::uint32_t u = second / 3;
-          double cosine = toVec(mesh.normals[t]).dot(toVec(mesh.normals[u])) * (flip[t] == flip[u] ? 1.0 : -1.0);
-          if (direction(first) == direction(second))
-          {
-            cosine = -cosine;
-          }
-          if (!(cosine < cosCrease))
-          {
-            continue;
-          }
-          ++out.crease;
-          preservedSlot[first] = preservedSlot[second] = 1;
-        }
-        else
-        {
-          const std::uint32_t g = groupOf[slot];
-          if (slots[groupStart[g]].second != first)
-          {
-            continue; // the group's lowest slot decides
-          }
-          ++(groupSize(g) == 1 ? out.boundary : out.nonManifold);
-          for (std::uint32_t i = groupStart[g]; i < groupStart[g + 1]; ++i)
-          {
-            preservedSlot[slots[i].second] = 1;
-          }
-        }
-        out.edges.push_back({ key(slot), { mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3] } });
-      }
-      found[c] = std::move(out);
-    });
-    std::vector<std::pair<std::uint64_t, std::array<std::uint32_t, 2>>> edges;
-    for (const Found& f : found)
-    {
-      edges.insert(edges.end(), f.edges.begin(), f.edges.end());
-      mesh.creaseEdges += f.crease;
-      mesh.boundaryEdges += f.boundary;
-      mesh.nonManifoldEdges += f.nonManifold;
-    }
-    std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    mesh.featureEdges.reserve(edges.size());
-    for (const auto& e : edges)
-    {
-      mesh.featureEdges.push_back(e.second);
-    }
-  }
 
   // Apply the flips: swapping corners 1 and 2 turns edge k into edge 2 - k.
   mesh.preserved.resize(T);
