@@ -569,10 +569,18 @@ namespace
 {
 // Surfels of one chunk (or only their number, when counting for a target count); a cache
 // line of its own, since neighbouring chunks are filled at once by different threads.
+// A chunk's surfels are kept interleaved (one growth check a surfel, not seven) and
+// spread into the output's arrays when the chunks are joined (points .. colors: the
+// joined output only).
 struct alignas(64) Sink
 {
+  struct Surfel
+  {
+    float point[3], normal[3], radius;
+  };
   bool countOnly = false;
   std::size_t feature = 0, vertex = 0, lattice = 0;
+  std::vector<Surfel> surfels;
   std::vector<float> points, normals, radii;
   std::vector<std::uint8_t> colors;
 
@@ -582,17 +590,11 @@ struct alignas(64) Sink
     {
       return;
     }
-    for (int k = 0; k < 3; ++k)
-    {
-      points.push_back(float(p[k]));
-      normals.push_back(float(n[k]));
-    }
-    radii.push_back(float(r));
+    surfels.push_back(Surfel{ { float(p[0]), float(p[1]), float(p[2]) }, { float(n[0]), float(n[1]), float(n[2]) },
+      float(r) });
     if (rgb)
     {
-      colors.push_back(rgb[0]);
-      colors.push_back(rgb[1]);
-      colors.push_back(rgb[2]);
+      colors.insert(colors.end(), rgb, rgb + 3);
     }
   }
   std::size_t total() const { return feature + vertex + lattice; }
@@ -1419,9 +1421,7 @@ void emitInOrder(
     Sink& l = local[c];
     l.countOnly = out.countOnly;
     l.feature = l.vertex = l.lattice = 0;
-    l.points.clear(); // the capacity stays for the next call
-    l.normals.clear();
-    l.radii.clear();
+    l.surfels.clear(); // the capacity stays for the next call
     l.colors.clear();
   }
   forChunks(chunks, end - begin, [&](std::size_t c, std::size_t b0, std::size_t e0) {
@@ -1436,9 +1436,18 @@ void emitInOrder(
     out.feature += l.feature;
     out.vertex += l.vertex;
     out.lattice += l.lattice;
-    out.points.insert(out.points.end(), l.points.begin(), l.points.end());
-    out.normals.insert(out.normals.end(), l.normals.begin(), l.normals.end());
-    out.radii.insert(out.radii.end(), l.radii.begin(), l.radii.end());
+    const std::size_t at = out.radii.size(), n = l.surfels.size();
+    out.points.resize(3 * (at + n));
+    out.normals.resize(3 * (at + n));
+    out.radii.resize(at + n);
+    float *points = out.points.data() + 3 * at, *normals = out.normals.data() + 3 * at, *radii = out.radii.data() + at;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const Sink::Surfel& x = l.surfels[i];
+      std::copy(x.point, x.point + 3, points + 3 * i);
+      std::copy(x.normal, x.normal + 3, normals + 3 * i);
+      radii[i] = x.radius;
+    }
     out.colors.insert(out.colors.end(), l.colors.begin(), l.colors.end());
   }
 }
