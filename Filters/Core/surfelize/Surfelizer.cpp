@@ -35,6 +35,21 @@ Vec3 toVec(const std::array<double, 3>& a)
   return Vec3(a[0], a[1], a[2]);
 }
 
+// floor(x) and ceil(x) as int, for x within int range (pixel indices): the values of
+// static_cast<int>(std::floor(x)) and of ceil, in a few instructions (without SSE4.1's
+// rounding instruction std::floor is a long sequence, and these run per row and disk).
+inline int floorInt(double x)
+{
+  const int i = static_cast<int>(x);
+  return i - (x < i);
+}
+
+inline int ceilInt(double x)
+{
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+
 // Distance from p to the segment ab (2-D and 3-D alike).
 template <class V>
 double segmentDistance(const V& p, const V& a, const V& b)
@@ -660,7 +675,7 @@ void vertexDisks(Setup& s)
       const Vec3 p = pointAt(mesh.points, v);
       Vec3 n = Vec3::Zero(), centre = Vec3::Zero(); // centre: 3 times the weighted centroid
       double area = 0.0, minEdge2 = std::numeric_limits<double>::infinity(), maxEdge2 = 0.0;
-      bool nextToFeature = false;
+      bool nextToFeature = false, featureNeighbour = false;
       for (std::uint32_t i = inc.offsets[v]; i < inc.offsets[v + 1]; ++i)
       {
         const std::uint32_t t = inc.triangles[i];
@@ -678,6 +693,7 @@ void vertexDisks(Setup& s)
             const double len2 = (corner[k] - p).squaredNorm();
             minEdge2 = std::min(minEdge2, len2);
             maxEdge2 = std::max(maxEdge2, len2);
+            featureNeighbour = featureNeighbour || featureVertex[tri[k]];
           }
         }
         nextToFeature = nextToFeature || mesh.preserved[t] != 0;
@@ -691,8 +707,10 @@ void vertexDisks(Setup& s)
       {
         continue;
       }
+      // Both ends of a preserved edge are feature vertices (v is none): without one in
+      // the one-ring no preserved edge bounds the disk.
       double bound = std::numeric_limits<double>::infinity();
-      for (std::uint32_t i = inc.offsets[v]; i < inc.offsets[v + 1]; ++i)
+      for (std::uint32_t i = inc.offsets[v]; featureNeighbour && i < inc.offsets[v + 1]; ++i)
       {
         const std::uint32_t t = inc.triangles[i];
         bound = featureBound(p, t, bound);
@@ -868,7 +886,7 @@ public:
   void lattice()
   {
     const double y2 = P2[2].y(), x2 = P2[2].x(), L = P2[1].x();
-    const int rows = static_cast<int>(std::ceil(y2 * InvH));
+    const int rows = ceilInt(y2 * InvH);
     if (rows == 1 && L <= H && !AnyPreserved)
     {
       smallTriangle();
@@ -880,16 +898,16 @@ public:
     for (int j = 0; j < rows; ++j)
     {
       const double ylo = j * H, yhi = (j + 1) * H, ytop = std::min(yhi, y2);
-      const int first = static_cast<int>(std::floor(std::min(left(ylo), left(ytop)) * InvH));
-      const int last = std::max(first, static_cast<int>(std::ceil(std::max(right(ylo), right(ytop)) * InvH)) - 1);
+      const int first = floorInt(std::min(left(ylo), left(ytop)) * InvH);
+      const int last = std::max(first, ceilInt(std::max(right(ylo), right(ytop)) * InvH) - 1);
       // Pixels whose square lies wholly inside the triangle need no clipping, and runs of
       // squares inside a feature strip or a vertex disk (convex: their part of the
       // triangle too) are skipped whole, border pixels included.
       int innerFirst = 1, innerLast = 0;
       if (yhi <= y2)
       {
-        innerFirst = static_cast<int>(std::ceil(std::max(left(ylo), left(yhi)) * InvH));
-        innerLast = static_cast<int>(std::floor(std::min(right(ylo), right(yhi)) * InvH)) - 1;
+        innerFirst = ceilInt(std::max(left(ylo), left(yhi)) * InvH);
+        innerLast = floorInt(std::min(right(ylo), right(yhi)) * InvH) - 1;
       }
       int skips = 0;
       Run skip[MaxRows + 3]; // not initialised: only the first skips are written and read
@@ -991,6 +1009,7 @@ private:
     bool Flat;  // within d_t of the disk's plane on every pixel of the triangle
   };
   static constexpr int MaxSplits = 6;
+  static constexpr int Wide = std::numeric_limits<int>::max() / 4; // no bound on a run
   static constexpr int MaxRows = 48;
 
   double depth(int edge, const Vec2& p) const { return Inward[edge].dot(p - P2[edge]); }
@@ -1135,13 +1154,23 @@ private:
   void linearRun(double alpha, double beta, double gamma, double ylo, double yhi, int& lo, int& hi) const
   {
     const double rest = -gamma - std::max(beta * ylo, beta * yhi) - std::max(0.0, alpha * H);
+    // Bounds beyond +-2 Wide (or NaN) leave an interval of real columns as it is.
+    constexpr double Far = 2.0 * Wide;
     if (alpha > 1e-12)
     {
-      hi = std::min<double>(hi, std::floor(rest / (alpha * H)));
+      const double q = rest / (alpha * H);
+      if (q < hi)
+      {
+        hi = floorInt(std::max(q, -Far));
+      }
     }
     else if (alpha < -1e-12)
     {
-      lo = std::max<double>(lo, std::ceil(rest / (alpha * H)));
+      const double q = rest / (alpha * H);
+      if (q > lo)
+      {
+        lo = ceilInt(std::min(q, Far));
+      }
     }
     else if (rest < 0.0)
     {
@@ -1153,7 +1182,6 @@ private:
   // or a vertex disk (the test of covered(), as linear and circular bounds per row).
   void coveredRuns(double ylo, double yhi, bool strips, Run* runs, int& count) const
   {
-    constexpr int Wide = std::numeric_limits<int>::max() / 4;
     for (int r = 0; r < Rows && strips; ++r)
     {
       const Row& row = Row_[r];
@@ -1179,8 +1207,8 @@ private:
         continue;
       }
       const double w = std::sqrt(w2);
-      int lo = static_cast<int>(std::ceil((d.Centre.x() - w) * InvH));
-      int hi = static_cast<int>(std::floor((d.Centre.x() + w) * InvH)) - 1;
+      int lo = ceilInt((d.Centre.x() - w) * InvH);
+      int hi = floorInt((d.Centre.x() + w) * InvH) - 1;
       if (!d.Flat)
       {
         linearRun(d.Slope.x(), d.Slope.y(), d.Offset - S.flatness, ylo, yhi, lo, hi);
