@@ -273,52 +273,37 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     }
   }
 
-  // Fan triangulation; drop triangles with a repeated (welded) vertex or zero area. Two
-  // passes over chunks of faces: count the kept triangles, then write them in place.
+  // Fan triangulation; drop triangles with a repeated (welded) vertex or zero area. One
+  // pass over chunks of faces, each writing its kept triangles from where its fan
+  // triangles start (known from the face sizes), then the chunks closed up in order
+  // (nothing to move unless something was dropped).
   const double minDoubleArea = 1e-14 * mesh.diagonal * mesh.diagonal;
-  const auto fan = [&](std::size_t f, std::int64_t k, std::array<std::uint32_t, 3>& corners,
-                     std::array<std::uint32_t, 3>& tri, Vec3& cross) {
-    const std::int64_t b = m.faceOffsets[f];
-    corners = { static_cast<std::uint32_t>(m.faceIndices[b]), static_cast<std::uint32_t>(m.faceIndices[k]),
-      static_cast<std::uint32_t>(m.faceIndices[k + 1]) };
-    tri = { weld[corners[0]], weld[corners[1]], weld[corners[2]] };
-    const Vec3 a = pointAt(P, tri[0]);
-    cross = (pointAt(P, tri[1]) - a).cross(pointAt(P, tri[2]) - a);
-    return tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2] && cross.norm() > minDoubleArea;
-  };
   {
     const std::size_t chunks = chunksOf(F, PrepareGrain);
-    std::vector<std::size_t> kept(chunks + 1, 0);
+    const auto firstFace = [&](std::size_t c) { return F * c / chunks; };
+    const auto fanBefore = [&](std::size_t f) {
+      return static_cast<std::size_t>(m.faceOffsets[f] - m.faceOffsets[0]) - 2 * f;
+    };
+    const std::size_t fans = fanBefore(F);
+    mesh.triangles.resize(fans);
+    mesh.colorCorners.resize(fans);
+    mesh.triangleFace.resize(fans);
+    mesh.areas.resize(fans);
+    mesh.normals.resize(fans);
+    std::vector<std::size_t> kept(chunks, 0);
     forChunks(chunks, F, [&](std::size_t c, std::size_t begin, std::size_t end) {
-      std::array<std::uint32_t, 3> corners, tri;
-      Vec3 cross;
-      std::size_t n = 0;
+      std::size_t t = fanBefore(begin);
       for (std::size_t f = begin; f < end; ++f)
       {
-        for (std::int64_t k = m.faceOffsets[f] + 1; k + 1 < m.faceOffsets[f + 1]; ++k)
+        const std::int64_t b = m.faceOffsets[f];
+        for (std::int64_t k = b + 1; k + 1 < m.faceOffsets[f + 1]; ++k)
         {
-          n += fan(f, k, corners, tri, cross);
-        }
-      }
-      kept[c + 1] = n;
-    });
-    std::partial_sum(kept.begin(), kept.end(), kept.begin());
-    const std::size_t T = kept.back();
-    mesh.droppedTriangles = static_cast<std::size_t>(m.faceOffsets[F] - m.faceOffsets[0]) - 2 * F - T;
-    mesh.triangles.resize(T);
-    mesh.colorCorners.resize(T);
-    mesh.triangleFace.resize(T);
-    mesh.areas.resize(T);
-    mesh.normals.resize(T);
-    forChunks(chunks, F, [&](std::size_t c, std::size_t begin, std::size_t end) {
-      std::array<std::uint32_t, 3> corners, tri;
-      Vec3 cross;
-      std::size_t t = kept[c];
-      for (std::size_t f = begin; f < end; ++f)
-      {
-        for (std::int64_t k = m.faceOffsets[f] + 1; k + 1 < m.faceOffsets[f + 1]; ++k)
-        {
-          if (fan(f, k, corners, tri, cross))
+          const std::array<std::uint32_t, 3> corners = { static_cast<std::uint32_t>(m.faceIndices[b]),
+            static_cast<std::uint32_t>(m.faceIndices[k]), static_cast<std::uint32_t>(m.faceIndices[k + 1]) };
+          const std::array<std::uint32_t, 3> tri = { weld[corners[0]], weld[corners[1]], weld[corners[2]] };
+          const Vec3 a = pointAt(P, tri[0]);
+          const Vec3 cross = (pointAt(P, tri[1]) - a).cross(pointAt(P, tri[2]) - a);
+          if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2] && cross.norm() > minDoubleArea)
           {
             mesh.triangles[t] = tri;
             mesh.colorCorners[t] = corners;
@@ -330,7 +315,29 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
           }
         }
       }
+      kept[c] = t - fanBefore(begin);
     });
+    std::size_t T = 0;
+    for (std::size_t c = 0; c < chunks; ++c)
+    {
+      const std::size_t from = fanBefore(firstFace(c));
+      if (from != T) // T < from: moving down, in order
+      {
+        const auto close = [&](auto& v) { std::copy(v.begin() + from, v.begin() + from + kept[c], v.begin() + T); };
+        close(mesh.triangles);
+        close(mesh.colorCorners);
+        close(mesh.triangleFace);
+        close(mesh.areas);
+        close(mesh.normals);
+      }
+      T += kept[c];
+    }
+    mesh.droppedTriangles = fans - T;
+    mesh.triangles.resize(T);
+    mesh.colorCorners.resize(T);
+    mesh.triangleFace.resize(T);
+    mesh.areas.resize(T);
+    mesh.normals.resize(T);
   }
   const std::size_t T = mesh.triangles.size();
   if (T == 0)
@@ -344,23 +351,33 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
 
   // Edges: slot 3 t + k is the edge from corner k to corner k + 1 of triangle t (input
   // orientation). Sorting the slots by vertex pair groups each edge's triangles: a
-  // counting sort by the lower id (per chunk of slots, so in parallel), then the few
+  // counting sort by the lower id (per chunk of triangles, so in parallel), then the few
   // slots of each vertex by the higher id.
   const std::size_t S = 3 * T;
-  const auto key = [&](std::size_t slot) {
-    const std::uint64_t a = mesh.triangles[slot / 3][slot % 3], b = mesh.triangles[slot / 3][(slot % 3 + 1) % 3];
-    return (std::min(a, b) << 32) | std::max(a, b);
+  // The keys of a triangle's three slots (no division by 3 per slot).
+  const auto keys = [&](std::size_t t, std::uint64_t* out) {
+    const auto& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint64_t a = tri[k], b = tri[(k + 1) % 3];
+      out[k] = (std::min(a, b) << 32) | std::max(a, b);
+    }
   };
   std::vector<std::pair<std::uint64_t, std::uint32_t>> slots(S);
+  // Chunks of whole triangles (contiguous slots).
   const unsigned slotChunks = workerCount(S, 3 * PrepareGrain);
   {
     const std::size_t V = m.pointCount;
     std::vector<std::uint32_t> bucket(std::size_t(slotChunks) * V + 1, 0); // [chunk][vertex], then offsets
-    forChunks(slotChunks, S, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    forChunks(slotChunks, T, [&](std::size_t c, std::size_t begin, std::size_t end) {
       std::uint32_t* count = bucket.data() + std::size_t(c) * V;
-      for (std::size_t slot = begin; slot < end; ++slot)
+      std::uint64_t k[3];
+      for (std::size_t t = begin; t < end; ++t)
       {
-        ++count[key(slot) >> 32];
+        keys(t, k);
+        ++count[k[0] >> 32];
+        ++count[k[1] >> 32];
+        ++count[k[2] >> 32];
       }
     });
     // Offsets in the order vertex, then chunk (each vertex's slots stay in slot order).
@@ -377,12 +394,16 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       }
     }
     start[V] = running;
-    forChunks(slotChunks, S, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    forChunks(slotChunks, T, [&](std::size_t c, std::size_t begin, std::size_t end) {
       std::uint32_t* fill = bucket.data() + std::size_t(c) * V;
-      for (std::size_t slot = begin; slot < end; ++slot)
+      std::uint64_t k[3];
+      for (std::size_t t = begin; t < end; ++t)
       {
-        const std::uint64_t k = key(slot);
-        slots[fill[k >> 32]++] = { k, static_cast<std::uint32_t>(slot) };
+        keys(t, k);
+        for (int j = 0; j < 3; ++j)
+        {
+          slots[fill[k[j] >> 32]++] = { k[j], static_cast<std::uint32_t>(3 * t + j) };
+        }
       }
     });
     forChunks(chunksOf(V, PrepareGrain), V, [&](std::size_t, std::size_t begin, std::size_t end) {
@@ -1209,7 +1230,7 @@ private:
       const double w = std::sqrt(w2);
       int lo = ceilInt((d.Centre.x() - w) * InvH);
       int hi = floorInt((d.Centre.x() + w) * InvH) - 1;
-      if (!d.Flat)
+      if (!d.Flat && lo <= hi) // (the slab bounds only narrow the run)
       {
         linearRun(d.Slope.x(), d.Slope.y(), d.Offset - S.flatness, ylo, yhi, lo, hi);
         linearRun(-d.Slope.x(), -d.Slope.y(), -d.Offset - S.flatness, ylo, yhi, lo, hi);
