@@ -1038,7 +1038,9 @@ private:
   // The part of the square [corner, corner + size]^2 inside the triangle.
   int clip(const Vec2& corner, double size, Vec2* out, bool& full) const
   {
-    Vec2 a[8], b[8];
+    // Clipped back and forth between out and tmp (at most 7 corners), no copies per edge.
+    Vec2 tmp[8];
+    Vec2 *a = out, *b = tmp;
     int n = 4;
     a[0] = corner;
     a[1] = corner + Vec2(size, 0);
@@ -1062,7 +1064,7 @@ private:
       int m = 0;
       for (int k = 0; k < n; ++k)
       {
-        const int next = (k + 1) % n;
+        const int next = k + 1 < n ? k + 1 : 0; // (no integer division per vertex)
         if (dist[k] >= 0.0)
         {
           b[m++] = a[k];
@@ -1073,9 +1075,12 @@ private:
         }
       }
       n = m;
-      std::copy(b, b + n, a);
+      std::swap(a, b);
     }
-    std::copy(a, a + n, out);
+    if (a != out)
+    {
+      std::copy(a, a + n, out);
+    }
     return n;
   }
 
@@ -1122,7 +1127,7 @@ private:
     int m = 0;
     for (int k = 0; k < n && m < 11; ++k)
     {
-      const int next = (k + 1) % n;
+      const int next = k + 1 < n ? k + 1 : 0;
       if (dist[k] >= 0.0)
       {
         out[m++] = poly[k];
@@ -1296,7 +1301,7 @@ private:
       for (int k = 0; k < n; ++k)
       {
         const Vec2& a = poly[k];
-        const Vec2& b = poly[(k + 1) % n];
+        const Vec2& b = poly[k + 1 < n ? k + 1 : 0];
         area2 += a.x() * b.y() - a.y() * b.x();
       }
       if (area2 < 2e-4 * size * size)
