@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -107,35 +108,25 @@ std::size_t chunksOf(std::size_t n, std::size_t grain)
   return std::max<std::size_t>(1, (n + grain - 1) / grain);
 }
 
-// Vertex -> incident triangles, compressed rows.
+// The chunks of a mesh cleaning pass: one below grain items, else about 8 per grain
+// (threads take them in turn: with two or three large chunks one thread would do the
+// last alone, or all of them while the other waits for a core on a shared machine).
+std::size_t prepareChunks(std::size_t n, std::size_t grain)
+{
+  return n <= grain ? 1 : chunksOf(n, grain / 8);
+}
+
+// The prepared mesh's vertex -> incident triangles rows.
 struct Incidence
 {
-  std::vector<std::uint32_t> offsets, triangles;
+  const std::vector<std::uint32_t>& offsets;
+  const std::vector<std::uint32_t>& triangles;
   std::size_t count(std::uint32_t v) const { return offsets[v + 1] - offsets[v]; }
 };
 
 Incidence incidence(const PreparedMesh& mesh)
 {
-  Incidence inc;
-  inc.offsets.assign(mesh.pointCount + 1, 0);
-  for (const auto& tri : mesh.triangles)
-  {
-    for (std::uint32_t v : tri)
-    {
-      ++inc.offsets[v + 1];
-    }
-  }
-  std::partial_sum(inc.offsets.begin(), inc.offsets.end(), inc.offsets.begin());
-  inc.triangles.resize(inc.offsets.back());
-  std::vector<std::uint32_t> fill(inc.offsets.begin(), inc.offsets.end() - 1);
-  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
-  {
-    for (std::uint32_t v : mesh.triangles[t])
-    {
-      inc.triangles[fill[v]++] = t;
-    }
-  }
-  return inc;
+  return Incidence{ mesh.vertexTriangleOffsets, mesh.vertexTriangles };
 }
 } // namespace
 
@@ -178,7 +169,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
   // Faces first: ids in range, at least 3 corners, and the used points' bounding box;
   // in chunks, the first bad face (in order) named.
   {
-    const std::size_t chunks = chunksOf(F, PrepareGrain);
+    const std::size_t chunks = prepareChunks(F, PrepareGrain);
     std::vector<Vec3> lo(chunks, Vec3::Constant(std::numeric_limits<double>::infinity())), hi(chunks, -lo[0]);
     std::vector<std::string> problem(chunks);
     forChunks(chunks, F, [&](std::size_t c, std::size_t begin, std::size_t end) {
@@ -279,7 +270,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
   // (nothing to move unless something was dropped).
   const double minDoubleArea = 1e-14 * mesh.diagonal * mesh.diagonal;
   {
-    const std::size_t chunks = chunksOf(F, PrepareGrain);
+    const std::size_t chunks = prepareChunks(F, PrepareGrain);
     const auto firstFace = [&](std::size_t c) { return F * c / chunks; };
     const auto fanBefore = [&](std::size_t f) {
       return static_cast<std::size_t>(m.faceOffsets[f] - m.faceOffsets[0]) - 2 * f;
@@ -406,7 +397,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
         }
       }
     });
-    forChunks(chunksOf(V, PrepareGrain), V, [&](std::size_t, std::size_t begin, std::size_t end) {
+    forChunks(prepareChunks(V, PrepareGrain), V, [&](std::size_t, std::size_t begin, std::size_t end) {
       for (std::size_t v = begin; v < end; ++v)
       {
         if (start[v + 1] - start[v] > 1)
@@ -446,7 +437,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       }
       return i;
     };
-    std::vector<Found> found(chunksOf(S, 3 * PrepareGrain));
+    std::vector<Found> found(prepareChunks(S, 3 * PrepareGrain));
     forChunks(found.size(), S, [&](std::size_t c, std::size_t begin, std::size_t end) {
       Found out; // moved in at the end: neighbouring chunks' entries share a cache line
       for (std::size_t g = groupBegin(begin), next; g < groupBegin(end); g = next)
@@ -502,6 +493,65 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     const bool up = mesh.triangles[t][k] < mesh.triangles[t][(k + 1) % 3];
     return (up != (flip[t] != 0)) ? 1 : -1;
   };
+
+  // Vertex -> incident triangles (for the vertex disks) and the total area do not depend
+  // on the orientation: on a second thread, beside the serial orientation pass below.
+  const auto incidenceAndArea = [&mesh, T] {
+    auto& offsets = mesh.vertexTriangleOffsets;
+    offsets.assign(mesh.pointCount + 1, 0);
+    for (const auto& tri : mesh.triangles)
+    {
+      for (std::uint32_t v : tri)
+      {
+        ++offsets[v + 1];
+      }
+    }
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    mesh.vertexTriangles.resize(offsets.back());
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::uint32_t t = 0; t < T; ++t)
+    {
+      for (std::uint32_t v : mesh.triangles[t])
+      {
+        mesh.vertexTriangles[fill[v]++] = t;
+      }
+    }
+    for (std::size_t t = 0; t < T; ++t)
+    {
+      mesh.totalArea += mesh.areas[t]; // in order: the same sum however many threads
+    }
+  };
+  std::exception_ptr helperFailure;
+  std::thread helper;
+  if (T > PrepareGrain && workerCount(2, 1) > 1)
+  {
+    helper = std::thread([&] {
+      try
+      {
+        incidenceAndArea();
+      }
+      catch (...)
+      {
+        helperFailure = std::current_exception();
+      }
+    });
+  }
+  else
+  {
+    incidenceAndArea();
+  }
+  // (Joined before the next parallel pass, and before an exception leaves.)
+  struct Join
+  {
+    std::thread& thread;
+    ~Join()
+    {
+      if (thread.joinable())
+      {
+        thread.join();
+      }
+    }
+  } join{ helper };
 
   // Consistent orientation: breadth-first over manifold edges, each new triangle
   // oriented opposite to its neighbour along the shared edge.
@@ -565,7 +615,15 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
   {
     flipComponent[c] = closed[c] ? volume[c] < 0.0 : flippedArea[c] > 0.5 * area[c];
   }
-  forChunks(chunksOf(T, PrepareGrain), T, [&](std::size_t, std::size_t begin, std::size_t end) {
+  if (helper.joinable())
+  {
+    helper.join();
+  }
+  if (helperFailure)
+  {
+    std::rethrow_exception(helperFailure);
+  }
+  forChunks(prepareChunks(T, PrepareGrain), T, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t)
     {
       flip[t] ^= flipComponent[component[t]];
@@ -574,7 +632,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
 
   // Apply the flips: swapping corners 1 and 2 turns edge k into edge 2 - k.
   mesh.preserved.resize(T);
-  forChunks(chunksOf(T, PrepareGrain), T, [&](std::size_t, std::size_t begin, std::size_t end) {
+  forChunks(prepareChunks(T, PrepareGrain), T, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t)
     {
       const std::uint8_t* bit = preservedSlot.data() + 3 * t;
@@ -594,10 +652,6 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       }
     }
   });
-  for (std::size_t t = 0; t < T; ++t)
-  {
-    mesh.totalArea += mesh.areas[t]; // in order: the same sum however many threads
-  }
   return mesh;
 }
 

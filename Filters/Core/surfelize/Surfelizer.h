@@ -87,6 +87,9 @@ struct PreparedMesh
   // Bit k of preserved[t]: the edge from corner k to corner k + 1 of triangle t is preserved.
   std::vector<std::uint8_t> preserved;
   std::vector<std::array<std::uint32_t, 2>> featureEdges; // each preserved edge once
+  // Vertex -> incident triangles, compressed rows: those of vertex v (ascending) are
+  // vertexTriangles[vertexTriangleOffsets[v] .. vertexTriangleOffsets[v + 1]).
+  std::vector<std::uint32_t> vertexTriangleOffsets, vertexTriangles;
   std::size_t creaseEdges = 0, boundaryEdges = 0, nonManifoldEdges = 0;
   std::size_t droppedTriangles = 0; // repeated vertex or zero area
   std::size_t weldedPoints = 0;     // points merged into an earlier one at the same place
