@@ -166,13 +166,68 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
   const float* P = m.points;
   const std::size_t F = m.faceCount;
 
+  // Weld points at exactly the same position (float ==, so -0 = +0) onto the lowest id:
+  // a hash table of the first point at each position, filled in id order. It reads only
+  // the points: one more task beside the chunks of the face check below.
+  std::vector<std::uint32_t> weld(m.pointCount);
+  const auto weldPoints = [&] {
+    std::size_t capacity = 1024;
+    while (capacity < 2 * m.pointCount)
+    {
+      capacity *= 2;
+    }
+    constexpr std::uint32_t Empty = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> table(capacity, Empty);
+    for (std::uint32_t i = 0; i < m.pointCount; ++i)
+    {
+      const float* p = P + 3 * std::size_t(i);
+      if (std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2]))
+      {
+        weld[i] = i; // equal to nothing (an unused point, or the face check fails)
+        continue;
+      }
+      std::uint64_t hash = 0x9E3779B97F4A7C15ull;
+      for (int k = 0; k < 3; ++k)
+      {
+        const float x = p[k] == 0.0f ? 0.0f : p[k];
+        std::uint32_t bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        hash = (hash ^ bits) * 0xFF51AFD7ED558CCDull;
+        hash ^= hash >> 29;
+      }
+      std::size_t slot = hash & (capacity - 1);
+      while (table[slot] != Empty && !std::equal(p, p + 3, P + 3 * std::size_t(table[slot])))
+      {
+        slot = (slot + 1) & (capacity - 1);
+      }
+      if (table[slot] == Empty)
+      {
+        table[slot] = i;
+      }
+      weld[i] = table[slot];
+      mesh.weldedPoints += weld[i] != i;
+    }
+  };
+
   // Faces first: ids in range, at least 3 corners, and the used points' bounding box;
   // in chunks, the first bad face (in order) named.
   {
     const std::size_t chunks = prepareChunks(F, PrepareGrain);
     std::vector<Vec3> lo(chunks, Vec3::Constant(std::numeric_limits<double>::infinity())), hi(chunks, -lo[0]);
     std::vector<std::string> problem(chunks);
-    forChunks(chunks, F, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    // On large meshes task 0 welds and task c + 1 checks chunk c; else the weld goes first.
+    const std::size_t beside = F > PrepareGrain ? 1 : 0;
+    if (!beside)
+    {
+      weldPoints();
+    }
+    forChunks(chunks + beside, chunks + beside, [&](std::size_t task, std::size_t, std::size_t) {
+      if (task < beside)
+      {
+        weldPoints();
+        return;
+      }
+      const std::size_t c = task - beside, begin = F * c / chunks, end = F * (c + 1) / chunks;
       // Locals, written once: neighbouring chunks' entries share a cache line.
       Vec3 low = lo[c], high = hi[c];
       for (std::size_t f = begin; f < end && problem[c].empty(); ++f)
@@ -220,48 +275,6 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
   if (!(mesh.diagonal > 0.0))
   {
     throw Error("surfelize: all vertices of the mesh are at one position");
-  }
-
-  // Weld points at exactly the same position (float ==, so -0 = +0) onto the lowest id:
-  // a hash table of the first point at each position, filled in id order.
-  std::vector<std::uint32_t> weld(m.pointCount);
-  {
-    std::size_t capacity = 1024;
-    while (capacity < 2 * m.pointCount)
-    {
-      capacity *= 2;
-    }
-    constexpr std::uint32_t Empty = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> table(capacity, Empty);
-    for (std::uint32_t i = 0; i < m.pointCount; ++i)
-    {
-      const float* p = P + 3 * std::size_t(i);
-      if (std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2]))
-      {
-        weld[i] = i; // equal to nothing (an unused point: used ones were checked)
-        continue;
-      }
-      std::uint64_t hash = 0x9E3779B97F4A7C15ull;
-      for (int k = 0; k < 3; ++k)
-      {
-        const float x = p[k] == 0.0f ? 0.0f : p[k];
-        std::uint32_t bits;
-        std::memcpy(&bits, &x, sizeof bits);
-        hash = (hash ^ bits) * 0xFF51AFD7ED558CCDull;
-        hash ^= hash >> 29;
-      }
-      std::size_t slot = hash & (capacity - 1);
-      while (table[slot] != Empty && !std::equal(p, p + 3, P + 3 * std::size_t(table[slot])))
-      {
-        slot = (slot + 1) & (capacity - 1);
-      }
-      if (table[slot] == Empty)
-      {
-        table[slot] = i;
-      }
-      weld[i] = table[slot];
-      mesh.weldedPoints += weld[i] != i;
-    }
   }
 
   // Fan triangulation; drop triangles with a repeated (welded) vertex or zero area. One
@@ -355,6 +368,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     }
   };
   std::vector<std::pair<std::uint64_t, std::uint32_t>> slots(S);
+  std::vector<std::uint32_t> start(m.pointCount + 1, 0); // each vertex's first slot in slots
   // Chunks of whole triangles (contiguous slots).
   const unsigned slotChunks = workerCount(S, 3 * PrepareGrain);
   {
@@ -372,7 +386,6 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       }
     });
     // Offsets in the order vertex, then chunk (each vertex's slots stay in slot order).
-    std::vector<std::uint32_t> start(V + 1, 0);
     std::uint32_t running = 0;
     for (std::size_t v = 0; v < V; ++v)
     {
@@ -397,15 +410,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
         }
       }
     });
-    forChunks(prepareChunks(V, PrepareGrain), V, [&](std::size_t, std::size_t begin, std::size_t end) {
-      for (std::size_t v = begin; v < end; ++v)
-      {
-        if (start[v + 1] - start[v] > 1)
-        {
-          std::sort(slots.begin() + start[v], slots.begin() + start[v + 1]);
-        }
-      }
-    });
+    // (The slots of each vertex are sorted by the higher id in the pass below.)
   }
   // Groups of equal keys are the edges: a manifold edge (two slots) gets its mates and
   // is a crease when its dihedral angle exceeds theta_t; boundary (one slot) and
@@ -413,8 +418,9 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
   // consistently oriented normals, which needs no orientation yet: flipping either
   // triangle changes the sign of both their normals' dot product and of the "slots
   // run the same way" test, so the input orientation decides the same (a non-orientable
-  // pair counts the other way round). One pass over chunks of whole groups, so the
-  // edges come out in vertex-pair order.
+  // pair counts the other way round). One pass over chunks of vertices (a group lies in the
+  // slots of its lower vertex), each sorting its vertices' slots by the higher id first;
+  // the edges come out in vertex-pair order.
   constexpr std::uint32_t None = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> mate(S, None);
   const double cosCrease = std::cos(creaseAngleDegrees * M_PI / 180.0);
@@ -429,21 +435,22 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       const std::uint32_t t = slot / 3, k = slot % 3;
       return mesh.triangles[t][k] < mesh.triangles[t][(k + 1) % 3];
     };
-    // A chunk's groups: those that start in it.
-    const auto groupBegin = [&](std::size_t i) {
-      while (i > 0 && i < S && slots[i].first == slots[i - 1].first)
+    const std::size_t V = m.pointCount;
+    std::vector<Found> found(prepareChunks(V, PrepareGrain));
+    forChunks(found.size(), V, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      for (std::size_t v = begin; v < end; ++v)
       {
-        ++i;
+        if (start[v + 1] - start[v] > 1)
+        {
+          std::sort(slots.begin() + start[v], slots.begin() + start[v + 1]);
+        }
       }
-      return i;
-    };
-    std::vector<Found> found(prepareChunks(S, 3 * PrepareGrain));
-    forChunks(found.size(), S, [&](std::size_t c, std::size_t begin, std::size_t end) {
       Found out; // moved in at the end: neighbouring chunks' entries share a cache line
-      for (std::size_t g = groupBegin(begin), next; g < groupBegin(end); g = next)
+      const std::size_t last = start[end];
+      for (std::size_t g = start[begin], next; g < last; g = next)
       {
         next = g + 1;
-        while (next < S && slots[next].first == slots[g].first)
+        while (next < last && slots[next].first == slots[g].first)
         {
           ++next;
         }
@@ -623,20 +630,15 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
   {
     std::rethrow_exception(helperFailure);
   }
-  forChunks(prepareChunks(T, PrepareGrain), T, [&](std::size_t, std::size_t begin, std::size_t end) {
-    for (std::size_t t = begin; t < end; ++t)
-    {
-      flip[t] ^= flipComponent[component[t]];
-    }
-  });
 
-  // Apply the flips: swapping corners 1 and 2 turns edge k into edge 2 - k.
+  // Apply the flips (the triangle's and its component's): swapping corners 1 and 2 turns
+  // edge k into edge 2 - k.
   mesh.preserved.resize(T);
   forChunks(prepareChunks(T, PrepareGrain), T, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t)
     {
       const std::uint8_t* bit = preservedSlot.data() + 3 * t;
-      if (flip[t])
+      if (flip[t] != flipComponent[component[t]])
       {
         std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
         std::swap(mesh.colorCorners[t][1], mesh.colorCorners[t][2]);
