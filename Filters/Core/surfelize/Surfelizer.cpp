@@ -1516,10 +1516,11 @@ bool insideVertexDisk(const Setup& s, std::uint32_t t, double rPixel)
 
 // Calls emit(i, sink) for i in [begin, end) in chunks of grain that the threads take in
 // turn, each chunk with its own sink, and appends the sinks to out in order: the output
-// does not depend on the threads. local: the sinks, kept between calls for their capacity.
+// does not depend on the threads. local: the sinks, kept between calls for their capacity. reserve:
+// surfels a chunk is expected to hold.
 template <class Emit>
-void emitInOrder(
-  std::size_t begin, std::size_t end, std::size_t grain, Sink& out, std::vector<Sink>& local, Emit&& emit)
+void emitInOrder(std::size_t begin, std::size_t end, std::size_t grain, std::size_t reserve, Sink& out,
+  std::vector<Sink>& local, Emit&& emit)
 {
   const std::size_t chunks = chunksOf(end - begin, grain);
   if (local.size() < chunks)
@@ -1533,6 +1534,10 @@ void emitInOrder(
     l.feature = l.vertex = l.lattice = 0;
     l.surfels.clear(); // the capacity stays for the next call
     l.colors.clear();
+    if (!l.countOnly)
+    {
+      l.surfels.reserve(reserve); // the expected count: few growths
+    }
   }
   forChunks(chunks, end - begin, [&](std::size_t c, std::size_t b0, std::size_t e0) {
     for (std::size_t i = begin + b0; i < begin + e0; ++i)
@@ -1571,7 +1576,23 @@ void run(const Setup& s, double h, Sink& out, const std::function<void(double)>&
   const PreparedMesh& mesh = s.mesh;
   const double rPixel = h / std::sqrt(2.0);
   std::vector<Sink> local;
-  emitInOrder(0, mesh.pointCount, 4096, out, local, [&](std::size_t i, Sink& sink) {
+  const std::size_t T = mesh.triangles.size();
+  // About one surfel per vertex and per pixel of area at most: the output rarely grows
+  // (each growth copies all of it on the calling thread).
+  const double latticeExpected = 1.1 * mesh.totalArea / (h * h);
+  if (!out.countOnly)
+  {
+    const std::size_t expected = mesh.pointCount + static_cast<std::size_t>(latticeExpected) + 1024;
+    out.points.reserve(3 * expected);
+    out.normals.reserve(3 * expected);
+    out.radii.reserve(expected);
+    if (s.colored())
+    {
+      out.colors.reserve(3 * expected);
+    }
+  }
+  constexpr std::size_t VertexGrain = 4096, TriangleGrain = 256;
+  emitInOrder(0, mesh.pointCount, VertexGrain, VertexGrain, out, local, [&](std::size_t i, Sink& sink) {
     const std::uint32_t v = static_cast<std::uint32_t>(i);
     const double radius = s.vertexRadius(v, rPixel);
     if (radius > 0.0)
@@ -1589,26 +1610,14 @@ void run(const Setup& s, double h, Sink& out, const std::function<void(double)>&
       }
     }
   });
-  if (!out.countOnly)
-  {
-    // About one surfel per pixel of area besides: the output rarely grows (each growth
-    // copies all of it on the calling thread).
-    const std::size_t expected = out.radii.size() + static_cast<std::size_t>(1.1 * mesh.totalArea / (h * h)) + 1024;
-    out.points.reserve(3 * expected);
-    out.normals.reserve(3 * expected);
-    out.radii.reserve(expected);
-    if (s.colored())
-    {
-      out.colors.reserve(3 * expected);
-    }
-  }
-  const std::size_t T = mesh.triangles.size();
-  // At most 16 batches (progress, and the sinks hold one batch at a time) of 16 K
+  // At most 16 batches (progress, and the sinks hold one batch at a time) of 64 K
   // triangles at least: each batch waits for its last chunk.
-  const std::size_t batches = std::min<std::size_t>(16, std::max<std::size_t>(1, T / 16384));
+  const std::size_t batches = std::min<std::size_t>(16, std::max<std::size_t>(1, T / 65536));
+  const std::size_t perChunk = static_cast<std::size_t>(latticeExpected * TriangleGrain / double(T)) + 16;
   for (std::size_t b = 0; b < batches; ++b)
   {
-    emitInOrder(T * b / batches, T * (b + 1) / batches, 256, out, local, [&](std::size_t t, Sink& sink) {
+    emitInOrder(T * b / batches, T * (b + 1) / batches, TriangleGrain, perChunk, out, local, [&](std::size_t t,
+                                                                                               Sink& sink) {
       if (!mesh.preserved[t] && insideVertexDisk(s, static_cast<std::uint32_t>(t), rPixel))
       {
         return;
