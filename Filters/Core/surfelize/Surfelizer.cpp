@@ -1610,9 +1610,11 @@ void run(const Setup& s, double h, Sink& out, const std::function<void(double)>&
       }
     }
   });
-  // At most 16 batches (progress, and the sinks hold one batch at a time) of 64 K
-  // triangles at least: each batch waits for its last chunk.
-  const std::size_t batches = std::min<std::size_t>(16, std::max<std::size_t>(1, T / 65536));
+  // Batches for progress, and so that the sinks hold one batch at a time: of about 64 K
+  // expected surfels (the join then reads them from cache) or 256 K triangles, at most
+  // 16. Each batch waits for its last chunk, so no more than that.
+  const std::size_t batches = std::min<std::size_t>(
+    16, std::max<std::size_t>({ 1, T / 262144, static_cast<std::size_t>(latticeExpected / 65536.0) }));
   const std::size_t perChunk = static_cast<std::size_t>(latticeExpected * TriangleGrain / double(T)) + 16;
   for (std::size_t b = 0; b < batches; ++b)
   {
