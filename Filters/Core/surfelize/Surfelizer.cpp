@@ -438,11 +438,27 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     const std::size_t V = m.pointCount;
     std::vector<Found> found(prepareChunks(V, PrepareGrain));
     forChunks(found.size(), V, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      // A vertex's slots arrive in slot order (the counting sort is stable): sorting them
+      // stably by key alone orders them by (key, slot). Mostly a handful: insertion sort.
+      const auto byKey = [](const auto& x, const auto& y) { return x.first < y.first; };
       for (std::size_t v = begin; v < end; ++v)
       {
-        if (start[v + 1] - start[v] > 1)
+        auto* first = slots.data() + start[v];
+        const std::size_t n = start[v + 1] - start[v];
+        if (n > 16)
         {
-          std::sort(slots.begin() + start[v], slots.begin() + start[v + 1]);
+          std::stable_sort(first, first + n, byKey);
+          continue;
+        }
+        for (std::size_t i = 1; i < n; ++i)
+        {
+          const auto x = first[i];
+          std::size_t j = i;
+          for (; j > 0 && x.first < first[j - 1].first; --j)
+          {
+            first[j] = first[j - 1];
+          }
+          first[j] = x;
         }
       }
       Found out; // moved in at the end: neighbouring chunks' entries share a cache line
