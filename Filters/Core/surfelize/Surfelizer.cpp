@@ -367,7 +367,15 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       out[k] = (std::min(a, b) << 32) | std::max(a, b);
     }
   };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> slots(S);
+  // A slot in vertex-pair order; up: it runs from the lower to the higher id (kept here
+  // so that the edge pass below need not look up the triangles again).
+  struct SortedSlot
+  {
+    std::uint64_t key;
+    std::uint32_t slot;
+    bool up;
+  };
+  std::vector<SortedSlot> slots(S);
   std::vector<std::uint32_t> start(m.pointCount + 1, 0); // each vertex's first slot in slots
   // Chunks of whole triangles (contiguous slots).
   const unsigned slotChunks = workerCount(S, 3 * PrepareGrain);
@@ -406,7 +414,8 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
         keys(t, k);
         for (int j = 0; j < 3; ++j)
         {
-          slots[fill[k[j] >> 32]++] = { k[j], static_cast<std::uint32_t>(3 * t + j) };
+          const bool up = mesh.triangles[t][j] < mesh.triangles[t][(j + 1) % 3];
+          slots[fill[k[j] >> 32]++] = { k[j], static_cast<std::uint32_t>(3 * t + j), up };
         }
       }
     });
@@ -431,16 +440,12 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       std::vector<std::array<std::uint32_t, 2>> edges;
       std::size_t crease = 0, boundary = 0, nonManifold = 0;
     };
-    const auto up = [&](std::uint32_t slot) {
-      const std::uint32_t t = slot / 3, k = slot % 3;
-      return mesh.triangles[t][k] < mesh.triangles[t][(k + 1) % 3];
-    };
     const std::size_t V = m.pointCount;
     std::vector<Found> found(prepareChunks(V, PrepareGrain));
     forChunks(found.size(), V, [&](std::size_t c, std::size_t begin, std::size_t end) {
       // A vertex's slots arrive in slot order (the counting sort is stable): sorting them
       // stably by key alone orders them by (key, slot). Mostly a handful: insertion sort.
-      const auto byKey = [](const auto& x, const auto& y) { return x.first < y.first; };
+      const auto byKey = [](const SortedSlot& x, const SortedSlot& y) { return x.key < y.key; };
       for (std::size_t v = begin; v < end; ++v)
       {
         auto* first = slots.data() + start[v];
@@ -454,7 +459,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
         {
           const auto x = first[i];
           std::size_t j = i;
-          for (; j > 0 && x.first < first[j - 1].first; --j)
+          for (; j > 0 && x.key < first[j - 1].key; --j)
           {
             first[j] = first[j - 1];
           }
@@ -466,18 +471,18 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       for (std::size_t g = start[begin], next; g < last; g = next)
       {
         next = g + 1;
-        while (next < last && slots[next].first == slots[g].first)
+        while (next < last && slots[next].key == slots[g].key)
         {
           ++next;
         }
-        const std::uint32_t first = slots[g].second; // the lowest slot of the edge
+        const std::uint32_t first = slots[g].slot; // the lowest slot of the edge
         if (next - g == 2)
         {
-          const std::uint32_t second = slots[g + 1].second;
+          const std::uint32_t second = slots[g + 1].slot;
           mate[first] = second;
           mate[second] = first;
           double cosine = toVec(mesh.normals[first / 3]).dot(toVec(mesh.normals[second / 3]));
-          if (up(first) == up(second))
+          if (slots[g].up == slots[g + 1].up)
           {
             cosine = -cosine;
           }
@@ -493,7 +498,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
           ++(next - g == 1 ? out.boundary : out.nonManifold);
           for (std::size_t i = g; i < next; ++i)
           {
-            preservedSlot[slots[i].second] = 1;
+            preservedSlot[slots[i].slot] = 1;
           }
         }
         const std::uint32_t t = first / 3, k = first % 3;
