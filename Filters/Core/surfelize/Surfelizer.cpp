@@ -434,6 +434,9 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
   std::vector<std::uint32_t> mate(S, None);
   const double cosCrease = std::cos(creaseAngleDegrees * M_PI / 180.0);
   std::vector<std::uint8_t> preservedSlot(S, 0);
+  // Per slot of a manifold edge: its mate runs the same way (lower to higher id or both
+  // the other way), which the orientation pass needs without reading the triangles.
+  std::vector<std::uint8_t> sameWay(S, 0);
   {
     struct Found
     {
@@ -481,8 +484,9 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
           const std::uint32_t second = slots[g + 1].slot;
           mate[first] = second;
           mate[second] = first;
+          sameWay[first] = sameWay[second] = slots[g].up == slots[g + 1].up;
           double cosine = toVec(mesh.normals[first / 3]).dot(toVec(mesh.normals[second / 3]));
-          if (slots[g].up == slots[g + 1].up)
+          if (sameWay[first])
           {
             cosine = -cosine;
           }
@@ -514,13 +518,8 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       mesh.nonManifoldEdges += f.nonManifold;
     }
   }
-  // +1 when the slot runs from the lower to the higher vertex id, given the flip state.
   std::vector<std::uint8_t> flip(T, 0);
-  const auto direction = [&](std::uint32_t slot) {
-    const std::uint32_t t = slot / 3, k = slot % 3;
-    const bool up = mesh.triangles[t][k] < mesh.triangles[t][(k + 1) % 3];
-    return (up != (flip[t] != 0)) ? 1 : -1;
-  };
+
 
   // Vertex -> incident triangles (for the vertex disks) and the total area do not depend
   // on the orientation: on a second thread, beside the serial orientation pass below.
@@ -612,7 +611,9 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
         if (component[u] < 0)
         {
           component[u] = c;
-          if (direction(other) == direction(3 * t + k))
+          // u is to run the edge opposite to t: it is flipped when, as input, it runs
+          // the edge the same way as t does with t's flip.
+          if (sameWay[3 * t + k] != flip[t])
           {
             flip[u] = 1;
           }
