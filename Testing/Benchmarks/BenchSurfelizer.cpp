@@ -2,17 +2,17 @@
 // Surfelizer benchmark (issue 4): CGAL's real meshes converted with the default options
 // and with target counts, against the naive one-surfel-per-vertex conversion.
 //
-//   BenchSurfelizer --cgal-data DIR [--seed N] [--samples N] [--quick]
+//   BenchSurfelizer --cgal-data DIR [--seed N] [--samples N] [--repeats N] [--quick]
 //
 // DIR is where scripts/fetch-cgal-data.sh unpacked CGAL's data (DIR/meshes/*.off), or
 // a folder of .off files itself. Prints one JSON object: per mesh its vertices,
 // triangles, preserved edges, and for both conversions the surfel count, wall-clock
-// seconds (median of 3 runs of the whole conversion from the loaded mesh: cleaning,
-// vertex disks, rasterisation; reading the file not included), the CPU seconds of the
-// same runs (median, all threads: on a shared machine wall-clock time depends on the
-// other jobs, CPU time much less), throughput (surfels over wall-clock seconds),
-// coverage and fidelity (see surfelize/SurfelQuality.h; distances relative to the
-// bounding-box diagonal). Then the target-count runs (100 K and 1 M of every mesh; one
+// seconds (median of 3 runs, or of --repeats N, of the whole conversion from the loaded
+// mesh: cleaning, vertex disks, rasterisation; reading the file not included), the CPU
+// seconds of the same runs (median, all threads: on a shared machine wall-clock time
+// depends on the other jobs, CPU time much less), throughput (surfels over wall-clock
+// seconds), coverage and fidelity (see surfelize/SurfelQuality.h; distances relative to
+// the bounding-box diagonal). Then the target-count runs (100 K and 1 M of every mesh; one
 // run each, the search for the spacing included; the e_max and r_max used, relaxed when
 // the features alone need more), a thesis-like run (bunny00 at the 283,604 surfels of
 // the thesis' Bunny, 2.18 s there: by target count, and again at the spacing found) and
@@ -127,6 +127,7 @@ int main(int argc, char* argv[])
   std::string dir;
   QualityOptions qo;
   bool quick = false;
+  int repeatsGiven = 0; // timed runs per measurement (their median): more on a busy machine
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -142,13 +143,17 @@ int main(int argc, char* argv[])
     {
       qo.Samples = std::stoull(argv[++i]);
     }
+    else if (a == "--repeats" && i + 1 < argc)
+    {
+      repeatsGiven = std::stoi(argv[++i]);
+    }
     else if (a == "--quick")
     {
       quick = true;
     }
     else
     {
-      std::fprintf(stderr, "usage: %s --cgal-data DIR [--seed N] [--samples N] [--quick]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s --cgal-data DIR [--seed N] [--samples N] [--repeats N] [--quick]\n", argv[0]);
       return 2;
     }
   }
@@ -187,10 +192,11 @@ int main(int argc, char* argv[])
     names.push_back(largest);
   }
   const SurfelizeOptions defaults;
-  const int repeats = quick ? 1 : 3;
+  const int repeats = repeatsGiven > 0 ? repeatsGiven : quick ? 1 : 3;
 
-  std::printf("{\n  \"benchmark\": \"surfelizer\",\n  \"threads\": %u,\n  \"seed\": %llu,\n  \"samples\": %zu,\n",
-    std::max(1u, std::thread::hardware_concurrency()), static_cast<unsigned long long>(qo.Seed), qo.Samples);
+  std::printf("{\n  \"benchmark\": \"surfelizer\",\n  \"threads\": %u,\n  \"seed\": %llu,\n  \"samples\": %zu,\n"
+              "  \"repeats\": %d,\n",
+    std::max(1u, std::thread::hardware_concurrency()), static_cast<unsigned long long>(qo.Seed), qo.Samples, repeats);
   std::printf("  \"options\": {\"crease_angle_deg\": %g, \"flatness\": %g, \"over_edge_error\": %g, \"min_radius\": %g, "
               "\"max_radius\": %g, \"lattice_spacing\": %g, \"coverage_off_plane_tolerance\": %g},\n",
     defaults.CreaseAngle, defaults.FlatnessThreshold, defaults.OverEdgeError, defaults.MinRadius, defaults.MaxRadius,
