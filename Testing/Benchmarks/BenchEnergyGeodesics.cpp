@@ -165,6 +165,8 @@ struct Score
   int Converged = 0;
   int Failed = 0;
   double SetupSeconds = 0;
+  double NoiseLevel = 0; // measured by the solver (Energy on surfels)
+  bool NoiseAveraged = false;
 
   void add(double eg, double ep, double seconds, std::size_t vertices, int iterations, bool converged)
   {
@@ -215,6 +217,10 @@ struct Score
     {
       o << ", \"mean_iterations\": " << mean(Iterations) << ", \"converged\": " << Converged
         << ", \"setup_s\": " << SetupSeconds;
+      if (NoiseLevel > 0)
+      {
+        o << ", \"noise_level\": " << NoiseLevel << ", \"noise_averaged\": " << (NoiseAveraged ? "true" : "false");
+      }
     }
     if (Failed > 0)
     {
@@ -238,6 +244,7 @@ struct Score
 };
 
 bool verbose = false;
+bool energyOnly = false; // --energy-only: skip Energy-MLS and HP (fast iteration on Energy on surfels)
 // Energy-on-surfels options; the command line can override the defaults to explore them.
 GeodesicOptions energyOptions;
 
@@ -282,7 +289,7 @@ std::string runRow(const Row& row)
   {
     GeodesicOptions energy = energyOptions;
     methods.push_back({ "energy_surfels", energy, {}, pairs.size() });
-    if (row.AllMethods)
+    if (row.AllMethods && !energyOnly)
     {
       GeodesicOptions mls;
       mls.Surface = SurfaceModel::MLS;
@@ -324,6 +331,8 @@ std::string runRow(const Row& row)
     const double t0 = now();
     GeodesicSolver solver(view, m.Options);
     m.Result.SetupSeconds = now() - t0;
+    m.Result.NoiseLevel = solver.noiseLevel();
+    m.Result.NoiseAveraged = solver.noiseAveraged();
     for (std::size_t k = 0; k < m.Pairs; ++k)
     {
       const double t1 = now();
@@ -416,6 +425,18 @@ int main(int argc, char* argv[])
     else if (a == "--max-refinements" && i + 1 < argc)
     {
       energyOptions.MaxRefinements = int(number(i));
+    }
+    else if (a == "--noise-threshold" && i + 1 < argc)
+    {
+      energyOptions.NoiseThreshold = number(i);
+    }
+    else if (a == "--denoise-bandwidth" && i + 1 < argc)
+    {
+      energyOptions.DenoiseBandwidth = number(i);
+    }
+    else if (a == "--energy-only")
+    {
+      energyOnly = true;
     }
     else if (a == "--verbose")
     {

@@ -7,6 +7,7 @@
 #include "geodesics/HoferPottmann.h"
 #include "geodesics/PathEnergy.h"
 #include "geodesics/Polyline.h"
+#include "geodesics/SurfelDenoising.h"
 #include "graph/ShortestPaths.h"
 #include "graph/SurfelGraph.h"
 
@@ -282,8 +283,11 @@ struct GeodesicSolver::Impl
   SurfelGraph Graph;
   std::unique_ptr<PointToPointSearch> Search;
   std::unique_ptr<MlsSurface> Mls;
+  std::unique_ptr<MlsSurface> Averaging; // the noise-averaging surface, when the input is noisy
   std::unique_ptr<SurfaceDistance> Distance;
   double MeanRadius = 0;
+  double NoiseLevel = 0;
+  const DiskDistance* Disks = nullptr;   // Distance, when the model is Surfels
 };
 
 GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options)
@@ -314,14 +318,38 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
     P->MeanRadius += surfels.radii[i];
   }
   P->MeanRadius /= double(surfels.count);
-  if (options.Surface == SurfaceModel::Surfels)
+  if (options.Surface == SurfaceModel::Surfels && options.Method == GeodesicMethod::Energy)
   {
+    if (options.NoiseThreshold >= 0)
+    {
+      P->NoiseLevel = estimateNoiseLevel(surfels);
+      if (P->NoiseLevel > options.NoiseThreshold)
+      {
+        MlsOptions averaging;
+        averaging.Tolerance = 1e-4; // disk centres need no more: the averaged noise is ~1e-2 r
+        averaging.BandwidthFactor =
+          options.DenoiseBandwidth > 0 ? options.DenoiseBandwidth : noiseAveragingBandwidth(P->NoiseLevel);
+        P->Averaging = std::make_unique<MlsSurface>(surfels, averaging);
+      }
+    }
     // Candidates are refreshed once a point has moved half a mean surfel radius.
-    P->Distance = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius);
+    auto disks = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius, P->Averaging.get());
+    P->Disks = disks.get();
+    P->Distance = std::move(disks);
   }
 }
 
 GeodesicSolver::~GeodesicSolver() = default;
+
+double GeodesicSolver::noiseLevel() const
+{
+  return P->NoiseLevel;
+}
+
+bool GeodesicSolver::noiseAveraged() const
+{
+  return P->Averaging != nullptr;
+}
 
 GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
 {
@@ -341,6 +369,15 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
   }
   result.InitialLength = polylineLength(result.InitialPath);
   std::vector<Vec3> path = result.InitialPath;
+  if (P->Averaging)
+  {
+    // Noisy input: the path joins the surfels' places on the noise-averaged surface and
+    // starts from the graph path's vertices moved there.
+    for (std::size_t k = 0; k < path.size(); ++k)
+    {
+      path[k] = P->Disks->disk(initial.Vertices[k]).Centre;
+    }
+  }
   const GeodesicOptions& o = P->Options;
   if (path.size() < 2)
   {

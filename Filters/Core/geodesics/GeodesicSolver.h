@@ -47,6 +47,12 @@ struct GeodesicOptions
   double DistanceThreshold = 1.0;   // k: a midpoint farther than mean + k * sd from the surface is added
   bool MultiResolution = true;      // thesis 2.4.4: minimise, up-sample, repeat (see GeodesicSolver.cpp)
   int MaxRefinements = 6;           // up-sampling rounds of the multi-resolution scheme
+  // Noise handling of the Surfels model (see SurfelDenoising.h): the noise level is
+  // measured from the input (median distance of the centres to the MLS surface, in mean
+  // radii); above NoiseThreshold the disks are moved onto an MLS surface wide enough to
+  // average the noise, and the path runs on those. Negative: never.
+  double NoiseThreshold = 0.05;
+  double DenoiseBandwidth = 0; // MLS bandwidth factor of the noise-averaged disks; 0: from the noise level
   MlsOptions Mls;
 };
 
@@ -72,6 +78,11 @@ public:
   // range and when the two lie in different components of the eSIG. Not thread-safe:
   // solve() reuses the solver's search workspace; use one solver per thread.
   GeodesicResult solve(std::uint32_t start, std::uint32_t end);
+
+  // The noise level measured from the input (0 when not measured: other models, or
+  // NoiseThreshold < 0) and whether the disks were noise-averaged.
+  double noiseLevel() const;
+  bool noiseAveraged() const;
 
 private:
   struct Impl;

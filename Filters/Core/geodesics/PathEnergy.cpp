@@ -8,17 +8,35 @@ namespace surfelkit
 {
 using Vec3 = Eigen::Vector3d;
 
-DiskDistance::DiskDistance(const SurfelView& s, double refresh)
+DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface* averaging)
   : Tree(s.points, s.count)
+  , Averaging(averaging)
   , Refresh2(refresh * refresh)
 {
   All.resize(s.count);
+  Ready.assign(s.count, averaging ? 0 : 1);
   for (std::size_t i = 0; i < s.count; ++i)
   {
     All[i].Centre = Vec3(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
     All[i].Normal = Vec3(s.normals[3 * i], s.normals[3 * i + 1], s.normals[3 * i + 2]).normalized();
     All[i].Radius = s.radii[i];
   }
+}
+
+const Disk& DiskDistance::disk(std::uint32_t i) const
+{
+  Disk& d = All[i];
+  if (!Ready[i])
+  {
+    Vec3 p, n;
+    if (Averaging->project(d.Centre, p, &n)) // unsupported: the disk stays as it is
+    {
+      d.Centre = p;
+      d.Normal = n;
+    }
+    Ready[i] = 1;
+  }
+  return d;
 }
 
 double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, CandidateCache& cache) const
@@ -31,7 +49,7 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
     cache.Count = Tree.knn(query, CandidateCache::Size, ids, d2);
     for (std::size_t k = 0; k < cache.Count; ++k)
     {
-      cache.Disks[k] = All[ids[k]];
+      cache.Disks[k] = disk(ids[k]);
     }
     cache.Anchor = q;
   }

@@ -50,16 +50,27 @@ public:
 // point of a disk is c + u min(1, r / |u|) with u the in-plane part of q - c, and the
 // gradient of the squared distance is 2 (q - closest). Candidates are the 8 nearest
 // centres, refreshed once q has moved farther than `refresh` from where they were found.
+//
+// With `averaging` (noisy input, see SurfelDenoising.h), disk i is centred at the
+// projection of surfel i's centre onto that MLS surface, with the MLS normal there
+// (radius kept). A disk is projected when a query first needs it: a path touches a few
+// thousand disks, so a million-surfel set costs no million projections up front. That
+// makes squared() not thread-safe on one instance (as GeodesicSolver::solve already is
+// not); `averaging` must outlive the instance.
 class DiskDistance final : public SurfaceDistance
 {
 public:
-  DiskDistance(const SurfelView& surfels, double refresh);
+  DiskDistance(const SurfelView& surfels, double refresh, const MlsSurface* averaging = nullptr);
   double squared(const Eigen::Vector3d& q, Eigen::Vector3d* gradient, Eigen::Vector3d* normal,
     CandidateCache& cache) const override;
+  // Disk i as the distance sees it (averaged when `averaging` was given).
+  const Disk& disk(std::uint32_t i) const;
 
 private:
   KdTree Tree;
-  std::vector<Disk> All;
+  const MlsSurface* Averaging;
+  mutable std::vector<Disk> All;
+  mutable std::vector<std::uint8_t> Ready; // with averaging: disk i projected yet
   double Refresh2;
 };
 

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Noise of a surfel set, measured from the set itself, and the bandwidth of the MLS
+// surface that averages it, for the energy-minimising geodesics on noisy surfels.
+//
+// Why: on noisy input the nearest-disk distance makes the minimised path follow the
+// individual disks. Where they scatter above and below the surface the path comes out
+// long (it climbs over the noise); where the surface curves, the disks shifted to the
+// concave side offer a shortcut and the path comes out short. Both errors scale with
+// the noise amplitude, not with the sampling, so more control points do not help.
+// Moving every disk onto an MLS surface whose bandwidth covers enough neighbours to
+// average the noise removes the cause (DiskDistance does it disk by disk); on clean
+// input the measured level is ~0 and the disks are used as they are.
+#include "common/SurfelSet.h"
+
+namespace surfelkit
+{
+// Median distance of the surfel centres to the default MLS surface (APSS sphere fit,
+// h = 2 mean radii: exact on planes and spheres, close on smooth surfaces) over the mean
+// surfel radius, from an even subsample of at most `samples` surfels. Uniform offsets in
+// [-a r, a r] along the normal give about a / 2 minus what the MLS itself follows; the
+// median ignores outliers and the few surfels at sharp features.
+double estimateNoiseLevel(const SurfelView& surfels, std::size_t samples = 2000);
+
+// MLS bandwidth factor (times the mean radius) that averages noise of the given level.
+// Averaging over the ~(h / r)^2 surfels in the bandwidth leaves bumps of height
+// ~ level r (r / h) and width ~ h, so a path over them is too long by ~ level^2 (r / h)^4:
+// h grows as sqrt(level). The constant 9 was measured on the noisy spheres, planes and
+// cylinders of BenchEnergyGeodesics (the same for all): smaller bandwidths leave noise
+// in the planes, larger ones let the sphere fit's error on the cylinder (it is no
+// sphere; the error grows as h^2) take over. Never below the default 2.
+double noiseAveragingBandwidth(double level);
+} // namespace surfelkit
