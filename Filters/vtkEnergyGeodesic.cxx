@@ -92,6 +92,9 @@ vtkEnergyGeodesic::vtkEnergyGeodesic()
   this->MaxRefinements = defaults.MaxRefinements;
   this->MlsBandwidth = defaults.Mls.BandwidthFactor;
   this->MlsFit = defaults.Mls.Fit == surfelkit::MlsFit::Plane ? MLS_PLANE : MLS_SPHERE;
+  this->NoiseThreshold = defaults.NoiseThreshold;
+  this->NoiseBandwidth = defaults.DenoiseBandwidth;
+  this->CurvedDisks = defaults.CurvedDisks;
 }
 
 vtkEnergyGeodesic::~vtkEnergyGeodesic() = default;
@@ -133,6 +136,9 @@ int vtkEnergyGeodesic::RequestData(
   options.MaxRefinements = this->MaxRefinements;
   options.Mls.BandwidthFactor = this->MlsBandwidth;
   options.Mls.Fit = this->MlsFit == MLS_PLANE ? surfelkit::MlsFit::Plane : surfelkit::MlsFit::Sphere;
+  options.NoiseThreshold = this->NoiseThreshold;
+  options.DenoiseBandwidth = this->NoiseBandwidth;
+  options.CurvedDisks = this->CurvedDisks;
 
   try
   {
@@ -237,4 +243,7 @@ void vtkEnergyGeodesic::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
   os << indent << "MlsBandwidth: " << this->MlsBandwidth << "\n";
   os << indent << "MlsFit: " << (this->MlsFit == MLS_PLANE ? "Plane" : "Sphere") << "\n";
+  os << indent << "NoiseThreshold: " << this->NoiseThreshold << "\n";
+  os << indent << "NoiseBandwidth: " << this->NoiseBandwidth << "\n";
+  os << indent << "CurvedDisks: " << (this->CurvedDisks ? "on" : "off") << "\n";
 }

@@ -197,6 +197,39 @@ public:
   vtkGetMacro(MlsFit, int);
   ///@}
 
+  ///@{
+  /**
+   * SurfaceModel Surfels, Method Energy: the noise level of the input is measured (the
+   * median distance of the surfel centres to the MLS surface, in mean surfel radii;
+   * ~0 on clean data). Above NoiseThreshold (default 0.05) the disks are moved onto an
+   * MLS surface wide enough to average the noise and the path, endpoints included,
+   * runs there. Negative: never.
+   */
+  vtkSetClampMacro(NoiseThreshold, double, -1.0, 1e3);
+  vtkGetMacro(NoiseThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Bandwidth of that noise-averaging MLS surface as a multiple of the mean surfel
+   * radius; 0 (default) chooses it from the measured noise level (9 sqrt(level), at
+   * least 2).
+   */
+  vtkSetClampMacro(NoiseBandwidth, double, 0.0, 1e3);
+  vtkGetMacro(NoiseBandwidth, double);
+  ///@}
+
+  ///@{
+  /**
+   * SurfaceModel Surfels: bend each disk into a spherical cap of the smaller principal
+   * curvature its neighbours' normals show (0 at saddles and on cylinders), so that
+   * paths do not ride outside convex surfaces on flat tangent disks (default on).
+   */
+  vtkSetMacro(CurvedDisks, bool);
+  vtkGetMacro(CurvedDisks, bool);
+  vtkBooleanMacro(CurvedDisks, bool);
+  ///@}
+
 protected:
   vtkEnergyGeodesic();
   ~vtkEnergyGeodesic() override;
@@ -218,6 +251,9 @@ protected:
   int MaxRefinements;
   double MlsBandwidth;
   int MlsFit;
+  double NoiseThreshold;
+  double NoiseBandwidth;
+  bool CurvedDisks;
 
 private:
   vtkEnergyGeodesic(const vtkEnergyGeodesic&) = delete;

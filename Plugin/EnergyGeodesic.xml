@@ -107,6 +107,21 @@
         </EnumerationDomain>
         <Documentation>The local fit of the MLS projection (SurfaceModel MLS and Hofer-Pottmann). Sphere: an algebraic sphere fitted to the nearby surfels (APSS), which stays on curved surfaces. Plane: the plane through their weighted centroid with their weighted mean normal (Alexa et al.), the operator of the thesis' time, which shrinks curved surfaces by about h^2 k / 2.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="NoiseThreshold" command="SetNoiseThreshold" number_of_elements="1"
+        default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="-1" max="1000" />
+        <Documentation>SurfaceModel Surfels, Method Energy: the noise level of the input is measured as the median distance of the surfel centres to the MLS surface, in mean surfel radii (about 0 on clean data, about 0.25 and 0.5 for offsets uniform in [-r/2, r/2] and [-r, r]). Above this threshold the disks are moved onto an MLS surface wide enough to average the noise, and the path, endpoints included, runs on them; otherwise a path over noisy disks climbs over the noise (too long) or cuts through the disks on the concave side (too short). Negative: never.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NoiseBandwidth" command="SetNoiseBandwidth" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>Bandwidth of the noise-averaging MLS surface as a multiple of the mean surfel radius. 0 chooses it from the measured noise level: 9 sqrt(level), at least 2.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CurvedDisks" command="SetCurvedDisks" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>SurfaceModel Surfels: bend each disk into a spherical cap of the smaller principal curvature that its neighbours' normals show (flat at saddles and along cylinders). Flat tangent disks lie outside a convex surface, so paths riding on them come out long on coarse curved samplings.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Energy">
         <Property name="Alpha" />
         <Property name="Beta" />
@@ -120,6 +135,11 @@
         <Property name="MaxRefinements" />
         <Property name="MlsBandwidth" />
         <Property name="MlsFit" />
+      </PropertyGroup>
+      <PropertyGroup label="Noise and disk model">
+        <Property name="NoiseThreshold" />
+        <Property name="NoiseBandwidth" />
+        <Property name="CurvedDisks" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="SurfelKit" />

@@ -434,6 +434,10 @@ int main(int argc, char* argv[])
     {
       energyOptions.DenoiseBandwidth = number(i);
     }
+    else if (a == "--flat-disks")
+    {
+      energyOptions.CurvedDisks = false;
+    }
     else if (a == "--energy-only")
     {
       energyOnly = true;

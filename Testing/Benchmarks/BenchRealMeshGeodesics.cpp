@@ -3,7 +3,10 @@
 // scored against CGAL's exact polyhedral geodesic distances.
 //
 //   ExactMeshGeodesics MESH.off > MESH.tsv          (built only when CGAL is found)
-//   BenchRealMeshGeodesics MESH.off MESH.tsv [MESH2.off MESH2.tsv ...]
+//   BenchRealMeshGeodesics [--noise-threshold X] [--flat-disks] MESH.off MESH.tsv [MESH2.off MESH2.tsv ...]
+//
+// The flags set GeodesicOptions::NoiseThreshold and CurvedDisks = false (to compare
+// with the defaults); the JSON reports the noise level the solver measured.
 //
 // The ground truth comes from a separate program so that this benchmark links only
 // SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
@@ -29,6 +32,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -104,10 +108,12 @@ struct Errors
   }
 };
 
+GeodesicOptions options; // the defaults unless a flag changes them
+
 std::string scoreSet(const std::string& name, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
 {
   const auto t0 = std::chrono::steady_clock::now();
-  GeodesicSolver solver(surfels.view());
+  GeodesicSolver solver(surfels.view(), options);
   const double setup = seconds(t0);
   // A graph path of chords is a little shorter than the polyhedral geodesic wherever
   // it skips curvature or fine relief, but one 5 % or more shorter must use an eSIG
@@ -145,13 +151,14 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
     }
   }
   std::ostringstream o;
-  o << "\"" << name << "\": {\"setup_s\": " << setup << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
+  o << "\"" << name << "\": {\"setup_s\": " << setup << ", \"noise_level\": " << solver.noiseLevel()
+    << ", \"noise_averaged\": " << (solver.noiseAveraged() ? "true" : "false") << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
     << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
     << ", \"dijkstra_over_energy_EG\": "
     << (energy.Sum2 > 0 ? std::sqrt(dijkstra.Sum2 / energy.Sum2) : std::numeric_limits<double>::infinity())
     << ", \"shortcut_pairs\": " << shortcuts << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
     << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}}";
-  std::fprintf(stderr, "  %s: Dijkstra EG %.3f %%, Energy EG %.3f %%\n", name.c_str(),
+  std::fprintf(stderr, "  %s (noise level %.3g): Dijkstra EG %.3f %%, Energy EG %.3f %%\n", name.c_str(), solver.noiseLevel(),
     100 * std::sqrt(dijkstra.Sum2 / std::max(1, dijkstra.Count)), 100 * std::sqrt(energy.Sum2 / std::max(1, energy.Count)));
   return o.str();
 }
@@ -159,13 +166,31 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
 
 int main(int argc, char* argv[])
 {
-  if (argc < 3 || (argc - 1) % 2 != 0)
+  int first = 1;
+  for (; first < argc && argv[first][0] == '-'; ++first)
   {
-    std::fprintf(stderr, "usage: %s MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n", argv[0]);
+    const std::string a = argv[first];
+    if (a == "--noise-threshold" && first + 1 < argc)
+    {
+      options.NoiseThreshold = std::atof(argv[++first]);
+    }
+    else if (a == "--flat-disks")
+    {
+      options.CurvedDisks = false;
+    }
+    else
+    {
+      break;
+    }
+  }
+  if (argc - first < 2 || (argc - first) % 2 != 0)
+  {
+    std::fprintf(stderr, "usage: %s [--noise-threshold X] [--flat-disks] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n",
+      argv[0]);
     return 2;
   }
   std::vector<std::string> rows;
-  for (int i = 1; i + 1 < argc; i += 2)
+  for (int i = first; i + 1 < argc; i += 2)
   {
     const std::string meshFile = argv[i], exactFile = argv[i + 1];
     std::fprintf(stderr, "BenchRealMeshGeodesics: %s\n", meshFile.c_str());

@@ -73,6 +73,26 @@ hp = {fit: field(skt.fetch(EnergyGeodesic(Input=sphere, StartId=start, EndId=end
                                           MlsFit=fit), 0), "Length") for fit in ("Sphere", "Plane")}
 assert hp["Plane"] < hp["Sphere"] * (1 - 1e-3) and hp["Plane"] > 0.95 * exact(start, end), hp
 
+# Noise handling: on a sphere whose surfels are shifted along their normals by up to a
+# radius, the default (noise measured, disks averaged) comes out much closer to the
+# great circle than the raw disks (NoiseThreshold -1), whose path climbs over the noise.
+noisy = SurfelSphere(SubdivisionLevel=5, NoiseLevel=100, NormalJitter=10, Seed=3)
+noisy_points = np.asarray(skt.fetch(noisy).GetPoints().GetData())
+noisy_unit = noisy_points / np.linalg.norm(noisy_points, axis=1)[:, None]
+g_noisy = float(np.arccos(np.clip(noisy_unit[start] @ noisy_unit[end], -1.0, 1.0)))
+err = {t: abs(field(skt.fetch(EnergyGeodesic(Input=noisy, StartId=start, EndId=end, NoiseThreshold=t), 0), "Length")
+              - g_noisy) / g_noisy for t in (0.05, -1.0)}
+assert err[0.05] < 0.002 and err[0.05] < 0.5 * err[-1.0], err
+# CurvedDisks: on a coarse sphere (258 surfels) flat tangent disks lie outside the sphere
+# and the path on them comes out long; caps of the measured curvature remove that.
+coarse = SurfelSphere(SubdivisionLevel=3)
+coarse_unit = np.asarray(skt.fetch(coarse).GetPoints().GetData())
+coarse_unit = coarse_unit / np.linalg.norm(coarse_unit, axis=1)[:, None]
+g_coarse = float(np.arccos(np.clip(coarse_unit[10] @ coarse_unit[150], -1.0, 1.0)))
+err = {c: abs(field(skt.fetch(EnergyGeodesic(Input=coarse, StartId=10, EndId=150, CurvedDisks=c), 0), "Length")
+              - g_coarse) / g_coarse for c in (1, 0)}
+assert err[1] < 0.001 and err[1] < 0.5 * err[0], err
+
 # A batch: one polyline and one Length tuple per pair, in order; StartId/EndId ignored.
 pairs = [(start, end), (10, 2000), (4097, 33)]
 batch = EnergyGeodesic(Input=sphere, StartId=5, EndId=6, IdPairs=[i for p in pairs for i in p])

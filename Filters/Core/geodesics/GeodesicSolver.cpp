@@ -333,7 +333,7 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
       }
     }
     // Candidates are refreshed once a point has moved half a mean surfel radius.
-    auto disks = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius, P->Averaging.get());
+    auto disks = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius, P->Averaging.get(), options.CurvedDisks);
     P->Disks = disks.get();
     P->Distance = std::move(disks);
   }

@@ -53,6 +53,9 @@ struct GeodesicOptions
   // average the noise, and the path runs on those. Negative: never.
   double NoiseThreshold = 0.05;
   double DenoiseBandwidth = 0; // MLS bandwidth factor of the noise-averaged disks; 0: from the noise level
+  // Surfels model: each disk is a spherical cap of the curvature its neighbours' normals
+  // show (see DiskDistance), so paths do not ride outside curved surfaces on flat disks.
+  bool CurvedDisks = true;
   MlsOptions Mls;
 };
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "geodesics/PathEnergy.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,13 +10,14 @@ namespace surfelkit
 {
 using Vec3 = Eigen::Vector3d;
 
-DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface* averaging)
+DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface* averaging, bool curved)
   : Tree(s.points, s.count)
   , Averaging(averaging)
+  , Curved(curved && !averaging)
   , Refresh2(refresh * refresh)
 {
   All.resize(s.count);
-  Ready.assign(s.count, averaging ? 0 : 1);
+  Ready.assign(s.count, averaging || Curved ? 0 : 1);
   for (std::size_t i = 0; i < s.count; ++i)
   {
     All[i].Centre = Vec3(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
@@ -29,15 +32,104 @@ const Disk& DiskDistance::disk(std::uint32_t i) const
   if (!Ready[i])
   {
     Vec3 p, n;
-    if (Averaging->project(d.Centre, p, &n)) // unsupported: the disk stays as it is
+    if (Averaging && Averaging->project(d.Centre, p, &n)) // unsupported: the disk stays as it is
     {
       d.Centre = p;
       d.Normal = n;
+    }
+    if (Curved)
+    {
+      const float query[3] = { float(d.Centre.x()), float(d.Centre.y()), float(d.Centre.z()) };
+      std::uint32_t ids[CandidateCache::Size + 1];
+      float d2[CandidateCache::Size + 1];
+      const std::size_t found = Tree.knn(query, CandidateCache::Size + 1, ids, d2);
+      // Shape operator S (2 x 2, symmetric, in a tangent frame) by least squares from
+      // dn = S dc over the neighbours' tangential offsets; a sphere with outward normals
+      // gives S = I / radius.
+      const Vec3 e1 = d.Normal.unitOrthogonal(), e2 = d.Normal.cross(e1);
+      Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+      Vec3 atb = Vec3::Zero();
+      for (std::size_t k = 0; k < found; ++k)
+      {
+        if (ids[k] == i)
+        {
+          continue;
+        }
+        // The neighbours' raw normals and centres (All[j] may not be set up yet).
+        const Disk& other = All[ids[k]];
+        const Vec3 dc = other.Centre - d.Centre, dn = other.Normal - d.Normal;
+        const Vec3 row1(dc.dot(e1), dc.dot(e2), 0.0), row2(0.0, dc.dot(e1), dc.dot(e2));
+        ata += row1 * row1.transpose() + row2 * row2.transpose();
+        atb += row1 * dn.dot(e1) + row2 * dn.dot(e2);
+      }
+      double bend = 0;
+      if (ata.determinant() > 1e-12 * std::pow(ata.trace(), 3))
+      {
+        const Vec3 x = ata.ldlt().solve(atb);
+        const double mean = 0.5 * (x[0] + x[2]);
+        const double half = std::sqrt(0.25 * (x[0] - x[2]) * (x[0] - x[2]) + x[1] * x[1]);
+        const double k1 = mean - half, k2 = mean + half;
+        // The isotropic bend that stays on the outer side of the surface in every
+        // direction: the smaller principal curvature where both bend the same way, none
+        // at saddles (a cylinder keeps flat disks; a sphere gets its own curvature).
+        bend = k1 > 0 ? k1 : k2 < 0 ? k2 : 0.0;
+      }
+      const double limit = 0.5 / d.Radius;
+      d.Curvature = std::clamp(bend, -limit, limit);
     }
     Ready[i] = 1;
   }
   return d;
 }
+
+namespace
+{
+// The closest point of a disk (flat or a spherical cap) to q. Flat: c + u min(1, r / |u|)
+// with u the in-plane part of q - c. Cap of sphere centre o and radius R: the point of the
+// sphere in q's direction from o, or the rim point in the same meridian plane when that
+// direction lies beyond the cap's angle r / R (the distance to the sphere's points grows
+// with their angle from q's direction, so the rim point is the closest of the cap).
+Vec3 closestOnDisk(const Disk& disk, const Vec3& q)
+{
+  const Vec3 w = q - disk.Centre;
+  const double h = w.dot(disk.Normal);
+  if (std::abs(disk.Curvature) * disk.Radius < 1e-9)
+  {
+    Vec3 u = w - h * disk.Normal;
+    const double rho2 = u.squaredNorm();
+    if (rho2 > disk.Radius * disk.Radius)
+    {
+      u *= disk.Radius / std::sqrt(rho2);
+    }
+    return disk.Centre + u;
+  }
+  const double R = 1.0 / std::abs(disk.Curvature);
+  const Vec3 axis = disk.Curvature > 0 ? disk.Normal : Vec3(-disk.Normal); // from o to the centre
+  const Vec3 v = w + R * axis;                                            // q - o
+  const double length = v.norm();
+  if (!(length > 0))
+  {
+    return disk.Centre;
+  }
+  const Vec3 e = v / length;
+  const double angle = disk.Radius / R, cosine = e.dot(axis);
+  if (cosine >= std::cos(angle))
+  {
+    return disk.Centre - R * axis + R * e;
+  }
+  Vec3 t = e - cosine * axis;
+  const double tn = t.norm();
+  if (!(tn > 0))
+  {
+    t = axis.unitOrthogonal(); // q straight behind the cap: every rim point is as close
+  }
+  else
+  {
+    t /= tn;
+  }
+  return disk.Centre - R * axis + R * (std::cos(angle) * axis + std::sin(angle) * t);
+}
+} // namespace
 
 double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, CandidateCache& cache) const
 {
@@ -58,16 +150,7 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
   std::size_t bestK = 0;
   for (std::size_t k = 0; k < cache.Count; ++k)
   {
-    const Disk& disk = cache.Disks[k];
-    const Vec3 w = q - disk.Centre;
-    const double h = w.dot(disk.Normal);
-    Vec3 u = w - h * disk.Normal;
-    const double rho2 = u.squaredNorm();
-    if (rho2 > disk.Radius * disk.Radius)
-    {
-      u *= disk.Radius / std::sqrt(rho2);
-    }
-    const Vec3 p = disk.Centre + u;
+    const Vec3 p = closestOnDisk(cache.Disks[k], q);
     const double d2 = (q - p).squaredNorm();
     if (d2 < best)
     {

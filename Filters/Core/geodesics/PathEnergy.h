@@ -20,10 +20,15 @@ namespace surfelkit
 // A surfel disk in the form the distance evaluation wants: unit normal, in double so
 // that the energy is smooth down to the minimiser's tolerance (float centres would make
 // it a staircase at 1e-7).
+//
+// Curvature (signed, 1 / length; 0 for a flat disk) bends the disk into a spherical cap
+// of arc radius Radius that is tangent to the flat disk at the centre and curves away
+// from the normal when positive (a sphere with outward normals has +1 / its radius).
 struct Disk
 {
   Eigen::Vector3d Centre, Normal;
   double Radius;
+  double Curvature = 0;
 };
 
 // The nearest disks of an evaluation point, copied here and kept while the point stays
@@ -57,10 +62,22 @@ public:
 // thousand disks, so a million-surfel set costs no million projections up front. That
 // makes squared() not thread-safe on one instance (as GeodesicSolver::solve already is
 // not); `averaging` must outlive the instance.
+//
+// With `curved`, each disk (not averaged ones) is a spherical cap. Its curvature comes
+// from the shape operator fitted to the surfel's 8 nearest neighbours (dn = S dc, least
+// squares in the tangent plane; exact on spheres and cylinders with exact normals): the
+// smaller principal curvature where both have the same sign, 0 at saddles. Why: flat
+// disks tangent to a convex surface lie outside it by ~k rho^2 / 2 at distance rho from
+// their centres, so a path riding on them is systematically long on coarse curved
+// samplings (sphere of 1,026 surfels: +0.12 %); a cap of the smaller curvature removes
+// that in every direction it can without dipping inside the surface in any (a cap of the
+// mean curvature on a cylinder sinks below it along the axis: measured 0.027 % EG
+// instead of 0.004 %). |k| r is capped at 0.5 so that a badly estimated normal cannot
+// curl a cap up.
 class DiskDistance final : public SurfaceDistance
 {
 public:
-  DiskDistance(const SurfelView& surfels, double refresh, const MlsSurface* averaging = nullptr);
+  DiskDistance(const SurfelView& surfels, double refresh, const MlsSurface* averaging = nullptr, bool curved = false);
   double squared(const Eigen::Vector3d& q, Eigen::Vector3d* gradient, Eigen::Vector3d* normal,
     CandidateCache& cache) const override;
   // Disk i as the distance sees it (averaged when `averaging` was given).
@@ -69,8 +86,9 @@ public:
 private:
   KdTree Tree;
   const MlsSurface* Averaging;
+  bool Curved;
   mutable std::vector<Disk> All;
-  mutable std::vector<std::uint8_t> Ready; // with averaging: disk i projected yet
+  mutable std::vector<std::uint8_t> Ready; // disk i averaged / given its curvature yet
   double Refresh2;
 };
 
