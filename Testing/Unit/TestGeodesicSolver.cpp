@@ -6,6 +6,7 @@
 #include "common/Error.h"
 #include "geodesics/Polyline.h"
 #include "geodesics/GeodesicSolver.h"
+#include "geodesics/MlsSurface.h"
 #include "geodesics/PathEnergy.h"
 #include "surfaces/AnalyticSurfaces.h"
 
@@ -78,6 +79,94 @@ TEST(GeodesicSolver, DiskEnergyGradientMatchesFiniteDifferences)
   // No candidate refresh during the differences: the energy is then one smooth branch.
   DiskDistance model(s.view(), 1.0);
   expectGradientMatchesFiniteDifferences(model, 1e-4);
+}
+
+TEST(GeodesicSolver, CurvedAndAveragedDiskGradientsMatchFiniteDifferences)
+{
+  // Caps (on the clean sphere, where their curvature is the sphere's) and noise-averaged
+  // disks (on a noisy one): the gradient is still 2 (q - closest point).
+  const SurfelSet clean = makeSphere(4);
+  DiskDistance curved(clean.view(), 1.0, nullptr, true);
+  expectGradientMatchesFiniteDifferences(curved, 1e-4);
+  SurfacePerturbation noise;
+  noise.NoiseLevel = 100;
+  noise.NormalJitter = 10;
+  noise.Seed = 2;
+  const SurfelSet noisy = makeSphere(4, 1.0, noise);
+  MlsOptions wide;
+  wide.BandwidthFactor = 6;
+  const MlsSurface mls(noisy.view(), wide);
+  DiskDistance averaged(noisy.view(), 1.0, &mls);
+  expectGradientMatchesFiniteDifferences(averaged, 1e-4);
+}
+
+TEST(GeodesicSolver, CapsOfTheMeasuredCurvatureLieOnTheSphere)
+{
+  // Level 4 (1,026 surfels, radii ~0.1): a point of the unit sphere 0.4 radii from the
+  // nearest centre is ~rho^2 / 2 = 1e-3 below the flat tangent disk, but on the cap.
+  const SurfelSet s = makeSphere(4);
+  const DiskDistance flat(s.view(), 1.0), curved(s.view(), 1.0, nullptr, true);
+  const Vec3 c = pointOf(s, 100), n = c.normalized();
+  const Vec3 t = n.unitOrthogonal();
+  const double rho = 0.4 * s.radii[100];
+  const Vec3 q = std::cos(rho) * n + std::sin(rho) * t; // on the sphere, arc rho from c
+  CandidateCache a, b;
+  Vec3 g;
+  const double dFlat = std::sqrt(flat.squared(q, &g, nullptr, a));
+  const double dCurved = std::sqrt(curved.squared(q, &g, nullptr, b));
+  EXPECT_NEAR(dFlat, 0.5 * rho * rho, 0.2 * rho * rho);
+  EXPECT_LT(dCurved, 1e-3 * dFlat);
+  EXPECT_NEAR(curved.disk(100).Curvature, 1.0, 1e-3); // exact normals: the sphere's own
+}
+
+TEST(GeodesicSolver, CylinderDisksStayFlat)
+{
+  // Principal curvatures 1 / R and 0: the cap takes the smaller, so the disks stay flat
+  // (a mean-curvature cap would dip below the cylinder along its axis).
+  const SurfelSet s = makeCylinder(60, 20, 2.0, 4.0);
+  const DiskDistance curved(s.view(), 1.0, nullptr, true);
+  for (std::uint32_t i : { 300u, 601u, 777u })
+  {
+    EXPECT_NEAR(curved.disk(i).Curvature, 0.0, 1e-3);
+  }
+}
+
+TEST(GeodesicSolver, NoisyPlanePathIsAveragedStraight)
+{
+  // Offsets uniform in [-r, r] along the normal, normals jittered by 10 degrees. The
+  // noise level is measured (about a half), the disks are averaged, and the path between
+  // the two surfels' places on the averaged plane is straight to well below the noise;
+  // on the raw disks it climbs over the noise.
+  SurfacePerturbation noise;
+  noise.NoiseLevel = 100;
+  noise.NormalJitter = 10;
+  noise.Seed = 5;
+  const SurfelSet s = makePlane(60, 60, 1.0, noise);
+  GeodesicSolver averaged(s.view());
+  EXPECT_GT(averaged.noiseLevel(), 0.3);
+  EXPECT_LT(averaged.noiseLevel(), 0.7);
+  EXPECT_TRUE(averaged.noiseAveraged());
+  GeodesicOptions raw;
+  raw.NoiseThreshold = -1;
+  GeodesicSolver plain(s.view(), raw);
+  EXPECT_FALSE(plain.noiseAveraged());
+  for (auto [a, b] : { std::pair<std::uint32_t, std::uint32_t>{ 70, 3500 }, { 1810, 1865 } })
+  {
+    const GeodesicResult r = averaged.solve(a, b);
+    const Vec3 pa = pointOf(s, a), pb = pointOf(s, b);
+    const double exact = Eigen::Vector2d(pb.x() - pa.x(), pb.y() - pa.y()).norm();
+    EXPECT_NEAR(r.Length, exact, 5e-4 * exact);
+    for (const Vec3& v : r.Path)
+    {
+      EXPECT_LT(std::abs(v.z()), 0.3 * s.radii[0]); // near the averaged plane z = 0
+    }
+    EXPECT_GT(std::abs(plain.solve(a, b).Length - exact), 4 * std::abs(r.Length - exact));
+  }
+  // Clean input measures ~0 and is used as it is.
+  const SurfelSet clean = makePlane(30, 30, 1.0);
+  GeodesicSolver cleanSolver(clean.view());
+  EXPECT_LT(cleanSolver.noiseLevel(), 1e-6);
+  EXPECT_FALSE(cleanSolver.noiseAveraged());
 }
 
 TEST(GeodesicSolver, MlsEnergyGradientMatchesFiniteDifferences)
