@@ -2,7 +2,7 @@
 // Accurate geodesics benchmark (issue 3): the thesis experiments of Tables 2.3-2.6 on
 // generated surfaces with exact geodesics.
 //
-//   BenchEnergyGeodesics [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--verbose]
+//   BenchEnergyGeodesics [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--energy-only] [option flags] [--verbose]
 //
 // For every row (surface, sampling, perturbation) N seeded random surfel pairs (default
 // 100; --quick: fewer rows and 10 pairs, a smoke run) are solved by Energy on surfels,
@@ -25,7 +25,10 @@
 // arbitrary one of two paths. For noisy rows the exact geodesic joins the projections of
 // the two noisy surfel centres onto the noise-free surface.
 //
-// --only keeps the rows whose name contains TEXT; --verbose prints every pair's g, EG and
+// --only keeps the rows whose name contains TEXT; --energy-only skips Energy-MLS and HP;
+// --alpha, --beta, --distance-threshold, --curvature-threshold, --max-refinements,
+// --noise-threshold, --denoise-bandwidth and --flat-disks override the Energy-on-surfels
+// defaults (GeodesicOptions) to explore them; --verbose prints every pair's g, EG and
 // EP to stderr. Prints one JSON object on stdout; progress goes to stderr. Timings are wall-clock on
 // this machine (single thread per path).
 #include "geodesics/GeodesicSolver.h"
@@ -452,7 +455,11 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--verbose]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--energy-only] [--alpha A] [--beta B] "
+        "[--distance-threshold K] [--curvature-threshold DEG] [--max-refinements N] [--noise-threshold X] "
+        "[--denoise-bandwidth F] [--flat-disks] [--verbose]\n",
+        argv[0]);
       return 2;
     }
   }

@@ -332,8 +332,14 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
         P->Averaging = std::make_unique<MlsSurface>(surfels, averaging);
       }
     }
-    // Candidates are refreshed once a point has moved half a mean surfel radius.
-    auto disks = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius, P->Averaging.get(), options.CurvedDisks);
+    // Candidates are refreshed once a point has moved half a mean surfel radius. An
+    // averaged disk may move up to 3 noise levels: offsets uniform in [-a r, a r] measure
+    // a level of about a / 2, so they reach 2 levels; a disk the MLS surface would move
+    // farther lies where it bridges parts of a coarse model (measured: CGAL's bull with
+    // estimated normals, 5.1 % EG raw, 17.8 % averaged without the limit, 5.3 % with it).
+    // Unused when nothing is averaged.
+    auto disks = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius, P->Averaging.get(), options.CurvedDisks,
+      3.0 * P->NoiseLevel * P->MeanRadius);
     P->Disks = disks.get();
     P->Distance = std::move(disks);
   }

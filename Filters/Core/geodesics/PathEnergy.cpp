@@ -10,9 +10,10 @@ namespace surfelkit
 {
 using Vec3 = Eigen::Vector3d;
 
-DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface* averaging, bool curved)
+DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface* averaging, bool curved, double maxShift)
   : Tree(s.points, s.count)
   , Averaging(averaging)
+  , MaxShift(maxShift)
   , Curved(curved && !averaging)
   , Refresh2(refresh * refresh)
 {
@@ -32,7 +33,9 @@ const Disk& DiskDistance::disk(std::uint32_t i) const
   if (!Ready[i])
   {
     Vec3 p, n;
-    if (Averaging && Averaging->project(d.Centre, p, &n)) // unsupported: the disk stays as it is
+    // Unsupported, or moved farther than noise of the measured level could have put it
+    // (the MLS surface then bridges parts of a coarse model): the disk stays as it is.
+    if (Averaging && Averaging->project(d.Centre, p, &n) && (p - d.Centre).norm() <= MaxShift)
     {
       d.Centre = p;
       d.Normal = n;

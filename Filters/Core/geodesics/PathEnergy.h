@@ -58,10 +58,11 @@ public:
 //
 // With `averaging` (noisy input, see SurfelDenoising.h), disk i is centred at the
 // projection of surfel i's centre onto that MLS surface, with the MLS normal there
-// (radius kept). A disk is projected when a query first needs it: a path touches a few
-// thousand disks, so a million-surfel set costs no million projections up front. That
-// makes squared() not thread-safe on one instance (as GeodesicSolver::solve already is
-// not); `averaging` must outlive the instance.
+// (radius kept); a disk without MLS support, or whose projection lies farther than
+// maxShift from its centre, stays as it is. A disk is projected when a query first
+// needs it: a path touches a few thousand disks, so a million-surfel set costs no
+// million projections up front. That makes squared() not thread-safe on one instance
+// (as GeodesicSolver::solve already is not); `averaging` must outlive the instance.
 //
 // With `curved`, each disk (not averaged ones) is a spherical cap. Its curvature comes
 // from the shape operator fitted to the surfel's 8 nearest neighbours (dn = S dc, least
@@ -77,7 +78,8 @@ public:
 class DiskDistance final : public SurfaceDistance
 {
 public:
-  DiskDistance(const SurfelView& surfels, double refresh, const MlsSurface* averaging = nullptr, bool curved = false);
+  DiskDistance(const SurfelView& surfels, double refresh, const MlsSurface* averaging = nullptr, bool curved = false,
+    double maxShift = std::numeric_limits<double>::infinity());
   double squared(const Eigen::Vector3d& q, Eigen::Vector3d* gradient, Eigen::Vector3d* normal,
     CandidateCache& cache) const override;
   // Disk i as the distance sees it (averaged when `averaging` was given).
@@ -86,6 +88,7 @@ public:
 private:
   KdTree Tree;
   const MlsSurface* Averaging;
+  double MaxShift; // an averaged disk moves at most this far
   bool Curved;
   mutable std::vector<Disk> All;
   mutable std::vector<std::uint8_t> Ready; // disk i averaged / given its curvature yet
