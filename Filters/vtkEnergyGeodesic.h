@@ -201,9 +201,10 @@ public:
   /**
    * SurfaceModel Surfels, Method Energy: the noise level of the input is measured (the
    * median distance of the surfel centres to the MLS surface, in mean surfel radii;
-   * ~0 on clean data). Above NoiseThreshold (default 0.05) the disks are moved onto an
-   * MLS surface wide enough to average the noise and the path, endpoints included,
-   * runs there. Negative: never.
+   * ~0 on clean data, up to ~0.13 on coarse meshes, ~0.24 and ~0.48 for offsets uniform
+   * in [-r/2, r/2] and [-r, r]). Above NoiseThreshold (default 0.15) the disks are moved
+   * onto an MLS surface wide enough to average the noise and the path, endpoints
+   * included, runs there. Negative: never.
    */
   vtkSetClampMacro(NoiseThreshold, double, -1.0, 1e3);
   vtkGetMacro(NoiseThreshold, double);

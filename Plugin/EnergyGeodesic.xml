@@ -108,9 +108,9 @@
         <Documentation>The local fit of the MLS projection (SurfaceModel MLS and Hofer-Pottmann). Sphere: an algebraic sphere fitted to the nearby surfels (APSS), which stays on curved surfaces. Plane: the plane through their weighted centroid with their weighted mean normal (Alexa et al.), the operator of the thesis' time, which shrinks curved surfaces by about h^2 k / 2.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="NoiseThreshold" command="SetNoiseThreshold" number_of_elements="1"
-        default_values="0.05" panel_visibility="advanced">
+        default_values="0.15" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="-1" max="1000" />
-        <Documentation>SurfaceModel Surfels, Method Energy: the noise level of the input is measured as the median distance of the surfel centres to the MLS surface, in mean surfel radii (about 0 on clean data, about 0.25 and 0.5 for offsets uniform in [-r/2, r/2] and [-r, r]). Above this threshold the disks are moved onto an MLS surface wide enough to average the noise, and the path, endpoints included, runs on them; otherwise a path over noisy disks climbs over the noise (too long) or cuts through the disks on the concave side (too short). Negative: never.</Documentation>
+        <Documentation>SurfaceModel Surfels, Method Energy: the noise level of the input is measured as the median distance of the surfel centres to the MLS surface, in mean surfel radii (about 0 on clean data, about 0.25 and 0.5 for offsets uniform in [-r/2, r/2] and [-r, r]). Above this threshold (default 0.15: clean but coarse models, whose relief at the sampling scale reads as noise, measure up to about 0.13) the disks are moved onto an MLS surface wide enough to average the noise, and the path, endpoints included, runs on them; otherwise a path over noisy disks climbs over the noise (too long) or cuts through the disks on the concave side (too short). Negative: never.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="NoiseBandwidth" command="SetNoiseBandwidth" number_of_elements="1"
         default_values="0" panel_visibility="advanced">

@@ -81,8 +81,8 @@ noisy_points = np.asarray(skt.fetch(noisy).GetPoints().GetData())
 noisy_unit = noisy_points / np.linalg.norm(noisy_points, axis=1)[:, None]
 g_noisy = float(np.arccos(np.clip(noisy_unit[start] @ noisy_unit[end], -1.0, 1.0)))
 err = {t: abs(field(skt.fetch(EnergyGeodesic(Input=noisy, StartId=start, EndId=end, NoiseThreshold=t), 0), "Length")
-              - g_noisy) / g_noisy for t in (0.05, -1.0)}
-assert err[0.05] < 0.002 and err[0.05] < 0.5 * err[-1.0], err
+              - g_noisy) / g_noisy for t in (0.15, -1.0)}
+assert err[0.15] < 0.002 and err[0.15] < 0.5 * err[-1.0], err
 # CurvedDisks: on a coarse sphere (258 surfels) flat tangent disks lie outside the sphere
 # and the path on them comes out long; caps of the measured curvature remove that.
 coarse = SurfelSphere(SubdivisionLevel=3)

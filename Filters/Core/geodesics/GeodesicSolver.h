@@ -50,8 +50,11 @@ struct GeodesicOptions
   // Noise handling of the Surfels model (see SurfelDenoising.h): the noise level is
   // measured from the input (median distance of the centres to the MLS surface, in mean
   // radii); above NoiseThreshold the disks are moved onto an MLS surface wide enough to
-  // average the noise, and the path runs on those. Negative: never.
-  double NoiseThreshold = 0.05;
+  // average the noise, and the path runs on those. Negative: never. 0.15 lies between
+  // what clean but coarse models read (their relief at the sampling scale: CGAL's
+  // elephant, bull, camel, armadillo meshes 0.07-0.13, where averaging moved EG by
+  // -0.2..+0.5 points) and what 50 % noise reads (0.23-0.24 on the test surfaces).
+  double NoiseThreshold = 0.15;
   double DenoiseBandwidth = 0; // MLS bandwidth factor of the noise-averaged disks; 0: from the noise level
   // Surfels model: each disk is a spherical cap of the curvature its neighbours' normals
   // show (see DiskDistance), so paths do not ride outside curved surfaces on flat disks.
