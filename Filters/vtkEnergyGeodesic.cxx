@@ -95,6 +95,8 @@ vtkEnergyGeodesic::vtkEnergyGeodesic()
   this->NoiseThreshold = defaults.NoiseThreshold;
   this->NoiseBandwidth = defaults.DenoiseBandwidth;
   this->CurvedDisks = defaults.CurvedDisks;
+  this->PenaltyRounds = defaults.PenaltyRounds;
+  this->PenaltyGrowth = defaults.PenaltyGrowth;
 }
 
 vtkEnergyGeodesic::~vtkEnergyGeodesic() = default;
@@ -139,6 +141,8 @@ int vtkEnergyGeodesic::RequestData(
   options.NoiseThreshold = this->NoiseThreshold;
   options.DenoiseBandwidth = this->NoiseBandwidth;
   options.CurvedDisks = this->CurvedDisks;
+  options.PenaltyRounds = this->PenaltyRounds;
+  options.PenaltyGrowth = this->PenaltyGrowth;
 
   try
   {
@@ -246,4 +250,6 @@ void vtkEnergyGeodesic::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NoiseThreshold: " << this->NoiseThreshold << "\n";
   os << indent << "NoiseBandwidth: " << this->NoiseBandwidth << "\n";
   os << indent << "CurvedDisks: " << (this->CurvedDisks ? "on" : "off") << "\n";
+  os << indent << "PenaltyRounds: " << this->PenaltyRounds << "\n";
+  os << indent << "PenaltyGrowth: " << this->PenaltyGrowth << "\n";
 }

@@ -231,6 +231,20 @@ public:
   vtkBooleanMacro(CurvedDisks, bool);
   ///@}
 
+  ///@{
+  /**
+   * Method Energy, penalty continuation: after the multi-resolution scheme Alpha and Beta
+   * are multiplied by PenaltyGrowth PenaltyRounds times and the path is re-minimised from
+   * where it is each time. At the thesis' Alpha a path bent by curvature k with control
+   * point spacing h sinks about h^2 k / Alpha below the surface and comes out short by
+   * about (h k)^2 / Alpha; the stiffer penalty puts it on the surface. 0: off.
+   */
+  vtkSetClampMacro(PenaltyRounds, int, 0, 10);
+  vtkGetMacro(PenaltyRounds, int);
+  vtkSetClampMacro(PenaltyGrowth, double, 1.0, 1e6);
+  vtkGetMacro(PenaltyGrowth, double);
+  ///@}
+
 protected:
   vtkEnergyGeodesic();
   ~vtkEnergyGeodesic() override;
@@ -255,6 +269,8 @@ protected:
   double NoiseThreshold;
   double NoiseBandwidth;
   bool CurvedDisks;
+  int PenaltyRounds;
+  double PenaltyGrowth;
 
 private:
   vtkEnergyGeodesic(const vtkEnergyGeodesic&) = delete;

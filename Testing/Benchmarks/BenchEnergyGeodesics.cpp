@@ -441,6 +441,14 @@ int main(int argc, char* argv[])
     {
       energyOptions.CurvedDisks = false;
     }
+    else if (a == "--penalty-rounds" && i + 1 < argc)
+    {
+      energyOptions.PenaltyRounds = int(number(i));
+    }
+    else if (a == "--penalty-growth" && i + 1 < argc)
+    {
+      energyOptions.PenaltyGrowth = number(i);
+    }
     else if (a == "--energy-only")
     {
       energyOnly = true;
@@ -458,7 +466,7 @@ int main(int argc, char* argv[])
       std::fprintf(stderr,
         "usage: %s [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--energy-only] [--alpha A] [--beta B] "
         "[--distance-threshold K] [--curvature-threshold DEG] [--max-refinements N] [--noise-threshold X] "
-        "[--denoise-bandwidth F] [--flat-disks] [--verbose]\n",
+        "[--denoise-bandwidth F] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--verbose]\n",
         argv[0]);
       return 2;
     }

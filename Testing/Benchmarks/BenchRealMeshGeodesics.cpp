@@ -109,6 +109,8 @@ struct Errors
 };
 
 GeodesicOptions options; // the defaults unless a flag changes them
+bool meshOnly = false;   // --mesh-only: skip the estimated-normal surfels
+bool verbose = false;    // --verbose: one stderr line per pair
 
 std::string scoreSet(const std::string& name, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
 {
@@ -133,6 +135,12 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
       // (BenchGraphGeodesics times the search alone).
       dijkstra.add(r.InitialLength, p.Distance, 0.0);
       energy.add(r.Length, p.Distance, t);
+      if (verbose)
+      {
+        std::fprintf(stderr, "    %s %u-%u exact %.6g graph %+.3f %% energy %+.3f %% (%zu points, %.1f ms)\n", name.c_str(),
+          p.Source, p.Target, p.Distance, 100 * (r.InitialLength - p.Distance) / p.Distance,
+          100 * (r.Length - p.Distance) / p.Distance, r.Path.size(), 1e3 * t);
+      }
       if (r.InitialLength < 0.95 * p.Distance)
       {
         ++shortcuts;
@@ -178,6 +186,22 @@ int main(int argc, char* argv[])
     {
       options.CurvedDisks = false;
     }
+    else if (a == "--penalty-rounds" && first + 1 < argc)
+    {
+      options.PenaltyRounds = std::atoi(argv[++first]);
+    }
+    else if (a == "--penalty-growth" && first + 1 < argc)
+    {
+      options.PenaltyGrowth = std::atof(argv[++first]);
+    }
+    else if (a == "--verbose")
+    {
+      verbose = true;
+    }
+    else if (a == "--mesh-only")
+    {
+      meshOnly = true;
+    }
     else
     {
       break;
@@ -185,7 +209,7 @@ int main(int argc, char* argv[])
   }
   if (argc - first < 2 || (argc - first) % 2 != 0)
   {
-    std::fprintf(stderr, "usage: %s [--noise-threshold X] [--flat-disks] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n",
+    std::fprintf(stderr, "usage: %s [--noise-threshold X] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--mesh-only] [--verbose] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n",
       argv[0]);
     return 2;
   }
@@ -217,7 +241,7 @@ int main(int argc, char* argv[])
       const std::string base = meshFile.substr(meshFile.find_last_of('/') + 1);
       o << "{\"mesh\": \"" << base << "\", \"vertices\": " << mesh.size() << ", \"faces\": " << mesh.faceCount()
         << ", \"bbox_diagonal\": " << box.diagonal().norm() << ",\n      " << scoreSet("mesh_surfels", surfelsFromMesh(mesh), pairs)
-        << ",\n      " << scoreSet("estimated_surfels", estimateSurfels(cloud.view()), pairs) << "}";
+        << (meshOnly ? std::string() : ",\n      " + scoreSet("estimated_surfels", estimateSurfels(cloud.view()), pairs)) << "}";
       rows.push_back(o.str());
     }
     catch (const Error& e)

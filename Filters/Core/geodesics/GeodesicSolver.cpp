@@ -439,6 +439,16 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
       break;
     }
   }
+  double alpha = o.Alpha, beta = o.Beta;
+  for (int round = 0; round < o.PenaltyRounds; ++round)
+  {
+    alpha *= o.PenaltyGrowth;
+    beta *= o.PenaltyGrowth;
+    PathEnergy energy(*P->Distance, alpha, beta, path.size());
+    const MinimiseResult m = minimise(energy, path, alpha, o.Tolerance, o.MaxIterations);
+    result.Iterations += m.Iterations;
+    result.Converged = m.Converged;
+  }
   result.Path = std::move(path);
   result.Length = polylineLength(result.Path);
   if (!std::isfinite(result.Length))

@@ -59,6 +59,11 @@ struct GeodesicOptions
   // Surfels model: each disk is a spherical cap of the curvature its neighbours' normals
   // show (see DiskDistance), so paths do not ride outside curved surfaces on flat disks.
   bool CurvedDisks = true;
+  // Penalty continuation: after the multi-resolution scheme, Alpha and Beta are multiplied
+  // by PenaltyGrowth this many times, the path re-minimised from where it is each time,
+  // so that it ends on the surface instead of below it by ~h^2 k / Alpha. 0: off.
+  int PenaltyRounds = 0;
+  double PenaltyGrowth = 10.0;
   MlsOptions Mls;
 };
 
