@@ -237,7 +237,8 @@ public:
    * are multiplied by PenaltyGrowth PenaltyRounds times and the path is re-minimised from
    * where it is each time. At the thesis' Alpha a path bent by curvature k with control
    * point spacing h sinks about h^2 k / Alpha below the surface and comes out short by
-   * about (h k)^2 / Alpha; the stiffer penalty puts it on the surface. 0: off.
+   * about (h k)^2 / Alpha; the stiffer penalty puts it on the surface. Default 2 rounds
+   * of growth 10; 0: off.
    */
   vtkSetClampMacro(PenaltyRounds, int, 0, 10);
   vtkGetMacro(PenaltyRounds, int);

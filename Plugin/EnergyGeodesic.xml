@@ -122,10 +122,10 @@
         <BooleanDomain name="bool" />
         <Documentation>SurfaceModel Surfels: bend each disk into a spherical cap of the smaller principal curvature that its neighbours' normals show (flat at saddles and along cylinders). Flat tangent disks lie outside a convex surface, so paths riding on them come out long on coarse curved samplings.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="PenaltyRounds" command="SetPenaltyRounds" number_of_elements="1" default_values="0"
+      <IntVectorProperty name="PenaltyRounds" command="SetPenaltyRounds" number_of_elements="1" default_values="2"
         panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="10" />
-        <Documentation>Method Energy, penalty continuation: after the multi-resolution scheme, Alpha and Beta are multiplied by PenaltyGrowth this many times and the path is re-minimised from where it is each time. At the thesis' Alpha the springs of L pull a path bent by curvature k (control point spacing h) about h^2 k / Alpha below the surface, so it comes out short by about (h k)^2 / Alpha, most on coarse models; the stiffer penalty puts the path on the surface model. 0: off (the thesis' energy alone).</Documentation>
+        <Documentation>Method Energy, penalty continuation: after the multi-resolution scheme, Alpha and Beta are multiplied by PenaltyGrowth this many times and the path is re-minimised from where it is each time. At the thesis' Alpha the springs of L pull a path bent by curvature k (control point spacing h) about h^2 k / Alpha below the surface, so it comes out short by about (h k)^2 / Alpha, most on coarse models; the stiffer penalty puts the path on the surface model. Default 2 (Alpha ends at 70); 0: off (the thesis' energy alone).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PenaltyGrowth" command="SetPenaltyGrowth" number_of_elements="1" default_values="10"
         panel_visibility="advanced">

@@ -92,6 +92,11 @@ g_coarse = float(np.arccos(np.clip(coarse_unit[10] @ coarse_unit[150], -1.0, 1.0
 err = {c: abs(field(skt.fetch(EnergyGeodesic(Input=coarse, StartId=10, EndId=150, CurvedDisks=c), 0), "Length")
               - g_coarse) / g_coarse for c in (1, 0)}
 assert err[1] < 0.001 and err[1] < 0.5 * err[0], err
+# PenaltyRounds: at the thesis' Alpha alone (0 rounds) the path sinks below the disks and
+# comes out short; the default 2 rounds put it on them.
+lengths = {n: field(skt.fetch(EnergyGeodesic(Input=coarse, StartId=10, EndId=150, PenaltyRounds=n), 0), "Length")
+           for n in (2, 0)}
+assert lengths[0] < g_coarse and abs(lengths[2] - g_coarse) < 0.5 * abs(lengths[0] - g_coarse), (lengths, g_coarse)
 
 # A batch: one polyline and one Length tuple per pair, in order; StartId/EndId ignored.
 pairs = [(start, end), (10, 2000), (4097, 33)]

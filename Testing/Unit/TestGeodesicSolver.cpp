@@ -240,6 +240,43 @@ TEST(GeodesicSolver, SpherePathFollowsTheGreatCircle)
   EXPECT_LT(finalSquares, 0.05 * initialSquares); // RMS error at least 4.5x below the graph path
 }
 
+// At the thesis' Alpha the springs pull a path bent around the unit sphere below the
+// disks, so it comes out short; the penalty continuation puts it on them.
+TEST(GeodesicSolver, PenaltyContinuationRemovesTheShortBias)
+{
+  const SurfelSet s = makeSphere(4);
+  GeodesicOptions plain;
+  plain.PenaltyRounds = 0;
+  GeodesicOptions penalty;
+  ASSERT_GT(penalty.PenaltyRounds, 0); // the default
+  GeodesicSolver a(s.view(), plain), b(s.view(), penalty);
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::uint32_t> pick(0, std::uint32_t(s.size() - 1));
+  double plainSquares = 0, penaltySquares = 0;
+  int measured = 0;
+  for (int k = 0; k < 8; ++k)
+  {
+    const std::uint32_t i = pick(rng), j = pick(rng);
+    const Vec3 pi = pointOf(s, i), pj = pointOf(s, j);
+    if (pi.dot(pj) < -0.95 || pi.dot(pj) > 0.9)
+    {
+      continue;
+    }
+    const double exact = sphereGeodesicDistance(pi, pj, 1.0);
+    const GeodesicResult ra = a.solve(i, j), rb = b.solve(i, j);
+    EXPECT_LT(ra.Length, exact); // the bias: short
+    plainSquares += std::pow((ra.Length - exact) / exact, 2);
+    penaltySquares += std::pow((rb.Length - exact) / exact, 2);
+    for (const Vec3& v : rb.Path)
+    {
+      EXPECT_NEAR(v.norm(), 1.0, 2e-3);
+    }
+    ++measured;
+  }
+  ASSERT_GT(measured, 2);
+  EXPECT_LT(penaltySquares, 0.01 * plainSquares); // measured: RMS 0.0066 % -> 0.0002 %
+}
+
 TEST(GeodesicSolver, CollapsedSegmentsKeepTheEnergyFinite)
 {
   const SurfelSet s = makeSphere(4);

@@ -61,8 +61,11 @@ struct GeodesicOptions
   bool CurvedDisks = true;
   // Penalty continuation: after the multi-resolution scheme, Alpha and Beta are multiplied
   // by PenaltyGrowth this many times, the path re-minimised from where it is each time,
-  // so that it ends on the surface instead of below it by ~h^2 k / Alpha. 0: off.
-  int PenaltyRounds = 0;
+  // so that it ends on the surface instead of below it by ~h^2 k / Alpha (short by about
+  // (h k)^2 / Alpha). 0: off. Two rounds (Alpha 70): spheres L3-L7 EG 0.0066 -> 0.0001-
+  // 0.0004 %; coarse CGAL meshes (vertex surfels) elephant 6.75 -> 1.98 %, armadillo
+  // 1.80 -> 0.57 %. More rounds overfit the coarse meshes' disk union (4: elephant 3.2 %).
+  int PenaltyRounds = 2;
   double PenaltyGrowth = 10.0;
   MlsOptions Mls;
 };
