@@ -5,12 +5,16 @@
 // Surface_mesh_shortest_path (Xin-Wang / Chen-Han style exact algorithm on the mesh).
 //
 //   ExactMeshGeodesics MESH.off [--sources S] [--targets T] [--seed K] > exact.tsv
+//   ExactMeshGeodesics MESH.off --pairs OTHER.tsv > exact.tsv
 //
 // Prints a TSV: '#' comment lines (mesh, counts, timing), then `source target distance`
 // per pair (0-based vertex ids in file order, the order SurfelKit's OFF reader uses).
 // S random sources (default 10), each with T random targets (default 10): one sequence
 // tree per source answers all its targets, which is what makes exact geodesics on
 // 40 K-vertex meshes affordable. Pairs CGAL cannot join (other component) are left out.
+// --pairs: the source-target pairs of another TSV instead (e.g. a coarse mesh's pairs on
+// its subdivision, whose first vertices are the coarse ones: CGAL's refined_elephant is
+// elephant after two Loop rounds).
 //
 // CGAL's Surface_mesh_shortest_path is GPL-3: this program is a separate benchmark tool,
 // never linked into SurfelKit's libraries or plugin (those stay BSD-3-Clause).
@@ -25,7 +29,10 @@
 #include <cstdio>
 #include <fstream>
 #include <random>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
@@ -38,6 +45,7 @@ int main(int argc, char* argv[])
   std::string file;
   int sources = 10, targets = 10;
   unsigned long long seed = 1;
+  std::string pairsFile;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -53,19 +61,23 @@ int main(int argc, char* argv[])
     {
       seed = std::stoull(argv[++i]);
     }
+    else if (a == "--pairs" && i + 1 < argc)
+    {
+      pairsFile = argv[++i];
+    }
     else if (file.empty() && a[0] != '-')
     {
       file = a;
     }
     else
     {
-      std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV]\n", argv[0]);
       return 2;
     }
   }
   if (file.empty())
   {
-    std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV]\n", argv[0]);
     return 2;
   }
 
@@ -91,6 +103,56 @@ int main(int argc, char* argv[])
   std::printf("source\ttarget\tdistance\n");
   const auto t0 = std::chrono::steady_clock::now();
   int written = 0;
+  if (!pairsFile.empty())
+  {
+    std::ifstream pin(pairsFile);
+    std::map<unsigned, std::vector<unsigned>> bySource; // keeps one sequence tree per source
+    std::vector<std::pair<unsigned, unsigned>> order;
+    std::string line;
+    while (std::getline(pin, line))
+    {
+      std::istringstream l(line);
+      unsigned a, b;
+      if (line.empty() || line[0] == '#' || !(l >> a >> b))
+      {
+        continue;
+      }
+      if (a >= n || b >= n)
+      {
+        std::fprintf(stderr, "error: pair %u-%u of %s is beyond the %zu vertices\n", a, b, pairsFile.c_str(), n);
+        return 1;
+      }
+      order.emplace_back(a, b);
+    }
+    std::map<std::pair<unsigned, unsigned>, double> distance;
+    for (const auto& p : order)
+    {
+      bySource[p.first].push_back(p.second);
+    }
+    for (const auto& [source, targetList] : bySource)
+    {
+      ShortestPath shortest(mesh);
+      shortest.add_source_point(Vertex(static_cast<Mesh::size_type>(source)));
+      shortest.build_sequence_tree();
+      for (unsigned target : targetList)
+      {
+        distance[{source, target}] =
+          shortest.shortest_distance_to_source_points(Vertex(static_cast<Mesh::size_type>(target))).first;
+      }
+    }
+    for (const auto& p : order)
+    {
+      const double d = distance[p];
+      if (d > 0 && std::isfinite(d))
+      {
+        std::printf("%u\t%u\t%.17g\n", p.first, p.second, d);
+        ++written;
+      }
+    }
+    std::printf("# pairs\t%d\n# seconds\t%.3f\n", written,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return 0;
+  }
   for (int s = 0; s < sources; ++s)
   {
     const Vertex source(static_cast<Mesh::size_type>(pick(rng)));
