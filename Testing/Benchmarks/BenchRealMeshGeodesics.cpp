@@ -186,6 +186,14 @@ int main(int argc, char* argv[])
     {
       options.CurvedDisks = false;
     }
+    else if (a == "--alpha" && first + 1 < argc)
+    {
+      options.Alpha = std::atof(argv[++first]);
+    }
+    else if (a == "--beta" && first + 1 < argc)
+    {
+      options.Beta = std::atof(argv[++first]);
+    }
     else if (a == "--penalty-rounds" && first + 1 < argc)
     {
       options.PenaltyRounds = std::atoi(argv[++first]);
@@ -209,7 +217,7 @@ int main(int argc, char* argv[])
   }
   if (argc - first < 2 || (argc - first) % 2 != 0)
   {
-    std::fprintf(stderr, "usage: %s [--noise-threshold X] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--mesh-only] [--verbose] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n",
+    std::fprintf(stderr, "usage: %s [--alpha A] [--beta B] [--noise-threshold X] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--mesh-only] [--verbose] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n",
       argv[0]);
     return 2;
   }
