@@ -444,8 +444,18 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
   {
     alpha *= o.PenaltyGrowth;
     beta *= o.PenaltyGrowth;
-    PathEnergy energy(*P->Distance, alpha, beta, path.size());
-    const MinimiseResult m = minimise(energy, path, alpha, o.Tolerance, o.MaxIterations);
+    std::vector<Vec3> stiffer = path;
+    PathEnergy energy(*P->Distance, alpha, beta, stiffer.size());
+    const MinimiseResult m = minimise(energy, stiffer, alpha, o.Tolerance, o.MaxIterations);
+    // The graph path lies on the surface (its eSIG chords a little inside), so the
+    // geodesic is not much shorter than it: a stiffer round that ends more than 5 %
+    // longer than the graph path was pulled onto the wrong disks (across a gap of a
+    // coarse model, or of noise-averaged disks), not onto the surface; keep the last one.
+    if (polylineLength(stiffer) > std::max(1.05 * result.InitialLength, polylineLength(path)))
+    {
+      break;
+    }
+    path.swap(stiffer);
     result.Iterations += m.Iterations;
     result.Converged = m.Converged;
   }
