@@ -92,6 +92,11 @@ vtkEnergyGeodesic::vtkEnergyGeodesic()
   this->MaxRefinements = defaults.MaxRefinements;
   this->MlsBandwidth = defaults.Mls.BandwidthFactor;
   this->MlsFit = defaults.Mls.Fit == surfelkit::MlsFit::Plane ? MLS_PLANE : MLS_SPHERE;
+  this->NoiseThreshold = defaults.NoiseThreshold;
+  this->NoiseBandwidth = defaults.DenoiseBandwidth;
+  this->CurvedDisks = defaults.CurvedDisks;
+  this->PenaltyRounds = defaults.PenaltyRounds;
+  this->PenaltyGrowth = defaults.PenaltyGrowth;
 }
 
 vtkEnergyGeodesic::~vtkEnergyGeodesic() = default;
@@ -133,6 +138,11 @@ int vtkEnergyGeodesic::RequestData(
   options.MaxRefinements = this->MaxRefinements;
   options.Mls.BandwidthFactor = this->MlsBandwidth;
   options.Mls.Fit = this->MlsFit == MLS_PLANE ? surfelkit::MlsFit::Plane : surfelkit::MlsFit::Sphere;
+  options.NoiseThreshold = this->NoiseThreshold;
+  options.DenoiseBandwidth = this->NoiseBandwidth;
+  options.CurvedDisks = this->CurvedDisks;
+  options.PenaltyRounds = this->PenaltyRounds;
+  options.PenaltyGrowth = this->PenaltyGrowth;
 
   try
   {
@@ -237,4 +247,9 @@ void vtkEnergyGeodesic::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
   os << indent << "MlsBandwidth: " << this->MlsBandwidth << "\n";
   os << indent << "MlsFit: " << (this->MlsFit == MLS_PLANE ? "Plane" : "Sphere") << "\n";
+  os << indent << "NoiseThreshold: " << this->NoiseThreshold << "\n";
+  os << indent << "NoiseBandwidth: " << this->NoiseBandwidth << "\n";
+  os << indent << "CurvedDisks: " << (this->CurvedDisks ? "on" : "off") << "\n";
+  os << indent << "PenaltyRounds: " << this->PenaltyRounds << "\n";
+  os << indent << "PenaltyGrowth: " << this->PenaltyGrowth << "\n";
 }

@@ -197,6 +197,55 @@ public:
   vtkGetMacro(MlsFit, int);
   ///@}
 
+  ///@{
+  /**
+   * SurfaceModel Surfels, Method Energy: the noise level of the input is measured (the
+   * median distance of the surfel centres to the MLS surface, in mean surfel radii;
+   * ~0 on clean data, up to ~0.13 on coarse meshes, ~0.24 and ~0.48 for offsets uniform
+   * in [-r/2, r/2] and [-r, r]). Above NoiseThreshold (default 0.15) the disks are moved
+   * onto an MLS surface wide enough to average the noise and the path, endpoints
+   * included, runs there. Negative: never.
+   */
+  vtkSetClampMacro(NoiseThreshold, double, -1.0, 1e3);
+  vtkGetMacro(NoiseThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Bandwidth of that noise-averaging MLS surface as a multiple of the mean surfel
+   * radius; 0 (default) chooses it from the measured noise level (9 sqrt(level), at
+   * least 2).
+   */
+  vtkSetClampMacro(NoiseBandwidth, double, 0.0, 1e3);
+  vtkGetMacro(NoiseBandwidth, double);
+  ///@}
+
+  ///@{
+  /**
+   * SurfaceModel Surfels: bend each disk into a spherical cap of the smaller principal
+   * curvature its neighbours' normals show (0 at saddles and on cylinders), so that
+   * paths do not ride outside convex surfaces on flat tangent disks (default on).
+   */
+  vtkSetMacro(CurvedDisks, bool);
+  vtkGetMacro(CurvedDisks, bool);
+  vtkBooleanMacro(CurvedDisks, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Method Energy, penalty continuation: after the multi-resolution scheme Alpha and Beta
+   * are multiplied by PenaltyGrowth PenaltyRounds times and the path is re-minimised from
+   * where it is each time. At the thesis' Alpha a path bent by curvature k with control
+   * point spacing h sinks about h^2 k / Alpha below the surface and comes out short by
+   * about (h k)^2 / Alpha; the stiffer penalty puts it on the surface. Default 2 rounds
+   * of growth 10; 0: off.
+   */
+  vtkSetClampMacro(PenaltyRounds, int, 0, 10);
+  vtkGetMacro(PenaltyRounds, int);
+  vtkSetClampMacro(PenaltyGrowth, double, 1.0, 1e6);
+  vtkGetMacro(PenaltyGrowth, double);
+  ///@}
+
 protected:
   vtkEnergyGeodesic();
   ~vtkEnergyGeodesic() override;
@@ -218,6 +267,11 @@ protected:
   int MaxRefinements;
   double MlsBandwidth;
   int MlsFit;
+  double NoiseThreshold;
+  double NoiseBandwidth;
+  bool CurvedDisks;
+  int PenaltyRounds;
+  double PenaltyGrowth;
 
 private:
   vtkEnergyGeodesic(const vtkEnergyGeodesic&) = delete;

@@ -2,7 +2,7 @@
 // Accurate geodesics benchmark (issue 3): the thesis experiments of Tables 2.3-2.6 on
 // generated surfaces with exact geodesics.
 //
-//   BenchEnergyGeodesics [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--verbose]
+//   BenchEnergyGeodesics [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--energy-only] [option flags] [--verbose]
 //
 // For every row (surface, sampling, perturbation) N seeded random surfel pairs (default
 // 100; --quick: fewer rows and 10 pairs, a smoke run) are solved by Energy on surfels,
@@ -25,7 +25,10 @@
 // arbitrary one of two paths. For noisy rows the exact geodesic joins the projections of
 // the two noisy surfel centres onto the noise-free surface.
 //
-// --only keeps the rows whose name contains TEXT; --verbose prints every pair's g, EG and
+// --only keeps the rows whose name contains TEXT; --energy-only skips Energy-MLS and HP;
+// --alpha, --beta, --distance-threshold, --curvature-threshold, --max-refinements,
+// --noise-threshold, --denoise-bandwidth and --flat-disks override the Energy-on-surfels
+// defaults (GeodesicOptions) to explore them; --verbose prints every pair's g, EG and
 // EP to stderr. Prints one JSON object on stdout; progress goes to stderr. Timings are wall-clock on
 // this machine (single thread per path).
 #include "geodesics/GeodesicSolver.h"
@@ -165,6 +168,8 @@ struct Score
   int Converged = 0;
   int Failed = 0;
   double SetupSeconds = 0;
+  double NoiseLevel = 0; // measured by the solver (Energy on surfels)
+  bool NoiseAveraged = false;
 
   void add(double eg, double ep, double seconds, std::size_t vertices, int iterations, bool converged)
   {
@@ -215,6 +220,10 @@ struct Score
     {
       o << ", \"mean_iterations\": " << mean(Iterations) << ", \"converged\": " << Converged
         << ", \"setup_s\": " << SetupSeconds;
+      if (NoiseLevel > 0)
+      {
+        o << ", \"noise_level\": " << NoiseLevel << ", \"noise_averaged\": " << (NoiseAveraged ? "true" : "false");
+      }
     }
     if (Failed > 0)
     {
@@ -238,6 +247,7 @@ struct Score
 };
 
 bool verbose = false;
+bool energyOnly = false; // --energy-only: skip Energy-MLS and HP (fast iteration on Energy on surfels)
 // Energy-on-surfels options; the command line can override the defaults to explore them.
 GeodesicOptions energyOptions;
 
@@ -282,7 +292,7 @@ std::string runRow(const Row& row)
   {
     GeodesicOptions energy = energyOptions;
     methods.push_back({ "energy_surfels", energy, {}, pairs.size() });
-    if (row.AllMethods)
+    if (row.AllMethods && !energyOnly)
     {
       GeodesicOptions mls;
       mls.Surface = SurfaceModel::MLS;
@@ -324,6 +334,8 @@ std::string runRow(const Row& row)
     const double t0 = now();
     GeodesicSolver solver(view, m.Options);
     m.Result.SetupSeconds = now() - t0;
+    m.Result.NoiseLevel = solver.noiseLevel();
+    m.Result.NoiseAveraged = solver.noiseAveraged();
     for (std::size_t k = 0; k < m.Pairs; ++k)
     {
       const double t1 = now();
@@ -417,6 +429,30 @@ int main(int argc, char* argv[])
     {
       energyOptions.MaxRefinements = int(number(i));
     }
+    else if (a == "--noise-threshold" && i + 1 < argc)
+    {
+      energyOptions.NoiseThreshold = number(i);
+    }
+    else if (a == "--denoise-bandwidth" && i + 1 < argc)
+    {
+      energyOptions.DenoiseBandwidth = number(i);
+    }
+    else if (a == "--flat-disks")
+    {
+      energyOptions.CurvedDisks = false;
+    }
+    else if (a == "--penalty-rounds" && i + 1 < argc)
+    {
+      energyOptions.PenaltyRounds = int(number(i));
+    }
+    else if (a == "--penalty-growth" && i + 1 < argc)
+    {
+      energyOptions.PenaltyGrowth = number(i);
+    }
+    else if (a == "--energy-only")
+    {
+      energyOnly = true;
+    }
     else if (a == "--verbose")
     {
       verbose = true;
@@ -427,7 +463,11 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--verbose]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--energy-only] [--alpha A] [--beta B] "
+        "[--distance-threshold K] [--curvature-threshold DEG] [--max-refinements N] [--noise-threshold X] "
+        "[--denoise-bandwidth F] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--verbose]\n",
+        argv[0]);
       return 2;
     }
   }

@@ -3,7 +3,10 @@
 // scored against CGAL's exact polyhedral geodesic distances.
 //
 //   ExactMeshGeodesics MESH.off > MESH.tsv          (built only when CGAL is found)
-//   BenchRealMeshGeodesics MESH.off MESH.tsv [MESH2.off MESH2.tsv ...]
+//   BenchRealMeshGeodesics [--noise-threshold X] [--flat-disks] MESH.off MESH.tsv [MESH2.off MESH2.tsv ...]
+//
+// The flags set GeodesicOptions::NoiseThreshold and CurvedDisks = false (to compare
+// with the defaults); the JSON reports the noise level the solver measured.
 //
 // The ground truth comes from a separate program so that this benchmark links only
 // SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
@@ -29,6 +32,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -104,10 +108,14 @@ struct Errors
   }
 };
 
+GeodesicOptions options; // the defaults unless a flag changes them
+bool meshOnly = false;   // --mesh-only: skip the estimated-normal surfels
+bool verbose = false;    // --verbose: one stderr line per pair
+
 std::string scoreSet(const std::string& name, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
 {
   const auto t0 = std::chrono::steady_clock::now();
-  GeodesicSolver solver(surfels.view());
+  GeodesicSolver solver(surfels.view(), options);
   const double setup = seconds(t0);
   // A graph path of chords is a little shorter than the polyhedral geodesic wherever
   // it skips curvature or fine relief, but one 5 % or more shorter must use an eSIG
@@ -127,6 +135,12 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
       // (BenchGraphGeodesics times the search alone).
       dijkstra.add(r.InitialLength, p.Distance, 0.0);
       energy.add(r.Length, p.Distance, t);
+      if (verbose)
+      {
+        std::fprintf(stderr, "    %s %u-%u exact %.6g graph %+.3f %% energy %+.3f %% (%zu points, %.1f ms)\n", name.c_str(),
+          p.Source, p.Target, p.Distance, 100 * (r.InitialLength - p.Distance) / p.Distance,
+          100 * (r.Length - p.Distance) / p.Distance, r.Path.size(), 1e3 * t);
+      }
       if (r.InitialLength < 0.95 * p.Distance)
       {
         ++shortcuts;
@@ -145,13 +159,14 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
     }
   }
   std::ostringstream o;
-  o << "\"" << name << "\": {\"setup_s\": " << setup << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
+  o << "\"" << name << "\": {\"setup_s\": " << setup << ", \"noise_level\": " << solver.noiseLevel()
+    << ", \"noise_averaged\": " << (solver.noiseAveraged() ? "true" : "false") << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
     << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
     << ", \"dijkstra_over_energy_EG\": "
     << (energy.Sum2 > 0 ? std::sqrt(dijkstra.Sum2 / energy.Sum2) : std::numeric_limits<double>::infinity())
     << ", \"shortcut_pairs\": " << shortcuts << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
     << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}}";
-  std::fprintf(stderr, "  %s: Dijkstra EG %.3f %%, Energy EG %.3f %%\n", name.c_str(),
+  std::fprintf(stderr, "  %s (noise level %.3g): Dijkstra EG %.3f %%, Energy EG %.3f %%\n", name.c_str(), solver.noiseLevel(),
     100 * std::sqrt(dijkstra.Sum2 / std::max(1, dijkstra.Count)), 100 * std::sqrt(energy.Sum2 / std::max(1, energy.Count)));
   return o.str();
 }
@@ -159,13 +174,55 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
 
 int main(int argc, char* argv[])
 {
-  if (argc < 3 || (argc - 1) % 2 != 0)
+  int first = 1;
+  for (; first < argc && argv[first][0] == '-'; ++first)
   {
-    std::fprintf(stderr, "usage: %s MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n", argv[0]);
+    const std::string a = argv[first];
+    if (a == "--noise-threshold" && first + 1 < argc)
+    {
+      options.NoiseThreshold = std::atof(argv[++first]);
+    }
+    else if (a == "--flat-disks")
+    {
+      options.CurvedDisks = false;
+    }
+    else if (a == "--alpha" && first + 1 < argc)
+    {
+      options.Alpha = std::atof(argv[++first]);
+    }
+    else if (a == "--beta" && first + 1 < argc)
+    {
+      options.Beta = std::atof(argv[++first]);
+    }
+    else if (a == "--penalty-rounds" && first + 1 < argc)
+    {
+      options.PenaltyRounds = std::atoi(argv[++first]);
+    }
+    else if (a == "--penalty-growth" && first + 1 < argc)
+    {
+      options.PenaltyGrowth = std::atof(argv[++first]);
+    }
+    else if (a == "--verbose")
+    {
+      verbose = true;
+    }
+    else if (a == "--mesh-only")
+    {
+      meshOnly = true;
+    }
+    else
+    {
+      break;
+    }
+  }
+  if (argc - first < 2 || (argc - first) % 2 != 0)
+  {
+    std::fprintf(stderr, "usage: %s [--alpha A] [--beta B] [--noise-threshold X] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--mesh-only] [--verbose] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n",
+      argv[0]);
     return 2;
   }
   std::vector<std::string> rows;
-  for (int i = 1; i + 1 < argc; i += 2)
+  for (int i = first; i + 1 < argc; i += 2)
   {
     const std::string meshFile = argv[i], exactFile = argv[i + 1];
     std::fprintf(stderr, "BenchRealMeshGeodesics: %s\n", meshFile.c_str());
@@ -192,7 +249,7 @@ int main(int argc, char* argv[])
       const std::string base = meshFile.substr(meshFile.find_last_of('/') + 1);
       o << "{\"mesh\": \"" << base << "\", \"vertices\": " << mesh.size() << ", \"faces\": " << mesh.faceCount()
         << ", \"bbox_diagonal\": " << box.diagonal().norm() << ",\n      " << scoreSet("mesh_surfels", surfelsFromMesh(mesh), pairs)
-        << ",\n      " << scoreSet("estimated_surfels", estimateSurfels(cloud.view()), pairs) << "}";
+        << (meshOnly ? std::string() : ",\n      " + scoreSet("estimated_surfels", estimateSurfels(cloud.view()), pairs)) << "}";
       rows.push_back(o.str());
     }
     catch (const Error& e)

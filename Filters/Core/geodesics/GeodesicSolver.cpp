@@ -7,6 +7,7 @@
 #include "geodesics/HoferPottmann.h"
 #include "geodesics/PathEnergy.h"
 #include "geodesics/Polyline.h"
+#include "geodesics/SurfelDenoising.h"
 #include "graph/ShortestPaths.h"
 #include "graph/SurfelGraph.h"
 
@@ -282,8 +283,11 @@ struct GeodesicSolver::Impl
   SurfelGraph Graph;
   std::unique_ptr<PointToPointSearch> Search;
   std::unique_ptr<MlsSurface> Mls;
+  std::unique_ptr<MlsSurface> Averaging; // the noise-averaging surface, when the input is noisy
   std::unique_ptr<SurfaceDistance> Distance;
   double MeanRadius = 0;
+  double NoiseLevel = 0;
+  const DiskDistance* Disks = nullptr;   // Distance, when the model is Surfels
 };
 
 GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options)
@@ -314,14 +318,44 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
     P->MeanRadius += surfels.radii[i];
   }
   P->MeanRadius /= double(surfels.count);
-  if (options.Surface == SurfaceModel::Surfels)
+  if (options.Surface == SurfaceModel::Surfels && options.Method == GeodesicMethod::Energy)
   {
-    // Candidates are refreshed once a point has moved half a mean surfel radius.
-    P->Distance = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius);
+    if (options.NoiseThreshold >= 0)
+    {
+      P->NoiseLevel = estimateNoiseLevel(surfels);
+      if (P->NoiseLevel > options.NoiseThreshold)
+      {
+        MlsOptions averaging;
+        averaging.Tolerance = 1e-4; // disk centres need no more: the averaged noise is ~1e-2 r
+        averaging.BandwidthFactor =
+          options.DenoiseBandwidth > 0 ? options.DenoiseBandwidth : noiseAveragingBandwidth(P->NoiseLevel);
+        P->Averaging = std::make_unique<MlsSurface>(surfels, averaging);
+      }
+    }
+    // Candidates are refreshed once a point has moved half a mean surfel radius. An
+    // averaged disk may move up to 3 noise levels: offsets uniform in [-a r, a r] measure
+    // a level of about a / 2, so they reach 2 levels; a disk the MLS surface would move
+    // farther lies where it bridges parts of a coarse model (measured: CGAL's bull with
+    // estimated normals, 5.1 % EG raw, 17.8 % averaged without the limit, 5.3 % with it).
+    // Unused when nothing is averaged.
+    auto disks = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius, P->Averaging.get(), options.CurvedDisks,
+      3.0 * P->NoiseLevel * P->MeanRadius);
+    P->Disks = disks.get();
+    P->Distance = std::move(disks);
   }
 }
 
 GeodesicSolver::~GeodesicSolver() = default;
+
+double GeodesicSolver::noiseLevel() const
+{
+  return P->NoiseLevel;
+}
+
+bool GeodesicSolver::noiseAveraged() const
+{
+  return P->Averaging != nullptr;
+}
 
 GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
 {
@@ -341,6 +375,15 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
   }
   result.InitialLength = polylineLength(result.InitialPath);
   std::vector<Vec3> path = result.InitialPath;
+  if (P->Averaging)
+  {
+    // Noisy input: the path joins the surfels' places on the noise-averaged surface and
+    // starts from the graph path's vertices moved there.
+    for (std::size_t k = 0; k < path.size(); ++k)
+    {
+      path[k] = P->Disks->disk(initial.Vertices[k]).Centre;
+    }
+  }
   const GeodesicOptions& o = P->Options;
   if (path.size() < 2)
   {
@@ -395,6 +438,26 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
     {
       break;
     }
+  }
+  double alpha = o.Alpha, beta = o.Beta;
+  for (int round = 0; round < o.PenaltyRounds; ++round)
+  {
+    alpha *= o.PenaltyGrowth;
+    beta *= o.PenaltyGrowth;
+    std::vector<Vec3> stiffer = path;
+    PathEnergy energy(*P->Distance, alpha, beta, stiffer.size());
+    const MinimiseResult m = minimise(energy, stiffer, alpha, o.Tolerance, o.MaxIterations);
+    // The graph path lies on the surface (its eSIG chords a little inside), so the
+    // geodesic is not much shorter than it: a stiffer round that ends more than 5 %
+    // longer than the graph path was pulled onto the wrong disks (across a gap of a
+    // coarse model, or of noise-averaged disks), not onto the surface; keep the last one.
+    if (polylineLength(stiffer) > std::max(1.05 * result.InitialLength, polylineLength(path)))
+    {
+      break;
+    }
+    path.swap(stiffer);
+    result.Iterations += m.Iterations;
+    result.Converged = m.Converged;
   }
   result.Path = std::move(path);
   result.Length = polylineLength(result.Path);

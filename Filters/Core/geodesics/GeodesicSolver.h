@@ -47,6 +47,26 @@ struct GeodesicOptions
   double DistanceThreshold = 1.0;   // k: a midpoint farther than mean + k * sd from the surface is added
   bool MultiResolution = true;      // thesis 2.4.4: minimise, up-sample, repeat (see GeodesicSolver.cpp)
   int MaxRefinements = 6;           // up-sampling rounds of the multi-resolution scheme
+  // Noise handling of the Surfels model (see SurfelDenoising.h): the noise level is
+  // measured from the input (median distance of the centres to the MLS surface, in mean
+  // radii); above NoiseThreshold the disks are moved onto an MLS surface wide enough to
+  // average the noise, and the path runs on those. Negative: never. 0.15 lies between
+  // what clean but coarse models read (their relief at the sampling scale: CGAL's
+  // elephant, bull, camel, armadillo meshes 0.07-0.13, where averaging moved EG by
+  // -0.2..+0.5 points) and what 50 % noise reads (0.23-0.24 on the test surfaces).
+  double NoiseThreshold = 0.15;
+  double DenoiseBandwidth = 0; // MLS bandwidth factor of the noise-averaged disks; 0: from the noise level
+  // Surfels model: each disk is a spherical cap of the curvature its neighbours' normals
+  // show (see DiskDistance), so paths do not ride outside curved surfaces on flat disks.
+  bool CurvedDisks = true;
+  // Penalty continuation: after the multi-resolution scheme, Alpha and Beta are multiplied
+  // by PenaltyGrowth this many times, the path re-minimised from where it is each time,
+  // so that it ends on the surface instead of below it by ~h^2 k / Alpha (short by about
+  // (h k)^2 / Alpha). 0: off. Two rounds (Alpha 70): spheres L3-L7 EG 0.0066 -> 0.0001-
+  // 0.0004 %; coarse CGAL meshes (vertex surfels) elephant 6.75 -> 1.98 %, armadillo
+  // 1.80 -> 0.57 %. More rounds overfit the coarse meshes' disk union (4: elephant 3.2 %).
+  int PenaltyRounds = 2;
+  double PenaltyGrowth = 10.0;
   MlsOptions Mls;
 };
 
@@ -72,6 +92,11 @@ public:
   // range and when the two lie in different components of the eSIG. Not thread-safe:
   // solve() reuses the solver's search workspace; use one solver per thread.
   GeodesicResult solve(std::uint32_t start, std::uint32_t end);
+
+  // The noise level measured from the input (0 when not measured: other models, or
+  // NoiseThreshold < 0) and whether the disks were noise-averaged.
+  double noiseLevel() const;
+  bool noiseAveraged() const;
 
 private:
   struct Impl;
