@@ -4,10 +4,11 @@
 //   BenchSphericalMapping [--meshes DIR] [--models a,b,...] [--runs METHOD:n,...] [--iterations K] [--validation K] [--quick] [--large] [--huge]
 //
 // Models: the closed meshes of DIR (libcgal-demo's data/meshes) turned into surfels at
-// their vertices (surfelsFromMesh: face-averaged normals, longest incident edge as
-// radius), skipped with the reason when the mesh is not closed genus 0, plus generated
-// ellipsoids. Per model: RMS mapping error (eq. 3.3, 100 random surfels, the same for
-// every run), time and folded fraction for Dense with n = 10, 50, 100, 150 and
+// their vertices (surfelsFromMesh: face-averaged normals, covering radii), skipped with
+// the reason when the mesh is not a consistently oriented closed genus-0 mesh, plus
+// generated ellipsoids. Per model: RMS mapping error (eq. 3.3, 100 random surfels, the
+// same for every run), time and folded fraction (the surfel measure of the mapping, and
+// its check on the faces: folded faces and the surfels on them) for Dense with n = 10, 50, 100, 150 and
 // SquareInterpolated with n = 1000, 2000, 5000 (n clamped to N, reported as n_used).
 // --large adds the timing row of a 134,345-surfel ellipsoid (Igea's size; Fibonacci
 // points with estimated surfels), --huge the 1,048,578-surfel ellipsoid (level-9
@@ -133,11 +134,22 @@ std::string runJson(const Model& model, const Run& run)
   const SphericalMappingResult r =
     sphericalMapping(model.Surfels.view(), options, {}, faces.FaceCount > 0 ? &faces : nullptr);
   const double total = seconds(t0);
+  // The fold measure checked on the faces (the mesh's, or a generated model's own).
+  const SurfelSet& faced = model.Mesh.faceCount() > 0 ? model.Mesh : model.Surfels;
+  const MeshFaces check{ faced.faceOffsets.data(), faced.faceIndices.data(), faced.faceCount() };
+  const FaceFolds folds = check.FaceCount > 0 ? foldedFaces(check, r.SphereCoordinates) : FaceFolds{};
+  std::size_t onFolded = 0;
+  for (std::uint8_t f : folds.OnFoldedFace)
+  {
+    onFolded += f;
+  }
   std::ostringstream out;
   out.precision(6);
   out << "{\"method\": \"" << methodName(run.Method) << "\", \"n\": " << run.References
       << ", \"n_used\": " << r.References.size() << ", \"rms_mapping_error\": " << r.RMSMappingError
       << ", \"stress\": " << r.Stress << ", \"folded_fraction\": " << r.FoldedFraction
+      << ", \"folded_face_fraction\": " << (folds.Faces ? double(folds.Folded) / double(folds.Faces) : -1.0)
+      << ", \"surfels_on_folded_faces\": " << (folds.Faces ? double(onFolded) / double(r.SphereCoordinates.size() / 3) : -1.0)
       << ", \"validation_error\": " << r.ValidationError << ", \"relaxation_rejected\": " << (r.RelaxationRejected ? "true" : "false")
       << ", \"outer_iterations\": " << r.OuterIterations << ", \"cg_iterations\": " << r.ConjugateGradientIterations
       << ", \"seconds\": " << total << ", \"stages\": {";
@@ -146,8 +158,9 @@ std::string runJson(const Model& model, const Run& run)
     out << (i ? ", " : "") << "\"" << r.Seconds[i].first << "\": " << r.Seconds[i].second;
   }
   out << "}}";
-  std::fprintf(stderr, "  %s n=%d: rms %.4f, folded %.4f %%, %.2f s, rounds %d%s\n", methodName(run.Method).c_str(),
-    run.References, r.RMSMappingError, 100.0 * r.FoldedFraction, total, r.OuterIterations,
+  std::fprintf(stderr, "  %s n=%d: rms %.4f, folded %.4f %% (faces %.4f %%), %.2f s, rounds %d%s\n",
+    methodName(run.Method).c_str(), run.References, r.RMSMappingError, 100.0 * r.FoldedFraction,
+    folds.Faces ? 100.0 * double(folds.Folded) / double(folds.Faces) : -1.0, total, r.OuterIterations,
     r.RelaxationRejected ? " (+1 undone)" : "");
   return out.str();
 }
@@ -280,11 +293,13 @@ int main(int argc, char* argv[])
           Model m{ name, {}, readOff(path) };
           MeshFaces faces{ m.Mesh.faceOffsets.data(), m.Mesh.faceIndices.data(), m.Mesh.faceCount() };
           const MeshTopology t = meshTopology(m.Mesh.size(), faces);
-          if (t.EulerCharacteristic != 2 || t.BoundaryEdges || t.NonManifoldEdges)
+          // The face check of the fold measure needs consistently oriented faces.
+          if (t.EulerCharacteristic != 2 || t.BoundaryEdges || t.NonManifoldEdges || t.MisorientedEdges)
           {
             skipped.push_back("{\"model\": \"" + name + "\", \"reason\": \"Euler characteristic " +
               std::to_string(t.EulerCharacteristic) + ", " + std::to_string(t.BoundaryEdges) + " boundary edges, " +
-              std::to_string(t.NonManifoldEdges) + " non-manifold edges: not closed genus 0\"}");
+              std::to_string(t.NonManifoldEdges) + " non-manifold edges, " + std::to_string(t.MisorientedEdges) +
+              " misoriented edges: not a consistently oriented closed genus-0 mesh\"}");
             std::fprintf(stderr, "%s skipped: chi %lld, %zu boundary edges\n", name.c_str(),
               static_cast<long long>(t.EulerCharacteristic), t.BoundaryEdges);
             continue;

@@ -5,6 +5,7 @@
 #include "SurfaceTestHelpers.h"
 
 #include "common/Error.h"
+#include "graph/SurfelGraph.h"
 #include "mapping/SphericalMapping.h"
 #include "mapping/SphericalStress.h"
 #include "surfaces/AnalyticSurfaces.h"
@@ -13,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -30,19 +32,14 @@ MeshFaces facesOf(const SurfelSet& s)
   return MeshFaces{ s.faceOffsets.data(), s.faceIndices.data(), s.faceCount() };
 }
 
-// Orientation of every generator triangle on the sphere (sign of the triple product):
-// a bijective, fold-free mapping turns them all the same way.
+// Orientation of every generator triangle on the sphere: a bijective, fold-free mapping
+// turns them all the same way (foldedFaces, checked against known answers below).
 void expectTrianglesAgree(const SurfelSet& s, const std::vector<float>& sphere)
 {
-  std::size_t positive = 0, negative = 0;
-  for (std::size_t f = 0; f < s.faceCount(); ++f)
-  {
-    const std::int64_t* t = &s.faceIndices[s.faceOffsets[f]];
-    const double volume = point(sphere, t[0]).dot(point(sphere, t[1]).cross(point(sphere, t[2])));
-    positive += volume > 0;
-    negative += volume < 0;
-  }
-  EXPECT_EQ(std::min(positive, negative), 0u) << positive << " triangles one way, " << negative << " the other";
+  const FaceFolds folds = foldedFaces(facesOf(s), sphere);
+  EXPECT_EQ(std::min(folds.Positive, folds.Negative), 0u)
+    << folds.Positive << " triangles one way, " << folds.Negative << " the other";
+  EXPECT_EQ(folds.Folded, 0u);
 }
 
 // Smallest angle between two mapped surfels, relative to the mean spacing sqrt(4 pi / N).
@@ -381,6 +378,73 @@ TEST(SphericalMapping, RefusesMeshesOfHigherGenus)
   // The sphere's own triangulation passes the same check.
   const SurfelSet sphere = makeSphere(2);
   EXPECT_EQ(meshTopology(sphere.size(), facesOf(sphere)).EulerCharacteristic, 2);
+}
+
+// Known answers for both fold measures: the sphere's own points as the mapping (no
+// fold), mirrored (no fold either: a mirror image is as good), and with the cap z > 0.5
+// mirrored (x -> -x) onto itself, which folds exactly that cap.
+TEST(SphericalMapping, FoldMeasuresFindAMirroredCap)
+{
+  const SurfelSet sphere = makeSphere(3); // 642 surfels, 1,280 triangles
+  const MeshFaces faces = facesOf(sphere);
+  ASSERT_EQ(meshTopology(sphere.size(), faces).MisorientedEdges, 0u);
+  const SurfelGraph graph = SurfelGraph::build(sphere.view());
+  auto count = [](const std::vector<std::uint8_t>& flags) {
+    return std::size_t(std::count(flags.begin(), flags.end(), std::uint8_t(1)));
+  };
+
+  const FaceFolds same = foldedFaces(faces, sphere.points);
+  EXPECT_EQ(same.Folded, 0u);
+  EXPECT_EQ(same.Positive, faces.FaceCount) << "outward faces turn counter-clockwise seen from outside";
+  EXPECT_EQ(count(same.OnFoldedFace), 0u);
+  EXPECT_EQ(count(foldedSurfels(graph, sphere.view(), sphere.points)), 0u);
+
+  std::vector<float> mirrored = sphere.points, cap = sphere.points;
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    mirrored[3 * i] = -mirrored[3 * i];
+    if (sphere.points[3 * i + 2] > 0.5f)
+    {
+      cap[3 * i] = -cap[3 * i];
+    }
+  }
+  const FaceFolds flipped = foldedFaces(faces, mirrored);
+  EXPECT_EQ(flipped.Folded, 0u);
+  EXPECT_EQ(flipped.Negative, faces.FaceCount);
+  EXPECT_EQ(count(foldedSurfels(graph, sphere.view(), mirrored)), 0u);
+
+  // Faces wholly inside the cap are folded, faces wholly outside are not; the ones
+  // across its rim may go either way.
+  std::size_t inside = 0, across = 0;
+  for (std::size_t f = 0; f < faces.FaceCount; ++f)
+  {
+    int in = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      in += sphere.points[3 * std::size_t(sphere.faceIndices[3 * f + c]) + 2] > 0.5f;
+    }
+    inside += in == 3;
+    across += in == 1 || in == 2;
+  }
+  const FaceFolds capFolds = foldedFaces(faces, cap);
+  EXPECT_GT(inside, 50u);
+  EXPECT_GE(capFolds.Folded, inside);
+  EXPECT_LE(capFolds.Folded, inside + across);
+  const std::vector<std::uint8_t> folded = foldedSurfels(graph, sphere.view(), cap);
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    const float z = sphere.points[3 * i + 2];
+    if (z > 0.75f || z < 0.25f)
+    {
+      EXPECT_EQ(folded[i], z > 0.75f ? 1 : 0) << "surfel " << i << " at z = " << z;
+      EXPECT_EQ(capFolds.OnFoldedFace[i], z > 0.75f ? 1 : 0) << "surfel " << i << " at z = " << z;
+    }
+  }
+
+  // One face turned the other way round: its three edges are run the same way twice.
+  SurfelSet turned = sphere;
+  std::swap(turned.faceIndices[1], turned.faceIndices[2]);
+  EXPECT_EQ(meshTopology(turned.size(), facesOf(turned)).MisorientedEdges, 3u);
 }
 
 TEST(SphericalMapping, RejectsBadOptions)

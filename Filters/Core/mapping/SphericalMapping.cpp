@@ -662,6 +662,10 @@ void requireGenusZeroMesh(std::size_t vertexCount, const MeshFaces& faces)
 
 MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces)
 {
+  if (vertexCount >= (std::size_t(1) << 31))
+  {
+    throw Error(std::string(Who) + ": meshes of 2^31 vertices or more are not supported.");
+  }
   std::vector<std::uint64_t> edges;
   for (std::size_t f = 0; f < faces.FaceCount; ++f)
   {
@@ -673,7 +677,8 @@ MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces)
       {
         throw Error(std::string(Who) + ": face " + std::to_string(f) + " refers to a point id out of range.");
       }
-      edges.push_back((std::uint64_t(std::min(u, v)) << 32) | std::uint64_t(std::max(u, v)));
+      // The key is the undirected edge; the lowest bit says which way this face runs it.
+      edges.push_back((std::uint64_t(std::min(u, v)) << 33) | (std::uint64_t(std::max(u, v)) << 1) | (u > v ? 1u : 0u));
     }
   }
   std::sort(edges.begin(), edges.end());
@@ -681,14 +686,16 @@ MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces)
   std::size_t unique = 0;
   for (std::size_t i = 0; i < edges.size();)
   {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i])
+    std::size_t j = i, reversed = 0;
+    while (j < edges.size() && edges[j] >> 1 == edges[i] >> 1)
     {
+      reversed += edges[j] & 1u;
       ++j;
     }
     ++unique;
     t.BoundaryEdges += j - i == 1;
     t.NonManifoldEdges += j - i > 2;
+    t.MisorientedEdges += j - i == 2 && reversed != 1;
     i = j;
   }
   t.EulerCharacteristic =
@@ -763,6 +770,49 @@ std::vector<std::uint8_t> foldedSurfels(
     folded[i] = sign[i] != majority;
   }
   return folded;
+}
+
+FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<float>& sphere)
+{
+  const std::size_t count = sphere.size() / 3;
+  auto at = [&](std::int64_t i, std::size_t f) {
+    if (i < 0 || std::uint64_t(i) >= count)
+    {
+      throw Error(std::string(Who) + ": face " + std::to_string(f) + " refers to a point id out of range.");
+    }
+    return spherePointOf(&sphere[3 * std::size_t(i)]);
+  };
+  std::vector<signed char> sign(faces.FaceCount, 0);
+  FaceFolds out;
+  out.Faces = faces.FaceCount;
+  for (std::size_t f = 0; f < faces.FaceCount; ++f)
+  {
+    const std::int64_t b = faces.Offsets[f], e = faces.Offsets[f + 1];
+    double turn = 0;
+    for (std::int64_t k = b + 1; k + 1 < e; ++k)
+    {
+      const SpherePoint a = at(faces.Indices[b], f), p = at(faces.Indices[k], f), q = at(faces.Indices[k + 1], f);
+      turn += (p - a).cross(q - a).dot(a + p + q);
+    }
+    sign[f] = turn > 0 ? 1 : (turn < 0 ? -1 : 0);
+    out.Positive += turn > 0;
+    out.Negative += turn < 0;
+  }
+  const signed char majority = out.Positive >= out.Negative ? 1 : -1;
+  out.OnFoldedFace.assign(count, 0);
+  for (std::size_t f = 0; f < faces.FaceCount; ++f)
+  {
+    if (sign[f] == majority)
+    {
+      continue;
+    }
+    ++out.Folded;
+    for (std::int64_t k = faces.Offsets[f]; k < faces.Offsets[f + 1]; ++k)
+    {
+      out.OnFoldedFace[std::size_t(faces.Indices[k])] = 1;
+    }
+  }
+  return out;
 }
 
 SphericalMappingResult sphericalMapping(const SurfelView& surfels, const SphericalMappingOptions& o,

@@ -97,6 +97,7 @@ struct MeshTopology
   std::int64_t EulerCharacteristic = 0; // V - E + F, V = all surfels
   std::size_t BoundaryEdges = 0;         // edges of one face
   std::size_t NonManifoldEdges = 0;      // edges of more than two faces
+  std::size_t MisorientedEdges = 0;      // edges two faces run the same way (faces not consistently oriented)
 };
 MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces);
 
@@ -137,4 +138,18 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
 // (surfels mapped onto one spot).
 std::vector<std::uint8_t> foldedSurfels(
   const SurfelGraph& graph, const SurfelView& surfels, const std::vector<float>& sphereCoordinates);
+
+// The mesh check of that measure (for inputs with faces, e.g. surfels at mesh vertices):
+// each face's image on the sphere (the triangles of the fan from its first vertex) is
+// oriented by the sign of ((x_b - x_a) x (x_c - x_a)) . (x_a + x_b + x_c), i.e. as seen
+// from outside the sphere. With consistently oriented faces (MisorientedEdges == 0) a
+// fold-free mapping turns them all one way; a face is folded when its sign differs from
+// that of most faces (a mirrored mapping is as good) or is 0. Surfels on a folded face
+// are marked in OnFoldedFace. Throws surfelkit::Error for an index out of range.
+struct FaceFolds
+{
+  std::size_t Faces = 0, Positive = 0, Negative = 0, Folded = 0;
+  std::vector<std::uint8_t> OnFoldedFace; // per surfel (sphereCoordinates.size() / 3)
+};
+FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<float>& sphereCoordinates);
 } // namespace surfelkit
