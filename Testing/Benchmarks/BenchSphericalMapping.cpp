@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Dense spherical mapping against the square baseline (issue 5; thesis Tables 3.1/3.2).
 //
-//   BenchSphericalMapping [--meshes DIR] [--models a,b,...] [--runs METHOD:n,...] [--iterations K] [--validation K] [--quick] [--large] [--huge]
+//   BenchSphericalMapping [--meshes DIR] [--models a,b,...] [--runs METHOD:n,...] [--iterations K] [--validation K]
+//                         [--partners K] [--partner-rounds R] [--quick] [--large] [--huge]
 //
 // Models: the closed meshes of DIR (libcgal-demo's data/meshes) turned into surfels at
 // their vertices (surfelsFromMesh: face-averaged normals, covering radii), skipped with
@@ -17,7 +18,8 @@
 // --models picks models (mesh names in DIR, or ellipsoid_3_2_1_levelL for the 3:2:1
 // ellipsoid on the level-L sphere; '' for none); --runs replaces the table (e.g.
 // Dense:100,SquareInterpolated:5000). --iterations and --validation set the Dense
-// options Iterations and ValidationSampleCount (0: the relaxation unchecked). --quick: one
+// options Iterations and ValidationSampleCount (0: the relaxation unchecked), --partners
+// and --partner-rounds PartnerCount and PartnerRounds (step 6; 0: none, for before/after). --quick: one
 // small ellipsoid, two runs. Prints one JSON object; progress to stderr.
 #include "common/Error.h"
 #include "graph/SurfelGraph.h"
@@ -116,6 +118,8 @@ std::string methodName(SphericalMappingMethod m)
 
 int OuterIterations = SphericalMappingOptions().Iterations; // --iterations
 int ValidationSamples = SphericalMappingOptions().ValidationSampleCount; // --validation
+int Partners = SphericalMappingOptions().PartnerCount; // --partners
+int PartnerRounds = SphericalMappingOptions().PartnerRounds; // --partner-rounds
 
 // One mapping as a JSON object.
 std::string runJson(const Model& model, const Run& run)
@@ -124,6 +128,8 @@ std::string runJson(const Model& model, const Run& run)
   options.Method = run.Method;
   options.Iterations = OuterIterations;
   options.ValidationSampleCount = ValidationSamples;
+  options.PartnerCount = Partners;
+  options.PartnerRounds = PartnerRounds;
   options.ReferenceCount = run.References;
   options.Seed = 1;
   MeshFaces faces;
@@ -151,6 +157,7 @@ std::string runJson(const Model& model, const Run& run)
       << ", \"folded_face_fraction\": " << (folds.Faces ? double(folds.Folded) / double(folds.Faces) : -1.0)
       << ", \"surfels_on_folded_faces\": " << (folds.Faces ? double(onFolded) / double(r.SphereCoordinates.size() / 3) : -1.0)
       << ", \"validation_error\": " << r.ValidationError << ", \"relaxation_rejected\": " << (r.RelaxationRejected ? "true" : "false")
+      << ", \"partner_rounds\": " << r.PartnerRoundsKept << ", \"partner_rejected\": " << (r.PartnerRejected ? "true" : "false")
       << ", \"outer_iterations\": " << r.OuterIterations << ", \"cg_iterations\": " << r.ConjugateGradientIterations
       << ", \"seconds\": " << total << ", \"stages\": {";
   for (std::size_t i = 0; i < r.Seconds.size(); ++i)
@@ -158,10 +165,10 @@ std::string runJson(const Model& model, const Run& run)
     out << (i ? ", " : "") << "\"" << r.Seconds[i].first << "\": " << r.Seconds[i].second;
   }
   out << "}}";
-  std::fprintf(stderr, "  %s n=%d: rms %.4f, folded %.4f %% (faces %.4f %%), %.2f s, rounds %d%s\n",
+  std::fprintf(stderr, "  %s n=%d: rms %.4f, folded %.4f %% (faces %.4f %%), %.2f s, rounds %d%s, partner rounds %d\n",
     methodName(run.Method).c_str(), run.References, r.RMSMappingError, 100.0 * r.FoldedFraction,
     folds.Faces ? 100.0 * double(folds.Folded) / double(folds.Faces) : -1.0, total, r.OuterIterations,
-    r.RelaxationRejected ? " (+1 undone)" : "");
+    r.RelaxationRejected ? " (+1 undone)" : "", r.PartnerRoundsKept);
   return out.str();
 }
 
@@ -246,6 +253,14 @@ int main(int argc, char* argv[])
     {
       ValidationSamples = std::stoi(argv[++i]);
     }
+    else if (a == "--partners" && i + 1 < argc)
+    {
+      Partners = std::stoi(argv[++i]);
+    }
+    else if (a == "--partner-rounds" && i + 1 < argc)
+    {
+      PartnerRounds = std::stoi(argv[++i]);
+    }
     else if (a == "--iterations" && i + 1 < argc)
     {
       OuterIterations = std::stoi(argv[++i]);
@@ -264,7 +279,7 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--quick] [--large] [--huge]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
       return 2;
     }
   }

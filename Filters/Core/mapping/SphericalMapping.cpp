@@ -85,6 +85,11 @@ void checkOptions(const SphericalMappingOptions& o)
   {
     fail("ValidationSampleCount must not be negative, got " + std::to_string(o.ValidationSampleCount) + ".");
   }
+  if (o.PartnerCount < 0 || o.PartnerRounds < 0)
+  {
+    fail("PartnerCount and PartnerRounds must not be negative, got " + std::to_string(o.PartnerCount) + " and " +
+      std::to_string(o.PartnerRounds) + ".");
+  }
   if (!(o.PoleAngle >= 0 && o.PoleAngle < 90))
   {
     fail("PoleAngle must lie in [0, 90) degrees.");
@@ -381,8 +386,9 @@ std::vector<SpherePoint> placeReferences(
 class DenseRefinement
 {
 public:
-  DenseRefinement(const GeodesicData& data, std::vector<SpherePoint>& x)
+  DenseRefinement(const GeodesicData& data, const SurfelGraph& graph, std::vector<SpherePoint>& x)
     : Data(data)
+    , Graph(graph)
     , X(x)
     , InvScale(1.0 / data.Scale)
     , Held(data.N, 0)
@@ -554,6 +560,96 @@ public:
   }
   void releaseAll() { std::fill(Held.begin(), Held.end(), 0); }
 
+  // Step 6 (not in the thesis): one round of fitting every non-reference surfel against
+  // its n references and `partners` random surfels, so that the fit sees pairs between
+  // non-reference surfels too, which S_D leaves out and eq. 3.3 is mostly made of. The
+  // partner distances are not computed (that would be one more field per pair): every
+  // row of the n x N matrix is an exact distance field, so the triangle inequality
+  // through the references bounds each pair, max_k |g_ik - g_jk| <= g_ij <=
+  // min_k (g_ik + g_jk), and the midpoint of the bounds is the estimate (both bounds
+  // are exact when a reference lies on the geodesic or its extension). All surfels fit
+  // against the positions at the start of the round, and their moves are then averaged
+  // over the eSIG neighbourhood SmoothingPasses times: each surfel's own partners and
+  // estimation errors scatter its move from its neighbours' (measured on bunny00
+  // without the averaging: 97 % of the surfels then touch a folded mesh face, against
+  // 24 % before the round), while the part of the move that lowers the error is smooth.
+  void fitPartners(int partners, std::uint64_t seed)
+  {
+    constexpr int SmoothingPasses = 10;
+    const std::size_t N = Data.N, n = Data.n, p = std::size_t(partners);
+    const std::vector<SpherePoint> start = X;
+    const std::vector<SpherePoint> refs = referencePositions();
+    parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      std::vector<std::size_t> partner(p);
+      std::vector<double> estimate(p);
+      for (std::size_t j = begin; j < end; ++j)
+      {
+        if (Data.IsReference[j])
+        {
+          continue;
+        }
+        // splitmix64 on (seed, surfel): the partners do not depend on the threads.
+        std::uint64_t state = seed ^ (0x9e3779b97f4a7c15ull * (j + 1));
+        auto next = [&state] {
+          std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+          z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+          z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+          return z ^ (z >> 31);
+        };
+        const float* row = &Data.ToReferences[j * n];
+        const Eigen::Map<const Eigen::ArrayXf> own(row, Eigen::Index(n));
+        for (std::size_t q = 0; q < p; ++q)
+        {
+          partner[q] = std::size_t(next() % N);
+          const Eigen::Map<const Eigen::ArrayXf> other(&Data.ToReferences[partner[q] * n], Eigen::Index(n));
+          const double upper = (own + other).minCoeff(), lower = (own - other).abs().maxCoeff();
+          estimate[q] = 0.5 * (upper + lower) * InvScale;
+        }
+        fitPoint(
+          X[j], n + p,
+          [&](std::size_t m, SpherePoint& a, double& t, double& w) {
+            if (m < n)
+            {
+              a = refs[m];
+              t = row[m] * InvScale;
+              w = 1;
+              return;
+            }
+            a = start[partner[m - n]];
+            t = estimate[m - n];
+            w = partner[m - n] == j ? 0.0 : 1.0;
+          },
+          3); // a few steps: each surfel starts near its optimum, and the rounds repeat
+      }
+    }, 256);
+    // Average the moves (chords; short, so their tangent parts) over the neighbourhoods.
+    std::vector<SpherePoint> move(N), averaged(N);
+    for (std::size_t j = 0; j < N; ++j)
+    {
+      move[j] = X[j] - start[j];
+    }
+    for (int pass = 0; pass < SmoothingPasses; ++pass)
+    {
+      parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t v = begin; v < end; ++v)
+        {
+          const Index i = Graph.inputId(static_cast<Index>(v));
+          SpherePoint sum = move[i];
+          for (const Index* w = Graph.neighborsBegin(static_cast<Index>(v)); w != Graph.neighborsEnd(static_cast<Index>(v)); ++w)
+          {
+            sum += move[Graph.inputId(*w)];
+          }
+          averaged[i] = sum / double(1 + (Graph.neighborsEnd(static_cast<Index>(v)) - Graph.neighborsBegin(static_cast<Index>(v))));
+        }
+      });
+      move.swap(averaged);
+    }
+    for (std::size_t j = 0; j < N; ++j)
+    {
+      X[j] = Data.IsReference[j] ? start[j] : SpherePoint((start[j] + move[j]).normalized());
+    }
+  }
+
 private:
   std::vector<SpherePoint> referencePositions() const
   {
@@ -573,6 +669,7 @@ private:
   }
 
   const GeodesicData& Data;
+  const SurfelGraph& Graph;
   std::vector<SpherePoint>& X;
   const double InvScale;
   std::vector<char> Held;
@@ -916,7 +1013,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     // against the validation samples V (eq. 3.3 on fields apart from S_r) and undone,
     // ending the iteration, when it raised their error; rounds go on while the stress
     // and that error drop.
-    DenseRefinement refine(data, x);
+    DenseRefinement refine(data, graph, x);
     if (o.Iterations > 0)
     {
       refine.fitNonReferences(20); // step 3
@@ -959,8 +1056,29 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
         break;
       }
     }
-    result.Stress = stress;
     clock.lap("steps3to5");
+    // Step 6, each round checked on V like the relaxation.
+    for (int round = 0; round < o.PartnerRounds && o.PartnerCount > 0; ++round)
+    {
+      before = x;
+      refine.fitPartners(o.PartnerCount, o.Seed * 0x100000001b3ull + std::uint64_t(round));
+      const double newCheck = refine.validationError();
+      if (progress)
+      {
+        progress(0.95 + 0.04 * double(round + 1) / double(o.PartnerRounds));
+      }
+      if (!data.ValidationSamples.empty() && newCheck > check)
+      {
+        x = before;
+        result.PartnerRejected = true;
+        break;
+      }
+      result.PartnerRoundsKept = round + 1;
+      check = newCheck;
+      result.ValidationError = check;
+    }
+    result.Stress = result.PartnerRoundsKept > 0 ? refine.stress() : stress;
+    clock.lap("step6");
   }
   else
   {

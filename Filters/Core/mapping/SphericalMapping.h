@@ -19,6 +19,10 @@
 //   Step 5: the solution is turned by 90 degrees about the x axis and relaxed once
 //           more with the surfels near the new poles held (the thesis' cure for its
 //           pole instability; see SphericalMapping.cpp).
+//   Step 6 (ours, Dense): PartnerRounds rounds in which every non-reference surfel is
+//           fitted against its references and PartnerCount random surfels too, with
+//           the distances estimated through the references (triangle-inequality bounds
+//           from the matrix, so memory stays O(nN)); see SphericalMapping.cpp.
 // Steps 4-5 (then 3) repeat up to Iterations times, while the stress and the error of
 // eq. 3.3 against ValidationSampleCount held-out random surfels V (not in S_r; their
 // fields cost |V| more shortest-path runs) drop by more than Tolerance; a round that
@@ -79,6 +83,8 @@ struct SphericalMappingOptions
   double ConjugateGradientTolerance = 1e-7;   // step 1: stop when the stress changes by less (relative)
   int ErrorSampleCount = 100;      // |S_r| of eq. 3.3
   int ValidationSampleCount = 16;  // Dense: |V|, the held-out check of the relaxation (0: none)
+  int PartnerCount = 100;          // Dense step 6: random partners per surfel (0: no step 6)
+  int PartnerRounds = 1;           // Dense step 6: rounds, each checked on V (each costs about 2 x step 3)
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
   SurfelGraphOptions Graph;
@@ -116,6 +122,8 @@ struct SphericalMappingResult
   double Stress = 0;          // Dense: S_D of eq. 3.2; SquareInterpolated: S_C (eq. 3.1) of the references
   int OuterIterations = 0;    // relaxation rounds (steps 4-5) kept
   bool RelaxationRejected = false; // Dense: a round raised the validation error and was undone
+  int PartnerRoundsKept = 0;  // Dense: rounds of step 6 kept
+  bool PartnerRejected = false; // Dense: a round of step 6 raised the validation error and was undone
   double ValidationError = 0; // Dense: eq. 3.3 against V (RMS) of the final mapping
   int ConjugateGradientIterations = 0; // step 1
   std::vector<std::uint8_t> Folded; // N: 1 where the local orientation flips (see below)
