@@ -11,7 +11,9 @@
  * at the interpolation of its nearest references, (3) minimises the rectangular n x N
  * stress moving the other surfels, (4) relaxes all surfels, (5) turns the solution by 90
  * degrees and relaxes again with the surfels near the poles held; steps 3-5 repeat up to
- * Iterations times or until the stress drops by less than Tolerance. Method
+ * Iterations times or until the stress drops by less than Tolerance; (6) fits every
+ * other surfel against 100 random surfels too, at distances estimated through the
+ * references, kept only when it lowers the error on held-out surfels. Method
  * SQUARE_INTERPOLATED is the Elad-Kimmel baseline: step 1 on the references only, then
  * the interpolation of step 2 as the answer.
  *

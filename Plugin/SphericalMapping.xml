@@ -12,7 +12,10 @@
         every other surfel starts at the interpolation of its nearest references, then the
         rectangular n x N stress is minimised moving the other surfels, all surfels are
         relaxed, and the solution is turned by 90 degrees and relaxed again with the
-        surfels near the poles held (steps 3-5, repeated up to Iterations times). Method
+        surfels near the poles held (steps 3-5, repeated up to Iterations times); last,
+        each surfel is fitted once more against 100 random surfels too, at distances
+        estimated through the references (step 6, kept only when it lowers the error
+        on held-out surfels). Method
         Square Interpolated is the Elad-Kimmel baseline: the references alone, the rest
         interpolated. The first output is the input with the point arrays
         SphereCoordinates (unit vectors) and MappingError (eq. 3.3: per surfel, the

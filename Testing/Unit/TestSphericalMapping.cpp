@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 using namespace surfelkit;
@@ -480,21 +481,19 @@ TEST(SphericalMapping, FoldMeasuresFindAMirroredCap)
 TEST(SphericalMapping, RejectsBadOptions)
 {
   const SurfelSet sphere = makeSphere(2);
-  SphericalMappingOptions o;
-  o.ReferenceCount = 3;
-  EXPECT_THROW(sphericalMapping(sphere.view(), o), Error);
-  o = {};
-  o.Iterations = -1;
-  EXPECT_THROW(sphericalMapping(sphere.view(), o), Error);
-  o = {};
-  o.ValidationSampleCount = -1;
-  EXPECT_THROW(sphericalMapping(sphere.view(), o), Error);
-  o = {};
-  o.PartnerCount = -1;
-  EXPECT_THROW(sphericalMapping(sphere.view(), o), Error);
-  o = {};
-  o.PartnerRounds = -1;
-  EXPECT_THROW(sphericalMapping(sphere.view(), o), Error);
+  const std::vector<std::function<void(SphericalMappingOptions&)>> bad = {
+    [](SphericalMappingOptions& o) { o.ReferenceCount = 3; },
+    [](SphericalMappingOptions& o) { o.Iterations = -1; },
+    [](SphericalMappingOptions& o) { o.ValidationSampleCount = -1; },
+    [](SphericalMappingOptions& o) { o.PartnerCount = -1; },
+    [](SphericalMappingOptions& o) { o.PartnerRounds = -1; },
+  };
+  for (std::size_t k = 0; k < bad.size(); ++k)
+  {
+    SphericalMappingOptions o;
+    bad[k](o);
+    EXPECT_THROW(sphericalMapping(sphere.view(), o), Error) << "bad option " << k;
+  }
   SurfelSet bare = makeSphere(2);
   bare.normals.clear();
   EXPECT_THROW(sphericalMapping(bare.view(), SphericalMappingOptions{}), Error);

@@ -1022,6 +1022,21 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     double check = refine.validationError();
     result.ValidationError = check;
     std::vector<SpherePoint> before;
+    // Ends a round: reports `done`, and undoes the round since `before` when it raised
+    // the held-out error (never without V).
+    auto undoneIfWorse = [&](double done, double newCheck, bool& rejected) {
+      if (progress)
+      {
+        progress(done);
+      }
+      if (data.ValidationSamples.empty() || newCheck <= check)
+      {
+        return false;
+      }
+      x = before;
+      rejected = true;
+      return true;
+    };
     for (int it = 0; it < o.Iterations; ++it)
     {
       before = x;
@@ -1035,14 +1050,8 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       refine.fitNonReferences(5); // step 3 again, the pole surfels too
       const double newStress = refine.stress();
       const double newCheck = refine.validationError();
-      if (progress)
+      if (undoneIfWorse(0.62 + 0.33 * double(it + 1) / double(o.Iterations), newCheck, result.RelaxationRejected))
       {
-        progress(0.62 + 0.33 * double(it + 1) / double(o.Iterations));
-      }
-      if (!data.ValidationSamples.empty() && newCheck > check)
-      {
-        x = before;
-        result.RelaxationRejected = true;
         break;
       }
       result.OuterIterations = it + 1;
@@ -1057,20 +1066,15 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       }
     }
     clock.lap("steps3to5");
-    // Step 6, each round checked on V like the relaxation.
-    for (int round = 0; round < o.PartnerRounds && o.PartnerCount > 0; ++round)
+    // Step 6, each round checked on V like the relaxation; not with Iterations 0, which
+    // stops after step 2.
+    for (int round = 0; o.Iterations > 0 && round < o.PartnerRounds && o.PartnerCount > 0; ++round)
     {
       before = x;
       refine.fitPartners(o.PartnerCount, o.Seed * 0x100000001b3ull + std::uint64_t(round));
       const double newCheck = refine.validationError();
-      if (progress)
+      if (undoneIfWorse(0.95 + 0.04 * double(round + 1) / double(o.PartnerRounds), newCheck, result.PartnerRejected))
       {
-        progress(0.95 + 0.04 * double(round + 1) / double(o.PartnerRounds));
-      }
-      if (!data.ValidationSamples.empty() && newCheck > check)
-      {
-        x = before;
-        result.PartnerRejected = true;
         break;
       }
       result.PartnerRoundsKept = round + 1;

@@ -22,7 +22,8 @@
 //   Step 6 (ours, Dense): PartnerRounds rounds in which every non-reference surfel is
 //           fitted against its references and PartnerCount random surfels too, with
 //           the distances estimated through the references (triangle-inequality bounds
-//           from the matrix, so memory stays O(nN)); see SphericalMapping.cpp.
+//           from the matrix, so memory stays O(nN)); after steps 3-5, none when
+//           Iterations is 0; see SphericalMapping.cpp.
 // Steps 4-5 (then 3) repeat up to Iterations times, while the stress and the error of
 // eq. 3.3 against ValidationSampleCount held-out random surfels V (not in S_r; their
 // fields cost |V| more shortest-path runs) drop by more than Tolerance; a round that
@@ -84,7 +85,7 @@ struct SphericalMappingOptions
   int ErrorSampleCount = 100;      // |S_r| of eq. 3.3
   int ValidationSampleCount = 16;  // Dense: |V|, the held-out check of the relaxation (0: none)
   int PartnerCount = 100;          // Dense step 6: random partners per surfel (0: no step 6)
-  int PartnerRounds = 1;           // Dense step 6: rounds, each checked on V (each costs about 2 x step 3)
+  int PartnerRounds = 1;           // Dense step 6: rounds, each checked on V (one: 2.3 s CPU on 37,706 surfels)
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
   SurfelGraphOptions Graph;
