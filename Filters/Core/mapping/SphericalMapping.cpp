@@ -577,6 +577,7 @@ public:
   void fitPartners(int partners, std::uint64_t seed)
   {
     constexpr int SmoothingPasses = 10;
+    constexpr std::size_t PartnerBlock = 64;
     const std::size_t N = Data.N, n = Data.n, p = std::size_t(partners);
     const std::vector<SpherePoint> start = X;
     const std::vector<SpherePoint> refs = referencePositions();
@@ -589,8 +590,10 @@ public:
         {
           continue;
         }
-        // splitmix64 on (seed, surfel): the partners do not depend on the threads.
-        std::uint64_t state = seed ^ (0x9e3779b97f4a7c15ull * (j + 1));
+        // splitmix64 on (seed, block of PartnerBlock surfels): the partners do not depend
+        // on the threads, and a block shares them, so that their rows of the matrix stay
+        // in the cache (random rows of a 134 K x 100 matrix miss it otherwise).
+        std::uint64_t state = seed ^ (0x9e3779b97f4a7c15ull * (j / PartnerBlock + 1));
         auto next = [&state] {
           std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
           z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
@@ -620,7 +623,7 @@ public:
             t = estimate[m - n];
             w = partner[m - n] == j ? 0.0 : 1.0;
           },
-          3); // a few steps: each surfel starts near its optimum, and the rounds repeat
+          2); // a few steps: each surfel starts near its optimum, and the rounds repeat
       }
     }, 256);
     // Average the moves (chords; short, so their tangent parts) over the neighbourhoods.

@@ -85,7 +85,7 @@ struct SphericalMappingOptions
   int ErrorSampleCount = 100;      // |S_r| of eq. 3.3
   int ValidationSampleCount = 16;  // Dense: |V|, the held-out check of the relaxation (0: none)
   int PartnerCount = 100;          // Dense step 6: random partners per surfel (0: no step 6)
-  int PartnerRounds = 1;           // Dense step 6: rounds, each checked on V (one: 2.3 s CPU on 37,706 surfels)
+  int PartnerRounds = 1;           // Dense step 6: rounds, each checked on V (one: 3.7 s on 134,345 surfels at load 4)
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
   SurfelGraphOptions Graph;
