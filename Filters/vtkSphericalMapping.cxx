@@ -80,6 +80,7 @@ vtkSphericalMapping::vtkSphericalMapping()
   this->Method = defaults.Method == surfelkit::SphericalMappingMethod::SquareInterpolated ? SQUARE_INTERPOLATED : DENSE;
   this->Iterations = defaults.Iterations;
   this->Tolerance = defaults.Tolerance;
+  this->FoldRepair = defaults.FoldRepair;
 }
 
 vtkSphericalMapping::~vtkSphericalMapping() = default;
@@ -98,6 +99,7 @@ int vtkSphericalMapping::RequestData(
                                                        : surfelkit::SphericalMappingMethod::Dense;
   options.Iterations = this->Iterations;
   options.Tolerance = this->Tolerance;
+  options.FoldRepair = this->FoldRepair;
 
   surfelkit::SphericalMappingResult result;
   try
@@ -170,4 +172,5 @@ void vtkSphericalMapping::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Method: " << (this->Method == SQUARE_INTERPOLATED ? "SquareInterpolated" : "Dense") << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "FoldRepair: " << (this->FoldRepair ? "on" : "off") << "\n";
 }

@@ -101,6 +101,19 @@ public:
   vtkGetMacro(Tolerance, double);
   ///@}
 
+  ///@{
+  /**
+   * Fold repair after the last step (default off, both methods): reflect each mirrored
+   * patch across the great circle nearest its rim, then guarded relaxation passes that
+   * fold no fan triangle (surfelkit::repairFolds). It lowers the folded share on limbed
+   * models (bunny00 Dense n=100: faces 20.5 % -> 2.8 %) but raises the mapping error
+   * (0.180 -> 0.226), and does not reach 1 %; off keeps the Elad-Kimmel baseline faithful.
+   */
+  vtkSetMacro(FoldRepair, bool);
+  vtkGetMacro(FoldRepair, bool);
+  vtkBooleanMacro(FoldRepair, bool);
+  ///@}
+
 protected:
   vtkSphericalMapping();
   ~vtkSphericalMapping() override;
@@ -112,6 +125,7 @@ protected:
   int Method;
   int Iterations;
   double Tolerance;
+  bool FoldRepair;
 
 private:
   vtkSphericalMapping(const vtkSphericalMapping&) = delete;

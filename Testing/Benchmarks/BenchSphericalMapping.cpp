@@ -2,7 +2,8 @@
 // Dense spherical mapping against the square baseline (issue 5; thesis Tables 3.1/3.2).
 //
 //   BenchSphericalMapping [--meshes DIR] [--models a,b,...] [--runs METHOD:n,...] [--iterations K] [--validation K]
-//                         [--partners K] [--partner-rounds R] [--quick] [--large] [--huge]
+//                         [--partners K] [--partner-rounds R] [--fold-repair on|off]
+//                         [--fold-repair-rounds R] [--quick] [--large] [--huge]
 //
 // Models: the closed meshes of DIR (libcgal-demo's data/meshes) turned into surfels at
 // their vertices (surfelsFromMesh: face-averaged normals, covering radii), skipped with
@@ -120,6 +121,8 @@ int OuterIterations = SphericalMappingOptions().Iterations; // --iterations
 int ValidationSamples = SphericalMappingOptions().ValidationSampleCount; // --validation
 int Partners = SphericalMappingOptions().PartnerCount; // --partners
 int PartnerRounds = SphericalMappingOptions().PartnerRounds; // --partner-rounds
+bool FoldRepair = SphericalMappingOptions().FoldRepair; // --fold-repair on|off
+int FoldRepairRounds = SphericalMappingOptions().FoldRepairRounds; // --fold-repair-rounds
 
 // One mapping as a JSON object.
 std::string runJson(const Model& model, const Run& run)
@@ -130,6 +133,8 @@ std::string runJson(const Model& model, const Run& run)
   options.ValidationSampleCount = ValidationSamples;
   options.PartnerCount = Partners;
   options.PartnerRounds = PartnerRounds;
+  options.FoldRepair = FoldRepair;
+  options.FoldRepairRounds = FoldRepairRounds;
   options.ReferenceCount = run.References;
   options.Seed = 1;
   MeshFaces faces;
@@ -154,6 +159,9 @@ std::string runJson(const Model& model, const Run& run)
   out << "{\"method\": \"" << methodName(run.Method) << "\", \"n\": " << run.References
       << ", \"n_used\": " << r.References.size() << ", \"rms_mapping_error\": " << r.RMSMappingError
       << ", \"stress\": " << r.Stress << ", \"folded_fraction\": " << r.FoldedFraction
+      << ", \"fold_repaired\": " << (r.FoldRepaired ? "true" : "false")
+      << ", \"folded_fraction_before_repair\": " << r.FoldedFractionBeforeRepair
+      << ", \"patches_reflected\": " << r.PatchesReflected
       << ", \"folded_face_fraction\": " << (folds.Faces ? double(folds.Folded) / double(folds.Faces) : -1.0)
       << ", \"surfels_on_folded_faces\": " << (folds.Faces ? double(onFolded) / double(r.SphereCoordinates.size() / 3) : -1.0)
       << ", \"validation_error\": " << r.ValidationError << ", \"relaxation_rejected\": " << (r.RelaxationRejected ? "true" : "false")
@@ -165,10 +173,11 @@ std::string runJson(const Model& model, const Run& run)
     out << (i ? ", " : "") << "\"" << r.Seconds[i].first << "\": " << r.Seconds[i].second;
   }
   out << "}}";
-  std::fprintf(stderr, "  %s n=%d: rms %.4f, folded %.4f %% (faces %.4f %%), %.2f s, rounds %d%s, partner rounds %d\n",
+  std::fprintf(stderr, "  %s n=%d: rms %.4f, folded %.4f %% (faces %.4f %%), %.2f s, rounds %d%s, partner rounds %d, repair %s (folded before %.4f %%, %zu patches reflected)\n",
     methodName(run.Method).c_str(), run.References, r.RMSMappingError, 100.0 * r.FoldedFraction,
     folds.Faces ? 100.0 * double(folds.Folded) / double(folds.Faces) : -1.0, total, r.OuterIterations,
-    r.RelaxationRejected ? " (+1 undone)" : "", r.PartnerRoundsKept);
+    r.RelaxationRejected ? " (+1 undone)" : "", r.PartnerRoundsKept, r.FoldRepaired ? "on" : "off",
+    100.0 * r.FoldedFractionBeforeRepair, r.PatchesReflected);
   return out.str();
 }
 
@@ -261,6 +270,15 @@ int main(int argc, char* argv[])
     {
       PartnerRounds = std::stoi(argv[++i]);
     }
+    else if (a == "--fold-repair" && i + 1 < argc)
+    {
+      const std::string m = argv[++i];
+      FoldRepair = m == "on";
+    }
+    else if (a == "--fold-repair-rounds" && i + 1 < argc)
+    {
+      FoldRepairRounds = std::stoi(argv[++i]);
+    }
     else if (a == "--iterations" && i + 1 < argc)
     {
       OuterIterations = std::stoi(argv[++i]);
@@ -279,7 +297,7 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
       return 2;
     }
   }

@@ -49,6 +49,10 @@ assert np.max(np.linalg.norm(rotated - coords, axis=1)) < 0.03
 again = np.asarray(skt.point_array(skt.fetch(SphericalMapping(Input=sphere, ReferenceCount=30, Seed=2), 0),
                                    "SphereCoordinates"))
 assert np.array_equal(again, coords)
+# The fold repair (FoldRepair, off by default) leaves a fold-free map as it is.
+repaired = np.asarray(skt.point_array(skt.fetch(SphericalMapping(Input=sphere, ReferenceCount=30, Seed=2,
+                                                                 FoldRepair=1), 0), "SphereCoordinates"))
+assert np.array_equal(repaired, coords)
 
 # The Elad-Kimmel baseline on a sphere is as good.
 square = skt.fetch(SphericalMapping(Input=sphere, Method="Square Interpolated", ReferenceCount=200), 0)

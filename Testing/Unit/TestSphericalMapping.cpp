@@ -488,6 +488,7 @@ TEST(SphericalMapping, RejectsBadOptions)
     [](SphericalMappingOptions& o) { o.ValidationSampleCount = -1; },
     [](SphericalMappingOptions& o) { o.PartnerCount = -1; },
     [](SphericalMappingOptions& o) { o.PartnerRounds = -1; },
+    [](SphericalMappingOptions& o) { o.FoldRepairRounds = -1; },
   };
   for (std::size_t k = 0; k < bad.size(); ++k)
   {
@@ -511,4 +512,59 @@ TEST(SphericalMapping, ReportsProgressInOrder)
     EXPECT_GE(seen[i], seen[i - 1]);
   }
   EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+}
+
+// Known answers for the fold repair: the part x > 0.1 of the sphere reflected across
+// the plane x = 0 lies folded over its rim (the circle x = 0.1, near the great circle
+// x = 0), as a mirrored limb does; the repair reflects it back, so the map is about the
+// identity again, with 0 folded surfels and faces. A fold-free map, here a rotation,
+// is left unchanged.
+TEST(SphericalMapping, FoldRepairTurnsAMirroredCapBack)
+{
+  const SurfelSet sphere = makeSphere(4);
+  const MeshFaces faces = facesOf(sphere);
+  const SurfelGraph graph = SurfelGraph::build(sphere.view());
+  auto count = [](const std::vector<std::uint8_t>& flags) {
+    return std::size_t(std::count(flags.begin(), flags.end(), std::uint8_t(1)));
+  };
+
+  std::vector<float> folded = sphere.points;
+  std::size_t moved = 0;
+  const float radius = std::sqrt(sphere.points[0] * sphere.points[0] + sphere.points[1] * sphere.points[1] +
+    sphere.points[2] * sphere.points[2]);
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    if (sphere.points[3 * i] > 0.1f * radius)
+    {
+      folded[3 * i] = -folded[3 * i];
+      ++moved;
+    }
+  }
+  ASSERT_GT(moved, 200u) << sphere.size() << " surfels, radius " << radius;
+  ASSERT_GT(count(foldedSurfels(graph, sphere.view(), folded)), 100u);
+  ASSERT_GT(foldedFaces(faces, folded).Folded, 100u);
+  EXPECT_EQ(repairFolds(graph, sphere.view(), folded), 1u);
+  EXPECT_EQ(count(foldedSurfels(graph, sphere.view(), folded)), 0u);
+  EXPECT_EQ(foldedFaces(faces, folded).Folded, 0u);
+  for (std::size_t k = 0; k < folded.size(); ++k)
+  {
+    // The rim's plane is fitted to its surfels, which lie only about on x = 0.1, so
+    // the cap comes back up to a slight turn (measured: under 0.03), and the guarded
+    // passes move a few surfels along the seam (measured: up to 0.052).
+    EXPECT_NEAR(folded[k], sphere.points[k] / radius, 0.08) << "coordinate " << k;
+  }
+
+  // A rotation: no fold, nothing to do.
+  std::vector<float> turned(sphere.points.size());
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    const float* p = &sphere.points[3 * i];
+    turned[3 * i] = float(c * p[0] - s * p[1]);
+    turned[3 * i + 1] = float(s * p[0] + c * p[1]);
+    turned[3 * i + 2] = p[2];
+  }
+  const std::vector<float> before = turned;
+  EXPECT_EQ(repairFolds(graph, sphere.view(), turned), 0u);
+  EXPECT_EQ(turned, before);
 }

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -89,6 +90,10 @@ void checkOptions(const SphericalMappingOptions& o)
   {
     fail("PartnerCount and PartnerRounds must not be negative, got " + std::to_string(o.PartnerCount) + " and " +
       std::to_string(o.PartnerRounds) + ".");
+  }
+  if (o.FoldRepairRounds < 0)
+  {
+    fail("FoldRepairRounds must not be negative, got " + std::to_string(o.FoldRepairRounds) + ".");
   }
   if (!(o.PoleAngle >= 0 && o.PoleAngle < 90))
   {
@@ -745,6 +750,412 @@ void forEachTangentNeighbour(const SurfelGraph& graph, const SurfelView& surfels
   }
 }
 
+// ---- Fold repair (not in the thesis; see repairFolds in the header) ----
+// The stress sees distances only, so a patch (an ear, a limb) can come out as its own
+// mirror image at about the same stress; a bijective map needs it turned back.
+
+// The repair's orientation test is on triangles, not on the fan determinant of
+// foldedSurfels: a least-squares determinant stays positive while single triangles of
+// the fan flip (measured on bunny00: a guard on it kept the surfels 3.6 % folded while
+// 20.6 % of the mesh faces folded). Each surfel's fan: the nearest eSIG neighbour in
+// each of Sectors equal angular sectors of its tangent plane (basis oriented by the
+// normal), in angular order, and the triangles (surfel, neighbour, next neighbour) of
+// angular gap under 180 degrees. All eSIG neighbours by angle would give slivers between
+// near and far neighbours of nearly one direction, inverted without any fold. A map
+// whose Jacobian keeps the orientation keeps that cyclic order (a linear map of positive
+// determinant does), so in a fold-free map these triangles turn one way on the sphere
+// (seen from outside, as in foldedFaces).
+class FanRings
+{
+public:
+  FanRings(const SurfelGraph& graph, const SurfelView& surfels)
+    : Graph(graph)
+    , Offsets(graph.vertexCount() + 1, 0)
+  {
+    const std::size_t N = graph.vertexCount();
+    std::vector<std::array<Index, Sectors>> ring(N);
+    std::vector<std::uint8_t> size(N, 0), closes(N, 0);
+    parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      std::array<double, Sectors> nearest, angle;
+      std::array<Index, Sectors> who;
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        nearest.fill(std::numeric_limits<double>::infinity());
+        forEachTangentNeighbour(graph, surfels, Index(v), [&](Index k, const Eigen::Vector2d& u) {
+          double a = std::atan2(u.y(), u.x());
+          a += a < 0 ? 2 * M_PI : 0.0;
+          const int s = std::min(Sectors - 1, int(a / (2 * M_PI / Sectors)));
+          if (u.squaredNorm() < nearest[s])
+          {
+            nearest[s] = u.squaredNorm();
+            who[s] = k;
+            angle[s] = a;
+          }
+        });
+        std::array<double, Sectors> at;
+        int m = 0;
+        for (int s = 0; s < Sectors; ++s)
+        {
+          if (nearest[s] < std::numeric_limits<double>::infinity())
+          {
+            ring[v][m] = who[s];
+            at[m++] = angle[s];
+          }
+        }
+        size[v] = std::uint8_t(m);
+        for (int q = 0; q < m && m >= 3; ++q)
+        {
+          const double gap = (q + 1 < m ? at[q + 1] : at[0] + 2 * M_PI) - at[q];
+          closes[v] |= std::uint8_t((gap < M_PI ? 1u : 0u) << q);
+        }
+      }
+    });
+    for (std::size_t v = 0; v < N; ++v)
+    {
+      Offsets[v + 1] = Offsets[v] + size[v];
+    }
+    Ring.resize(Offsets[N]);
+    Closes.resize(Offsets[N]);
+    for (std::size_t v = 0; v < N; ++v)
+    {
+      for (std::size_t q = 0; q < size[v]; ++q)
+      {
+        Ring[Offsets[v] + q] = ring[v][q];
+        Closes[Offsets[v] + q] = (closes[v] >> q) & 1u;
+      }
+    }
+  }
+
+  // Calls visit(s) for each triangle of v's fan, s the orientation (triple product) of
+  // its image.
+  template <class Visit>
+  void triangles(Index v, const std::vector<SpherePoint>& x, Visit&& visit) const
+  {
+    const SpherePoint& c = x[Graph.inputId(v)];
+    const std::size_t b = Offsets[v], e = Offsets[v + 1];
+    for (std::size_t q = b; q < e; ++q)
+    {
+      if (Closes[q])
+      {
+        const SpherePoint& a = x[Ring[q]];
+        const SpherePoint& d = x[Ring[q + 1 < e ? q + 1 : b]];
+        visit((a - c).cross(d - c).dot(a + c + d));
+      }
+    }
+  }
+  // Triangles of v's fan not of orientation `majority` (flat ones too).
+  int bad(Index v, const std::vector<SpherePoint>& x, int majority) const
+  {
+    int count = 0;
+    triangles(v, x, [&](double s) { count += majority * s > 0 ? 0 : 1; });
+    return count;
+  }
+  const SurfelGraph& Graph;
+
+private:
+  static constexpr int Sectors = 8;
+  std::vector<std::size_t> Offsets; // per internal vertex, into Ring
+  std::vector<Index> Ring;          // input ids of the fan's neighbours by angle
+  std::vector<char> Closes;         // the triangle (entry, next entry) is in the fan
+};
+
+// Per input id: the misoriented triangles of its fan.
+std::vector<int> fanBad(const FanRings& fans, const std::vector<SpherePoint>& x, int majority)
+{
+  const SurfelGraph& graph = fans.Graph;
+  std::vector<int> bad(graph.vertexCount(), 0);
+  parallelChunks(graph.vertexCount(), [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t v = begin; v < end; ++v)
+    {
+      bad[graph.inputId(static_cast<Index>(v))] = fans.bad(static_cast<Index>(v), x, majority);
+    }
+  });
+  return bad;
+}
+
+// +1 or -1: the orientation of most fan triangles.
+int majorityOrientation(const FanRings& fans, const std::vector<SpherePoint>& x)
+{
+  std::atomic<long long> balance{0};
+  parallelChunks(fans.Graph.vertexCount(), [&](std::size_t begin, std::size_t end, unsigned) {
+    long long local = 0;
+    for (std::size_t v = begin; v < end; ++v)
+    {
+      fans.triangles(static_cast<Index>(v), x, [&](double s) { local += s > 0 ? 1 : (s < 0 ? -1 : 0); });
+    }
+    balance += local;
+  });
+  return balance.load() >= 0 ? 1 : -1;
+}
+
+std::vector<float> toFloats(const std::vector<SpherePoint>& x)
+{
+  std::vector<float> out(3 * x.size());
+  for (std::size_t j = 0; j < x.size(); ++j)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out[3 * j + c] = static_cast<float>(x[j][c]);
+    }
+  }
+  return out;
+}
+
+// Part 1 of the repair: every eSIG-connected patch of folded surfels (foldedSurfels:
+// the triangle test also marks slivers of noise, which would join the patches up) is
+// reflected across the plane through the centre nearest the images of its rim (the
+// unfolded surfels next to it), i.e. the great circle nearest the rim. A reflection is
+// kept only where it leaves fewer misoriented fan triangles in the patch and its rim
+// (the only fans it changes). Largest patches first; the passes repeat while a
+// reflection was kept (a patch can hold a smaller mirrored one).
+// Tried and dropped: the inversion in the small circle fitted to the rim (keeps a small
+// rim in place): on bunny00 2.9 % of the faces folded as with the great circle, but eq.
+// 3.3 0.258 against 0.226.
+std::size_t reflectPatches(const FanRings& fans, const SurfelView& surfels, std::vector<SpherePoint>& x, int majority)
+{
+  const SurfelGraph& graph = fans.Graph;
+  const std::size_t N = graph.vertexCount();
+  std::size_t reflected = 0;
+  std::vector<char> mark(N, 0); // 1: in the patch, 2: on its rim
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, toFloats(x));
+    std::vector<std::vector<Index>> patches; // internal ids
+    std::vector<char> seen(N, 0);
+    for (std::size_t s = 0; s < N; ++s)
+    {
+      if (seen[s] || !folded[graph.inputId(static_cast<Index>(s))])
+      {
+        continue;
+      }
+      std::vector<Index> patch{ static_cast<Index>(s) };
+      seen[s] = 1;
+      for (std::size_t head = 0; head < patch.size(); ++head)
+      {
+        for (const Index* w = graph.neighborsBegin(patch[head]); w != graph.neighborsEnd(patch[head]); ++w)
+        {
+          if (!seen[*w] && folded[graph.inputId(*w)])
+          {
+            seen[*w] = 1;
+            patch.push_back(*w);
+          }
+        }
+      }
+      patches.push_back(std::move(patch));
+    }
+    std::sort(patches.begin(), patches.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    bool kept = false;
+    for (const std::vector<Index>& patch : patches)
+    {
+      for (Index v : patch)
+      {
+        mark[v] = 1;
+      }
+      std::vector<Index> rim;
+      for (Index v : patch)
+      {
+        for (const Index* w = graph.neighborsBegin(v); w != graph.neighborsEnd(v); ++w)
+        {
+          if (!mark[*w])
+          {
+            mark[*w] = 2;
+            rim.push_back(*w);
+          }
+        }
+      }
+      auto badCount = [&] {
+        std::size_t count = 0;
+        for (const std::vector<Index>* set : std::initializer_list<const std::vector<Index>*>{ &patch, &rim })
+        {
+          for (Index v : *set)
+          {
+            count += std::size_t(fans.bad(v, x, majority));
+          }
+        }
+        return count;
+      };
+      if (rim.size() >= 3)
+      {
+        Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+        for (Index v : rim)
+        {
+          const SpherePoint& p = x[graph.inputId(v)];
+          scatter += p * p.transpose();
+        }
+        // The smallest eigenvalue's vector: the normal of the plane through the centre.
+        const SpherePoint c = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+        const std::size_t before = badCount();
+        std::vector<SpherePoint> old(patch.size());
+        for (std::size_t q = 0; q < patch.size(); ++q)
+        {
+          SpherePoint& p = x[graph.inputId(patch[q])];
+          old[q] = p;
+          p = (p - 2.0 * p.dot(c) * c).normalized();
+        }
+        if (badCount() < before)
+        {
+          ++reflected;
+          kept = true;
+        }
+        else
+        {
+          for (std::size_t q = 0; q < patch.size(); ++q)
+          {
+            x[graph.inputId(patch[q])] = old[q];
+          }
+        }
+      }
+      for (const std::vector<Index>* set : std::initializer_list<const std::vector<Index>*>{ &patch, &rim })
+      {
+        for (Index v : *set)
+        {
+          mark[v] = 0;
+        }
+      }
+    }
+    if (!kept)
+    {
+      break;
+    }
+  }
+  return reflected;
+}
+
+// Part 2: a fold guard on moves. proposal[i] is where point i would go. All points move
+// at once; every fan with more misoriented triangles than before then halves the steps
+// of its surfel and its neighbours, and the moves are retried; after MaxHalvings those
+// steps are dropped (repeated until no fan got worse). Judging the moves together, not
+// each with its neighbours held, lets a coherent move (a patch shifting as a whole)
+// through at full length. One pass is O(N k), k the fan size. Returns the points moved.
+std::size_t guardedMoves(const FanRings& fans, std::vector<SpherePoint>& x, const std::vector<SpherePoint>& proposal,
+  int majority)
+{
+  constexpr int MaxHalvings = 6;
+  const SurfelGraph& graph = fans.Graph;
+  const std::size_t N = graph.vertexCount();
+  const std::vector<int> badBefore = fanBad(fans, x, majority);
+  const std::vector<SpherePoint> start = x;
+  std::vector<double> scale(N, 1.0);
+  std::vector<char> shrink(N, 0);
+  for (int attempt = 0;; ++attempt)
+  {
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      x[i] = scale[i] == 1.0 ? proposal[i] : SpherePoint((start[i] + scale[i] * (proposal[i] - start[i])).normalized());
+    }
+    const std::vector<int> badNow = fanBad(fans, x, majority);
+    std::fill(shrink.begin(), shrink.end(), 0);
+    std::size_t worse = 0;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      if (badNow[i] <= badBefore[i])
+      {
+        continue;
+      }
+      ++worse;
+      const Index v = graph.internalId(static_cast<Index>(i));
+      shrink[i] = 1;
+      for (const Index* w = graph.neighborsBegin(v); w != graph.neighborsEnd(v); ++w)
+      {
+        shrink[graph.inputId(*w)] = 1;
+      }
+    }
+    if (worse == 0)
+    {
+      break;
+    }
+    if (attempt > MaxHalvings + 50)
+    {
+      x = start; // not settled: the pass is dropped, so that it never folds
+      return 0;
+    }
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      if (shrink[i])
+      {
+        scale[i] = attempt < MaxHalvings ? 0.5 * scale[i] : 0.0;
+      }
+    }
+  }
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    moved += scale[i] > 0 && (proposal[i] - start[i]).squaredNorm() > 1e-20;
+  }
+  return moved;
+}
+
+// The repair's driver: reflect the mirrored patches, then `rounds` guarded passes over
+// propose's moves, averaged over the eSIG neighbours (SmoothingPasses) so that they
+// are coherent, with surfels of misoriented fans proposing the mean of their neighbours
+// instead (untangling). Returns the folded fraction (foldedSurfels) before and the
+// patches reflected.
+template <class Propose>
+std::pair<double, std::size_t> runFoldRepair(const SurfelGraph& graph, const SurfelView& surfels,
+  std::vector<SpherePoint>& x, int rounds, Propose&& propose)
+{
+  constexpr int SmoothingPasses = 3;
+  const std::size_t N = graph.vertexCount();
+  const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, toFloats(x));
+  const double before = double(std::count(folded.begin(), folded.end(), 1)) / double(N);
+  if (before == 0)
+  {
+    return { 0.0, 0 }; // fold-free: left as it is (the guarded fits would undo step 6)
+  }
+  const FanRings fans(graph, surfels);
+  const int majority = majorityOrientation(fans, x);
+  const std::size_t reflected = reflectPatches(fans, surfels, x, majority);
+  std::vector<SpherePoint> proposal, move(N), averaged(N);
+  for (int round = 0; round < rounds; ++round)
+  {
+    proposal = x;
+    propose(proposal);
+    for (std::size_t j = 0; j < N; ++j)
+    {
+      move[j] = proposal[j] - x[j];
+    }
+    const std::vector<int> bad = fanBad(fans, x, majority);
+    for (int pass = 0; pass < SmoothingPasses; ++pass)
+    {
+      parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t v = begin; v < end; ++v)
+        {
+          const Index i = graph.inputId(static_cast<Index>(v));
+          SpherePoint sum = move[i];
+          for (const Index* w = graph.neighborsBegin(static_cast<Index>(v)); w != graph.neighborsEnd(static_cast<Index>(v)); ++w)
+          {
+            sum += move[graph.inputId(*w)];
+          }
+          averaged[i] = sum / double(1 + (graph.neighborsEnd(static_cast<Index>(v)) - graph.neighborsBegin(static_cast<Index>(v))));
+        }
+      });
+      move.swap(averaged);
+    }
+    parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        const Index i = graph.inputId(static_cast<Index>(v));
+        proposal[i] = (x[i] + move[i]).normalized();
+        if (bad[i] == 0)
+        {
+          continue;
+        }
+        SpherePoint sum = SpherePoint::Zero();
+        for (const Index* w = graph.neighborsBegin(static_cast<Index>(v)); w != graph.neighborsEnd(static_cast<Index>(v)); ++w)
+        {
+          sum += x[graph.inputId(*w)];
+        }
+        if (sum.squaredNorm() > 0)
+        {
+          proposal[i] = sum.normalized();
+        }
+      }
+    });
+    guardedMoves(fans, x, proposal, majority);
+  }
+  return { before, reflected };
+}
+
 void requireGenusZeroMesh(std::size_t vertexCount, const MeshFaces& faces)
 {
   const MeshTopology t = meshTopology(vertexCount, faces);
@@ -875,6 +1286,34 @@ std::vector<std::uint8_t> foldedSurfels(
     folded[i] = sign[i] != majority;
   }
   return folded;
+}
+
+std::size_t repairFolds(const SurfelGraph& graph, const SurfelView& surfels, std::vector<float>& sphere, int rounds)
+{
+  const std::size_t N = graph.vertexCount();
+  if (sphere.size() != 3 * N)
+  {
+    throw Error(std::string(Who) + ": repairFolds needs 3 coordinates per surfel.");
+  }
+  std::vector<SpherePoint> x(N);
+  for (std::size_t j = 0; j < N; ++j)
+  {
+    x[j] = spherePointOf(&sphere[3 * j]);
+  }
+  const std::vector<SpherePoint> given = x;
+  const std::size_t reflected = runFoldRepair(graph, surfels, x, rounds, [](std::vector<SpherePoint>&) {}).second;
+  for (std::size_t j = 0; j < N; ++j)
+  {
+    if (x[j] == given[j])
+    {
+      continue; // untouched points keep their exact input (not renormalised)
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      sphere[3 * j + c] = static_cast<float>(x[j][c]);
+    }
+  }
+  return reflected;
 }
 
 FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<float>& sphere)
@@ -1089,12 +1528,36 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       check = newCheck;
       result.ValidationError = check;
     }
-    result.Stress = result.PartnerRoundsKept > 0 ? refine.stress() : stress;
     clock.lap("step6");
+    if (o.FoldRepair)
+    {
+      // Proposals: step 4's fits (the references, then the others).
+      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds, [&](std::vector<SpherePoint>& p) {
+        const std::vector<SpherePoint> keep = x;
+        refine.fitReferences(2);
+        refine.fitNonReferences(5);
+        p = x;
+        x = keep;
+      });
+      result.FoldRepaired = true;
+      result.FoldedFractionBeforeRepair = repaired.first;
+      result.PatchesReflected = repaired.second;
+      result.ValidationError = refine.validationError();
+      clock.lap("foldrepair");
+    }
+    result.Stress = refine.stress();
   }
   else
   {
     result.Stress = referenceStress(refs, delta);
+    if (o.FoldRepair)
+    {
+      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds, [](std::vector<SpherePoint>&) {});
+      result.FoldRepaired = true;
+      result.FoldedFractionBeforeRepair = repaired.first;
+      result.PatchesReflected = repaired.second;
+      clock.lap("foldrepair");
+    }
   }
 
   result.SphereCoordinates.resize(3 * N);
@@ -1113,6 +1576,10 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     folded += f;
   }
   result.FoldedFraction = double(folded) / double(N);
+  if (!result.FoldRepaired)
+  {
+    result.FoldedFractionBeforeRepair = result.FoldedFraction;
+  }
   clock.lap("evaluation");
   if (progress)
   {

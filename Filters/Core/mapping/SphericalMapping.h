@@ -86,6 +86,8 @@ struct SphericalMappingOptions
   int ValidationSampleCount = 16;  // Dense: |V|, the held-out check of the relaxation (0: none)
   int PartnerCount = 100;          // Dense step 6: random partners per surfel (0: no step 6)
   int PartnerRounds = 1;           // Dense step 6: rounds, each checked on V (one: 3.7 s on 134,345 surfels at load 4)
+  bool FoldRepair = false;         // after the last step, both methods; see repairFolds (off: it does not reach 1 %)
+  int FoldRepairRounds = 3;        // guarded passes of the repair
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
   SurfelGraphOptions Graph;
@@ -129,6 +131,9 @@ struct SphericalMappingResult
   int ConjugateGradientIterations = 0; // step 1
   std::vector<std::uint8_t> Folded; // N: 1 where the local orientation flips (see below)
   double FoldedFraction = 0;
+  bool FoldRepaired = false;         // the repair ran
+  double FoldedFractionBeforeRepair = 0; // folded surfels before it (= FoldedFraction without it)
+  std::size_t PatchesReflected = 0;  // mirrored patches it turned back
   // Wall-clock seconds per stage, in order ("graph", "distances", "step1", ...).
   std::vector<std::pair<std::string, double>> Seconds;
 };
@@ -147,6 +152,31 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
 // (surfels mapped onto one spot).
 std::vector<std::uint8_t> foldedSurfels(
   const SurfelGraph& graph, const SurfelView& surfels, const std::vector<float>& sphereCoordinates);
+
+// The fold repair (not in the thesis; FoldRepair, off by default). The stress sees only
+// distances, so a patch (an ear, a limb) can come out as its mirror image, folded over
+// its rim, at about the same stress: the map is then not bijective.
+//   1. Every eSIG-connected patch of folded surfels (foldedSurfels) is reflected across
+//      the great circle fitted to the images of its rim (the plane through the centre
+//      nearest them); kept only where it leaves fewer misoriented fan triangles in the
+//      patch and its rim (fan: the nearest neighbour in each of 8 tangent-plane sectors,
+//      in angular order).
+//   2. FoldRepairRounds guarded passes: every surfel proposes a move (Dense: step 4's
+//      fits of the references and the others; surfels of misoriented fans: the mean of
+//      their neighbours, which untangles), averaged over the eSIG neighbours so that
+//      the moves are coherent; all move at once, and the surfels around any fan that
+//      got more misoriented triangles halve their steps (6 times, then drop them). So
+//      no pass folds a fan triangle that was not folded.
+// A map with no folded surfel is left as it is. Measured (Dense n = 100, faces folded,
+// eq. 3.3): bunny00 20.5 % -> 2.8 %, 0.180 -> 0.226; camel 50 -> 14 %, 0.170 -> 0.331;
+// armadillo 41 -> 5.4 %, 0.196 -> 0.379; homer 43 -> 7.5 %, 0.151 -> 0.289: short of
+// 1 % and at a high cost in error, hence off by default.
+// This function is the repair without stress (the untangling proposals only), as the
+// SquareInterpolated baseline gets it; it returns the patches reflected.
+// sphereCoordinates is 3N unit vectors in input order, changed in place (points not
+// moved keep their exact values).
+std::size_t repairFolds(
+  const SurfelGraph& graph, const SurfelView& surfels, std::vector<float>& sphereCoordinates, int rounds = 3);
 
 // The mesh check of that measure (for inputs with faces, e.g. surfels at mesh vertices):
 // each face's image on the sphere (the triangles of the fan from its first vertex) is
