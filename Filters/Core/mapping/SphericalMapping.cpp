@@ -387,6 +387,30 @@ std::vector<SpherePoint> placeReferences(
   return x;
 }
 
+// Replaces each vector by the mean over its surfel and the surfel's eSIG neighbours,
+// `passes` times (input order).
+void averageOverNeighbours(const SurfelGraph& graph, std::vector<SpherePoint>& value, int passes)
+{
+  const std::size_t N = graph.vertexCount();
+  std::vector<SpherePoint> averaged(N);
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        const Index i = graph.inputId(static_cast<Index>(v));
+        SpherePoint sum = value[i];
+        for (const Index* w = graph.neighborsBegin(static_cast<Index>(v)); w != graph.neighborsEnd(static_cast<Index>(v)); ++w)
+        {
+          sum += value[graph.inputId(*w)];
+        }
+        averaged[i] = sum / double(1 + (graph.neighborsEnd(static_cast<Index>(v)) - graph.neighborsBegin(static_cast<Index>(v))));
+      }
+    });
+    value.swap(averaged);
+  }
+}
+
 // Steps 3-5 of the dense method over the n x N matrix (normalised on the fly).
 class DenseRefinement
 {
@@ -636,27 +660,12 @@ public:
       }
     }, 256);
     // Average the moves (chords; short, so their tangent parts) over the neighbourhoods.
-    std::vector<SpherePoint> move(N), averaged(N);
+    std::vector<SpherePoint> move(N);
     for (std::size_t j = 0; j < N; ++j)
     {
       move[j] = X[j] - start[j];
     }
-    for (int pass = 0; pass < SmoothingPasses; ++pass)
-    {
-      parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
-        for (std::size_t v = begin; v < end; ++v)
-        {
-          const Index i = Graph.inputId(static_cast<Index>(v));
-          SpherePoint sum = move[i];
-          for (const Index* w = Graph.neighborsBegin(static_cast<Index>(v)); w != Graph.neighborsEnd(static_cast<Index>(v)); ++w)
-          {
-            sum += move[Graph.inputId(*w)];
-          }
-          averaged[i] = sum / double(1 + (Graph.neighborsEnd(static_cast<Index>(v)) - Graph.neighborsBegin(static_cast<Index>(v))));
-        }
-      });
-      move.swap(averaged);
-    }
+    averageOverNeighbours(Graph, move, SmoothingPasses);
     for (std::size_t j = 0; j < N; ++j)
     {
       X[j] = Data.IsReference[j] ? start[j] : SpherePoint((start[j] + move[j]).normalized());
@@ -1105,7 +1114,7 @@ std::pair<double, std::size_t> runFoldRepair(const SurfelGraph& graph, const Sur
   const FanRings fans(graph, surfels);
   const int majority = majorityOrientation(fans, x);
   const std::size_t reflected = reflectPatches(fans, surfels, x, majority);
-  std::vector<SpherePoint> proposal, move(N), averaged(N);
+  std::vector<SpherePoint> proposal, move(N);
   for (int round = 0; round < rounds; ++round)
   {
     proposal = x;
@@ -1115,22 +1124,7 @@ std::pair<double, std::size_t> runFoldRepair(const SurfelGraph& graph, const Sur
       move[j] = proposal[j] - x[j];
     }
     const std::vector<int> bad = fanBad(fans, x, majority);
-    for (int pass = 0; pass < SmoothingPasses; ++pass)
-    {
-      parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
-        for (std::size_t v = begin; v < end; ++v)
-        {
-          const Index i = graph.inputId(static_cast<Index>(v));
-          SpherePoint sum = move[i];
-          for (const Index* w = graph.neighborsBegin(static_cast<Index>(v)); w != graph.neighborsEnd(static_cast<Index>(v)); ++w)
-          {
-            sum += move[graph.inputId(*w)];
-          }
-          averaged[i] = sum / double(1 + (graph.neighborsEnd(static_cast<Index>(v)) - graph.neighborsBegin(static_cast<Index>(v))));
-        }
-      });
-      move.swap(averaged);
-    }
+    averageOverNeighbours(graph, move, SmoothingPasses);
     parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
       for (std::size_t v = begin; v < end; ++v)
       {
