@@ -104,9 +104,9 @@ public:
   ///@{
   /**
    * Fold repair after the last step (default off, both methods): reflect each mirrored
-   * patch across the great circle nearest its rim, then guarded relaxation passes that
+   * patch across the great circle nearest its rim, then guarded untangling passes that
    * fold no fan triangle (surfelkit::repairFolds). It lowers the folded share on limbed
-   * models (bunny00 Dense n=100: faces 20.5 % -> 2.8 %) but raises the mapping error
+   * models (bunny00 Dense n=100: faces 20.5 % -> 2.4 %) but raises the mapping error
    * (0.180 -> 0.226), and does not reach 1 %; off keeps the Elad-Kimmel baseline faithful.
    */
   vtkSetMacro(FoldRepair, bool);

@@ -66,7 +66,7 @@
       <IntVectorProperty name="FoldRepair" command="SetFoldRepair" number_of_elements="1" default_values="0"
         panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Fold repair after the last step (off by default, both methods): each mirrored patch (an ear, a limb) is reflected across the great circle nearest its rim, then relaxation passes move the surfels only where no fan triangle folds. Measured with Dense n = 100: bunny00 20.5 % of the faces folded before, 2.8 % after, but the mapping error rises 0.180 to 0.226 (camel 50 % to 14 %, error 0.17 to 0.33); it does not reach 1 % on the limbed models.</Documentation>
+        <Documentation>Fold repair after the last step (off by default, both methods): each mirrored patch (an ear, a limb) is reflected across the great circle nearest its rim, then untangling passes move folded surfels toward their neighbours only where no fan triangle folds. Measured with Dense n = 100: bunny00 20.5 % of the faces folded before, 2.4 % after, but the mapping error rises 0.180 to 0.226 (camel 48.5 % to 13.2 %, error 0.170 to 0.331); it does not reach 1 % on the limbed models.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="SurfelKit" />

@@ -1094,42 +1094,32 @@ std::size_t guardedMoves(const FanRings& fans, std::vector<SpherePoint>& x, cons
   return moved;
 }
 
-// The repair's driver: reflect the mirrored patches, then `rounds` guarded passes over
-// propose's moves, averaged over the eSIG neighbours (SmoothingPasses) so that they
-// are coherent, with surfels of misoriented fans proposing the mean of their neighbours
-// instead (untangling). Returns the folded fraction (foldedSurfels) before and the
-// patches reflected.
-template <class Propose>
+// The repair's driver: reflect the mirrored patches, then `rounds` guarded passes in
+// which the surfels of misoriented fans move to the mean of their neighbours
+// (untangling; the others stay). Returns the folded fraction (foldedSurfels) before and
+// the patches reflected.
 std::pair<double, std::size_t> runFoldRepair(const SurfelGraph& graph, const SurfelView& surfels,
-  std::vector<SpherePoint>& x, int rounds, Propose&& propose)
+  std::vector<SpherePoint>& x, int rounds)
 {
-  constexpr int SmoothingPasses = 3;
   const std::size_t N = graph.vertexCount();
   const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, toFloats(x));
   const double before = double(std::count(folded.begin(), folded.end(), 1)) / double(N);
   if (before == 0)
   {
-    return { 0.0, 0 }; // fold-free: left as it is (the guarded fits would undo step 6)
+    return { 0.0, 0 }; // fold-free: left as it is
   }
   const FanRings fans(graph, surfels);
   const int majority = majorityOrientation(fans, x);
   const std::size_t reflected = reflectPatches(fans, surfels, x, majority);
-  std::vector<SpherePoint> proposal, move(N);
+  std::vector<SpherePoint> proposal;
   for (int round = 0; round < rounds; ++round)
   {
     proposal = x;
-    propose(proposal);
-    for (std::size_t j = 0; j < N; ++j)
-    {
-      move[j] = proposal[j] - x[j];
-    }
     const std::vector<int> bad = fanBad(fans, x, majority);
-    averageOverNeighbours(graph, move, SmoothingPasses);
     parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
       for (std::size_t v = begin; v < end; ++v)
       {
         const Index i = graph.inputId(static_cast<Index>(v));
-        proposal[i] = (x[i] + move[i]).normalized();
         if (bad[i] == 0)
         {
           continue;
@@ -1295,7 +1285,7 @@ std::size_t repairFolds(const SurfelGraph& graph, const SurfelView& surfels, std
     x[j] = spherePointOf(&sphere[3 * j]);
   }
   const std::vector<SpherePoint> given = x;
-  const std::size_t reflected = runFoldRepair(graph, surfels, x, rounds, [](std::vector<SpherePoint>&) {}).second;
+  const std::size_t reflected = runFoldRepair(graph, surfels, x, rounds).second;
   for (std::size_t j = 0; j < N; ++j)
   {
     if (x[j] == given[j])
@@ -1525,14 +1515,12 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     clock.lap("step6");
     if (o.FoldRepair)
     {
-      // Proposals: step 4's fits (the references, then the others).
-      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds, [&](std::vector<SpherePoint>& p) {
-        const std::vector<SpherePoint> keep = x;
-        refine.fitReferences(2);
-        refine.fitNonReferences(5);
-        p = x;
-        x = keep;
-      });
+      // Untangling only, as for the baseline: proposals from step 4's fits, tried first,
+      // gained nothing in eq. 3.3 under the guard (bunny00 .2260 vs .2262) and left
+      // more faces folded (2.82 % vs 2.45 %; camel 13.7 vs 13.2 %, homer 7.5 vs 6.7 %)
+      // at 3x the time: every step toward lower stress folds a fan, the stress
+      // preferring the mirrored patch.
+      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
       result.FoldRepaired = true;
       result.FoldedFractionBeforeRepair = repaired.first;
       result.PatchesReflected = repaired.second;
@@ -1546,7 +1534,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     result.Stress = referenceStress(refs, delta);
     if (o.FoldRepair)
     {
-      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds, [](std::vector<SpherePoint>&) {});
+      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
       result.FoldRepaired = true;
       result.FoldedFractionBeforeRepair = repaired.first;
       result.PatchesReflected = repaired.second;

@@ -161,18 +161,18 @@ std::vector<std::uint8_t> foldedSurfels(
 //      nearest them); kept only where it leaves fewer misoriented fan triangles in the
 //      patch and its rim (fan: the nearest neighbour in each of 8 tangent-plane sectors,
 //      in angular order).
-//   2. FoldRepairRounds guarded passes: every surfel proposes a move (Dense: step 4's
-//      fits of the references and the others; surfels of misoriented fans: the mean of
-//      their neighbours, which untangles), averaged over the eSIG neighbours so that
-//      the moves are coherent; all move at once, and the surfels around any fan that
-//      got more misoriented triangles halve their steps (6 times, then drop them). So
-//      no pass folds a fan triangle that was not folded.
+//   2. FoldRepairRounds guarded passes: the surfels of misoriented fans move to the
+//      mean of their neighbours (untangling); all move at once, and the surfels around
+//      any fan that got more misoriented triangles halve their steps (6 times, then
+//      drop them). So no pass folds a fan triangle that was not folded. (Stress moves,
+//      step 4's fits, under the same guard gained nothing in eq. 3.3 and left more
+//      folds: the stress prefers the mirrored patch.)
 // A map with no folded surfel is left as it is. Measured (Dense n = 100, faces folded,
-// eq. 3.3): bunny00 20.5 % -> 2.8 %, 0.180 -> 0.226; camel 50 -> 14 %, 0.170 -> 0.331;
-// armadillo 41 -> 5.4 %, 0.196 -> 0.379; homer 43 -> 7.5 %, 0.151 -> 0.289: short of
+// eq. 3.3): bunny00 20.5 % -> 2.4 %, 0.180 -> 0.226; camel 48.5 -> 13.2 %, 0.170 -> 0.331;
+// armadillo 41.5 -> 4.9 %, 0.196 -> 0.379; homer 43.0 -> 6.7 %, 0.151 -> 0.290: short of
 // 1 % and at a high cost in error, hence off by default.
-// This function is the repair without stress (the untangling proposals only), as the
-// SquareInterpolated baseline gets it; it returns the patches reflected.
+// This function is that repair for a given map (both methods use it); it returns the
+// patches reflected.
 // sphereCoordinates is 3N unit vectors in input order, changed in place (points not
 // moved keep their exact values).
 std::size_t repairFolds(
