@@ -12,7 +12,10 @@
         every other surfel starts at the interpolation of its nearest references, then the
         rectangular n x N stress is minimised moving the other surfels, all surfels are
         relaxed, and the solution is turned by 90 degrees and relaxed again with the
-        surfels near the poles held (steps 3-5, repeated up to Iterations times). Method
+        surfels near the poles held (steps 3-5, repeated up to Iterations times); last,
+        each surfel is fitted once more against 100 random surfels too, at distances
+        estimated through the references (step 6, kept only when it lowers the error
+        on held-out surfels). Method
         Square Interpolated is the Elad-Kimmel baseline: the references alone, the rest
         interpolated. The first output is the input with the point arrays
         SphereCoordinates (unit vectors) and MappingError (eq. 3.3: per surfel, the
@@ -60,6 +63,11 @@
         <Documentation>Steps 3-5 stop early when an outer iteration lowers the stress by less than this fraction.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FoldRepair" command="SetFoldRepair" number_of_elements="1" default_values="0"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Fold repair after the last step (off by default, both methods): each mirrored patch (an ear, a limb) is reflected across the great circle nearest its rim, then untangling passes move folded surfels toward their neighbours only where no fan triangle folds. Measured with Dense n = 100: bunny00 20.5 % of the faces folded before, 2.4 % after, but the mapping error rises 0.180 to 0.226 (camel 48.5 % to 13.2 %, error 0.170 to 0.331); it does not reach 1 % on the limbed models.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="SurfelKit" />
         <RepresentationType view="RenderView" type="Point Gaussian" />

@@ -5,6 +5,7 @@
 #include "SurfaceTestHelpers.h"
 
 #include "common/Error.h"
+#include "graph/SurfelGraph.h"
 #include "mapping/SphericalMapping.h"
 #include "mapping/SphericalStress.h"
 #include "surfaces/AnalyticSurfaces.h"
@@ -13,7 +14,9 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 using namespace surfelkit;
@@ -30,19 +33,14 @@ MeshFaces facesOf(const SurfelSet& s)
   return MeshFaces{ s.faceOffsets.data(), s.faceIndices.data(), s.faceCount() };
 }
 
-// Orientation of every generator triangle on the sphere (sign of the triple product):
-// a bijective, fold-free mapping turns them all the same way.
+// Orientation of every generator triangle on the sphere: a bijective, fold-free mapping
+// turns them all the same way (foldedFaces, checked against known answers below).
 void expectTrianglesAgree(const SurfelSet& s, const std::vector<float>& sphere)
 {
-  std::size_t positive = 0, negative = 0;
-  for (std::size_t f = 0; f < s.faceCount(); ++f)
-  {
-    const std::int64_t* t = &s.faceIndices[s.faceOffsets[f]];
-    const double volume = point(sphere, t[0]).dot(point(sphere, t[1]).cross(point(sphere, t[2])));
-    positive += volume > 0;
-    negative += volume < 0;
-  }
-  EXPECT_EQ(std::min(positive, negative), 0u) << positive << " triangles one way, " << negative << " the other";
+  const FaceFolds folds = foldedFaces(facesOf(s), sphere);
+  EXPECT_EQ(std::min(folds.Positive, folds.Negative), 0u)
+    << folds.Positive << " triangles one way, " << folds.Negative << " the other";
+  EXPECT_EQ(folds.Folded, 0u);
 }
 
 // Smallest angle between two mapped surfels, relative to the mean spacing sqrt(4 pi / N).
@@ -246,6 +244,37 @@ TEST(SphericalMapping, RelaxationIsCheckedOnHeldOutSurfels)
   EXPECT_EQ(square.ErrorSamples, guarded.ErrorSamples);
 }
 
+// Step 6 fits the surfels to random partners at distances estimated through the
+// references. The held-out check never lets it raise the validation error; on the
+// level-5 ellipsoid with n = 100 its round is kept with no fold; unchecked, every round
+// is kept and the averaged moves leave the mapping (nearly) fold-free.
+TEST(SphericalMapping, PartnerRoundsLowerTheHeldOutError)
+{
+  const SurfelSet ellipsoid = makeEllipsoid(5, 1.5, 1.0, 0.5);
+  const MeshFaces faces = facesOf(ellipsoid);
+  SphericalMappingOptions o = denseOptions(100);
+  o.PartnerRounds = 0;
+  const SphericalMappingResult without = sphericalMapping(ellipsoid.view(), o, {}, &faces);
+  EXPECT_EQ(without.PartnerRoundsKept, 0);
+  o.PartnerRounds = 1;
+  const SphericalMappingResult with = sphericalMapping(ellipsoid.view(), o, {}, &faces);
+  EXPECT_EQ(with.PartnerRoundsKept, 1);
+  EXPECT_LT(with.ValidationError, without.ValidationError);
+  // The check sees |V| = 16 surfels, so the error against S_r need not follow it
+  // (measured here: 0.126163 -> 0.126176), but it stays close.
+  EXPECT_NEAR(with.RMSMappingError, without.RMSMappingError, 0.002);
+  EXPECT_EQ(with.FoldedFraction, 0.0);
+  expectTrianglesAgree(ellipsoid, with.SphereCoordinates);
+  o.PartnerRounds = 2;
+  o.ValidationSampleCount = 0;
+  const SphericalMappingResult unchecked = sphericalMapping(ellipsoid.view(), o, {}, &faces);
+  EXPECT_EQ(unchecked.PartnerRoundsKept, 2);
+  EXPECT_FALSE(unchecked.PartnerRejected);
+  EXPECT_EQ(unchecked.FoldedFraction, 0.0);
+  // Not quite fold-free on the faces (measured: 7 of 8,192 after 3 unchecked rounds).
+  EXPECT_LT(foldedFaces(faces, unchecked.SphereCoordinates).Folded, faces.FaceCount / 500);
+}
+
 TEST(SphericalMapping, SquareInterpolatedBaselineOnASphere)
 {
   const SurfelSet sphere = makeSphere(4);
@@ -383,18 +412,90 @@ TEST(SphericalMapping, RefusesMeshesOfHigherGenus)
   EXPECT_EQ(meshTopology(sphere.size(), facesOf(sphere)).EulerCharacteristic, 2);
 }
 
+// Known answers for both fold measures: the sphere's own points as the mapping (no
+// fold), mirrored (no fold either: a mirror image is as good), and with the cap z > 0.5
+// mirrored (x -> -x) onto itself, which folds exactly that cap.
+TEST(SphericalMapping, FoldMeasuresFindAMirroredCap)
+{
+  const SurfelSet sphere = makeSphere(3); // 642 surfels, 1,280 triangles
+  const MeshFaces faces = facesOf(sphere);
+  ASSERT_EQ(meshTopology(sphere.size(), faces).MisorientedEdges, 0u);
+  const SurfelGraph graph = SurfelGraph::build(sphere.view());
+  auto count = [](const std::vector<std::uint8_t>& flags) {
+    return std::size_t(std::count(flags.begin(), flags.end(), std::uint8_t(1)));
+  };
+
+  const FaceFolds same = foldedFaces(faces, sphere.points);
+  EXPECT_EQ(same.Folded, 0u);
+  EXPECT_EQ(same.Positive, faces.FaceCount) << "outward faces turn counter-clockwise seen from outside";
+  EXPECT_EQ(count(same.OnFoldedFace), 0u);
+  EXPECT_EQ(count(foldedSurfels(graph, sphere.view(), sphere.points)), 0u);
+
+  std::vector<float> mirrored = sphere.points, cap = sphere.points;
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    mirrored[3 * i] = -mirrored[3 * i];
+    if (sphere.points[3 * i + 2] > 0.5f)
+    {
+      cap[3 * i] = -cap[3 * i];
+    }
+  }
+  const FaceFolds flipped = foldedFaces(faces, mirrored);
+  EXPECT_EQ(flipped.Folded, 0u);
+  EXPECT_EQ(flipped.Negative, faces.FaceCount);
+  EXPECT_EQ(count(foldedSurfels(graph, sphere.view(), mirrored)), 0u);
+
+  // Faces wholly inside the cap are folded, faces wholly outside are not; the ones
+  // across its rim may go either way.
+  std::size_t inside = 0, across = 0;
+  for (std::size_t f = 0; f < faces.FaceCount; ++f)
+  {
+    int in = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      in += sphere.points[3 * std::size_t(sphere.faceIndices[3 * f + c]) + 2] > 0.5f;
+    }
+    inside += in == 3;
+    across += in == 1 || in == 2;
+  }
+  const FaceFolds capFolds = foldedFaces(faces, cap);
+  EXPECT_GT(inside, 50u);
+  EXPECT_GE(capFolds.Folded, inside);
+  EXPECT_LE(capFolds.Folded, inside + across);
+  const std::vector<std::uint8_t> folded = foldedSurfels(graph, sphere.view(), cap);
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    const float z = sphere.points[3 * i + 2];
+    if (z > 0.75f || z < 0.25f)
+    {
+      EXPECT_EQ(folded[i], z > 0.75f ? 1 : 0) << "surfel " << i << " at z = " << z;
+      EXPECT_EQ(capFolds.OnFoldedFace[i], z > 0.75f ? 1 : 0) << "surfel " << i << " at z = " << z;
+    }
+  }
+
+  // One face turned the other way round: its three edges are run the same way twice.
+  SurfelSet turned = sphere;
+  std::swap(turned.faceIndices[1], turned.faceIndices[2]);
+  EXPECT_EQ(meshTopology(turned.size(), facesOf(turned)).MisorientedEdges, 3u);
+}
+
 TEST(SphericalMapping, RejectsBadOptions)
 {
   const SurfelSet sphere = makeSphere(2);
-  SphericalMappingOptions o;
-  o.ReferenceCount = 3;
-  EXPECT_THROW(sphericalMapping(sphere.view(), o), Error);
-  o = {};
-  o.Iterations = -1;
-  EXPECT_THROW(sphericalMapping(sphere.view(), o), Error);
-  o = {};
-  o.ValidationSampleCount = -1;
-  EXPECT_THROW(sphericalMapping(sphere.view(), o), Error);
+  const std::vector<std::function<void(SphericalMappingOptions&)>> bad = {
+    [](SphericalMappingOptions& o) { o.ReferenceCount = 3; },
+    [](SphericalMappingOptions& o) { o.Iterations = -1; },
+    [](SphericalMappingOptions& o) { o.ValidationSampleCount = -1; },
+    [](SphericalMappingOptions& o) { o.PartnerCount = -1; },
+    [](SphericalMappingOptions& o) { o.PartnerRounds = -1; },
+    [](SphericalMappingOptions& o) { o.FoldRepairRounds = -1; },
+  };
+  for (std::size_t k = 0; k < bad.size(); ++k)
+  {
+    SphericalMappingOptions o;
+    bad[k](o);
+    EXPECT_THROW(sphericalMapping(sphere.view(), o), Error) << "bad option " << k;
+  }
   SurfelSet bare = makeSphere(2);
   bare.normals.clear();
   EXPECT_THROW(sphericalMapping(bare.view(), SphericalMappingOptions{}), Error);
@@ -411,4 +512,59 @@ TEST(SphericalMapping, ReportsProgressInOrder)
     EXPECT_GE(seen[i], seen[i - 1]);
   }
   EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+}
+
+// Known answers for the fold repair: the part x > 0.1 of the sphere reflected across
+// the plane x = 0 lies folded over its rim (the circle x = 0.1, near the great circle
+// x = 0), as a mirrored limb does; the repair reflects it back, so the map is about the
+// identity again, with 0 folded surfels and faces. A fold-free map, here a rotation,
+// is left unchanged.
+TEST(SphericalMapping, FoldRepairTurnsAMirroredCapBack)
+{
+  const SurfelSet sphere = makeSphere(4);
+  const MeshFaces faces = facesOf(sphere);
+  const SurfelGraph graph = SurfelGraph::build(sphere.view());
+  auto count = [](const std::vector<std::uint8_t>& flags) {
+    return std::size_t(std::count(flags.begin(), flags.end(), std::uint8_t(1)));
+  };
+
+  std::vector<float> folded = sphere.points;
+  std::size_t moved = 0;
+  const float radius = std::sqrt(sphere.points[0] * sphere.points[0] + sphere.points[1] * sphere.points[1] +
+    sphere.points[2] * sphere.points[2]);
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    if (sphere.points[3 * i] > 0.1f * radius)
+    {
+      folded[3 * i] = -folded[3 * i];
+      ++moved;
+    }
+  }
+  ASSERT_GT(moved, 200u) << sphere.size() << " surfels, radius " << radius;
+  ASSERT_GT(count(foldedSurfels(graph, sphere.view(), folded)), 100u);
+  ASSERT_GT(foldedFaces(faces, folded).Folded, 100u);
+  EXPECT_EQ(repairFolds(graph, sphere.view(), folded), 1u);
+  EXPECT_EQ(count(foldedSurfels(graph, sphere.view(), folded)), 0u);
+  EXPECT_EQ(foldedFaces(faces, folded).Folded, 0u);
+  for (std::size_t k = 0; k < folded.size(); ++k)
+  {
+    // The rim's plane is fitted to its surfels, which lie only about on x = 0.1, so
+    // the cap comes back up to a slight turn (measured: under 0.03), and the guarded
+    // passes move a few surfels along the seam (measured: up to 0.052).
+    EXPECT_NEAR(folded[k], sphere.points[k] / radius, 0.08) << "coordinate " << k;
+  }
+
+  // A rotation: no fold, nothing to do.
+  std::vector<float> turned(sphere.points.size());
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    const float* p = &sphere.points[3 * i];
+    turned[3 * i] = float(c * p[0] - s * p[1]);
+    turned[3 * i + 1] = float(s * p[0] + c * p[1]);
+    turned[3 * i + 2] = p[2];
+  }
+  const std::vector<float> before = turned;
+  EXPECT_EQ(repairFolds(graph, sphere.view(), turned), 0u);
+  EXPECT_EQ(turned, before);
 }

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -84,6 +85,15 @@ void checkOptions(const SphericalMappingOptions& o)
   if (o.ValidationSampleCount < 0)
   {
     fail("ValidationSampleCount must not be negative, got " + std::to_string(o.ValidationSampleCount) + ".");
+  }
+  if (o.PartnerCount < 0 || o.PartnerRounds < 0)
+  {
+    fail("PartnerCount and PartnerRounds must not be negative, got " + std::to_string(o.PartnerCount) + " and " +
+      std::to_string(o.PartnerRounds) + ".");
+  }
+  if (o.FoldRepairRounds < 0)
+  {
+    fail("FoldRepairRounds must not be negative, got " + std::to_string(o.FoldRepairRounds) + ".");
   }
   if (!(o.PoleAngle >= 0 && o.PoleAngle < 90))
   {
@@ -377,12 +387,37 @@ std::vector<SpherePoint> placeReferences(
   return x;
 }
 
+// Replaces each vector by the mean over its surfel and the surfel's eSIG neighbours,
+// `passes` times (input order).
+void averageOverNeighbours(const SurfelGraph& graph, std::vector<SpherePoint>& value, int passes)
+{
+  const std::size_t N = graph.vertexCount();
+  std::vector<SpherePoint> averaged(N);
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        const Index i = graph.inputId(static_cast<Index>(v));
+        SpherePoint sum = value[i];
+        for (const Index* w = graph.neighborsBegin(static_cast<Index>(v)); w != graph.neighborsEnd(static_cast<Index>(v)); ++w)
+        {
+          sum += value[graph.inputId(*w)];
+        }
+        averaged[i] = sum / double(1 + (graph.neighborsEnd(static_cast<Index>(v)) - graph.neighborsBegin(static_cast<Index>(v))));
+      }
+    });
+    value.swap(averaged);
+  }
+}
+
 // Steps 3-5 of the dense method over the n x N matrix (normalised on the fly).
 class DenseRefinement
 {
 public:
-  DenseRefinement(const GeodesicData& data, std::vector<SpherePoint>& x)
+  DenseRefinement(const GeodesicData& data, const SurfelGraph& graph, std::vector<SpherePoint>& x)
     : Data(data)
+    , Graph(graph)
     , X(x)
     , InvScale(1.0 / data.Scale)
     , Held(data.N, 0)
@@ -554,6 +589,89 @@ public:
   }
   void releaseAll() { std::fill(Held.begin(), Held.end(), 0); }
 
+  // Step 6 (not in the thesis): one round of fitting every non-reference surfel against
+  // its n references and `partners` random surfels, so that the fit sees pairs between
+  // non-reference surfels too, which S_D leaves out and eq. 3.3 is mostly made of. The
+  // partner distances are not computed (that would be one more field per pair): every
+  // row of the n x N matrix is an exact distance field, so the triangle inequality
+  // through the references bounds each pair, max_k |g_ik - g_jk| <= g_ij <=
+  // min_k (g_ik + g_jk), and the midpoint of the bounds is the estimate (both bounds
+  // are exact when a reference lies on the geodesic or its extension). All surfels fit
+  // against the positions at the start of the round, and their moves are then averaged
+  // over the eSIG neighbourhood SmoothingPasses times: each surfel's own partners and
+  // estimation errors scatter its move from its neighbours' (measured on bunny00, one
+  // round without the averaging: 97 % of the surfels then touch a folded mesh face,
+  // against 24 % with it, and the RMS error of eq. 3.3 is 0.1809 against 0.1799), while
+  // the part of the move that lowers the error is smooth.
+  void fitPartners(int partners, std::uint64_t seed)
+  {
+    // The estimation errors are lengths on the surface, the passes reach hops of the
+    // eSIG: the passes grow with sqrt(N) so that the averaged patch keeps its area (10
+    // at 40 K surfels; measured on the 1 M ellipsoid: with 10 passes 0.089 % of the faces
+    // folded, with these 52 0.011 %, without step 6 0.002 %).
+    const int SmoothingPasses = int(std::ceil(10.0 * std::sqrt(std::max(1.0, double(Data.N) / 40000.0))));
+    constexpr std::size_t PartnerBlock = 64;
+    const std::size_t N = Data.N, n = Data.n, p = std::size_t(partners);
+    const std::vector<SpherePoint> start = X;
+    const std::vector<SpherePoint> refs = referencePositions();
+    parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      std::vector<std::size_t> partner(p);
+      std::vector<double> estimate(p);
+      for (std::size_t j = begin; j < end; ++j)
+      {
+        if (Data.IsReference[j])
+        {
+          continue;
+        }
+        // splitmix64 on (seed, block of PartnerBlock surfels): the partners do not depend
+        // on the threads, and a block shares them, so that their rows of the matrix stay
+        // in the cache (random rows of a 134 K x 100 matrix miss it otherwise).
+        std::uint64_t state = seed ^ (0x9e3779b97f4a7c15ull * (j / PartnerBlock + 1));
+        auto next = [&state] {
+          std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+          z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+          z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+          return z ^ (z >> 31);
+        };
+        const float* row = &Data.ToReferences[j * n];
+        const Eigen::Map<const Eigen::ArrayXf> own(row, Eigen::Index(n));
+        for (std::size_t q = 0; q < p; ++q)
+        {
+          partner[q] = std::size_t(next() % N);
+          const Eigen::Map<const Eigen::ArrayXf> other(&Data.ToReferences[partner[q] * n], Eigen::Index(n));
+          const double upper = (own + other).minCoeff(), lower = (own - other).abs().maxCoeff();
+          estimate[q] = 0.5 * (upper + lower) * InvScale;
+        }
+        fitPoint(
+          X[j], n + p,
+          [&](std::size_t m, SpherePoint& a, double& t, double& w) {
+            if (m < n)
+            {
+              a = refs[m];
+              t = row[m] * InvScale;
+              w = 1;
+              return;
+            }
+            a = start[partner[m - n]];
+            t = estimate[m - n];
+            w = partner[m - n] == j ? 0.0 : 1.0;
+          },
+          2); // a few steps: each surfel starts near its optimum, and the rounds repeat
+      }
+    }, 256);
+    // Average the moves (chords; short, so their tangent parts) over the neighbourhoods.
+    std::vector<SpherePoint> move(N);
+    for (std::size_t j = 0; j < N; ++j)
+    {
+      move[j] = X[j] - start[j];
+    }
+    averageOverNeighbours(Graph, move, SmoothingPasses);
+    for (std::size_t j = 0; j < N; ++j)
+    {
+      X[j] = Data.IsReference[j] ? start[j] : SpherePoint((start[j] + move[j]).normalized());
+    }
+  }
+
 private:
   std::vector<SpherePoint> referencePositions() const
   {
@@ -573,6 +691,7 @@ private:
   }
 
   const GeodesicData& Data;
+  const SurfelGraph& Graph;
   std::vector<SpherePoint>& X;
   const double InvScale;
   std::vector<char> Held;
@@ -640,6 +759,387 @@ void forEachTangentNeighbour(const SurfelGraph& graph, const SurfelView& surfels
   }
 }
 
+// ---- Fold repair (not in the thesis; see repairFolds in the header) ----
+// The stress sees distances only, so a patch (an ear, a limb) can come out as its own
+// mirror image at about the same stress; a bijective map needs it turned back.
+
+// The repair's orientation test is on triangles, not on the fan determinant of
+// foldedSurfels: a least-squares determinant stays positive while single triangles of
+// the fan flip (measured on bunny00: a guard on it kept the surfels 3.6 % folded while
+// 20.6 % of the mesh faces folded). Each surfel's fan: the nearest eSIG neighbour in
+// each of Sectors equal angular sectors of its tangent plane (basis oriented by the
+// normal), in angular order, and the triangles (surfel, neighbour, next neighbour) of
+// angular gap under 180 degrees. All eSIG neighbours by angle would give slivers between
+// near and far neighbours of nearly one direction, inverted without any fold. A map
+// whose Jacobian keeps the orientation keeps that cyclic order (a linear map of positive
+// determinant does), so in a fold-free map these triangles turn one way on the sphere
+// (seen from outside, as in foldedFaces).
+class FanRings
+{
+public:
+  FanRings(const SurfelGraph& graph, const SurfelView& surfels)
+    : Graph(graph)
+    , Offsets(graph.vertexCount() + 1, 0)
+  {
+    const std::size_t N = graph.vertexCount();
+    std::vector<std::array<Index, Sectors>> ring(N);
+    std::vector<std::uint8_t> size(N, 0), closes(N, 0);
+    parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      std::array<double, Sectors> nearest, angle;
+      std::array<Index, Sectors> who;
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        nearest.fill(std::numeric_limits<double>::infinity());
+        forEachTangentNeighbour(graph, surfels, Index(v), [&](Index k, const Eigen::Vector2d& u) {
+          double a = std::atan2(u.y(), u.x());
+          a += a < 0 ? 2 * M_PI : 0.0;
+          const int s = std::min(Sectors - 1, int(a / (2 * M_PI / Sectors)));
+          if (u.squaredNorm() < nearest[s])
+          {
+            nearest[s] = u.squaredNorm();
+            who[s] = k;
+            angle[s] = a;
+          }
+        });
+        std::array<double, Sectors> at;
+        int m = 0;
+        for (int s = 0; s < Sectors; ++s)
+        {
+          if (nearest[s] < std::numeric_limits<double>::infinity())
+          {
+            ring[v][m] = who[s];
+            at[m++] = angle[s];
+          }
+        }
+        size[v] = std::uint8_t(m);
+        for (int q = 0; q < m && m >= 3; ++q)
+        {
+          const double gap = (q + 1 < m ? at[q + 1] : at[0] + 2 * M_PI) - at[q];
+          closes[v] |= std::uint8_t((gap < M_PI ? 1u : 0u) << q);
+        }
+      }
+    });
+    for (std::size_t v = 0; v < N; ++v)
+    {
+      Offsets[v + 1] = Offsets[v] + size[v];
+    }
+    Ring.resize(Offsets[N]);
+    Closes.resize(Offsets[N]);
+    for (std::size_t v = 0; v < N; ++v)
+    {
+      for (std::size_t q = 0; q < size[v]; ++q)
+      {
+        Ring[Offsets[v] + q] = ring[v][q];
+        Closes[Offsets[v] + q] = (closes[v] >> q) & 1u;
+      }
+    }
+  }
+
+  // Calls visit(s) for each triangle of v's fan, s the orientation (triple product) of
+  // its image.
+  template <class Visit>
+  void triangles(Index v, const std::vector<SpherePoint>& x, Visit&& visit) const
+  {
+    const SpherePoint& c = x[Graph.inputId(v)];
+    const std::size_t b = Offsets[v], e = Offsets[v + 1];
+    for (std::size_t q = b; q < e; ++q)
+    {
+      if (Closes[q])
+      {
+        const SpherePoint& a = x[Ring[q]];
+        const SpherePoint& d = x[Ring[q + 1 < e ? q + 1 : b]];
+        visit((a - c).cross(d - c).dot(a + c + d));
+      }
+    }
+  }
+  // Triangles of v's fan not of orientation `majority` (flat ones too).
+  int bad(Index v, const std::vector<SpherePoint>& x, int majority) const
+  {
+    int count = 0;
+    triangles(v, x, [&](double s) { count += majority * s > 0 ? 0 : 1; });
+    return count;
+  }
+  const SurfelGraph& Graph;
+
+private:
+  static constexpr int Sectors = 8;
+  std::vector<std::size_t> Offsets; // per internal vertex, into Ring
+  std::vector<Index> Ring;          // input ids of the fan's neighbours by angle
+  std::vector<char> Closes;         // the triangle (entry, next entry) is in the fan
+};
+
+// Per input id: the misoriented triangles of its fan.
+std::vector<int> fanBad(const FanRings& fans, const std::vector<SpherePoint>& x, int majority)
+{
+  const SurfelGraph& graph = fans.Graph;
+  std::vector<int> bad(graph.vertexCount(), 0);
+  parallelChunks(graph.vertexCount(), [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t v = begin; v < end; ++v)
+    {
+      bad[graph.inputId(static_cast<Index>(v))] = fans.bad(static_cast<Index>(v), x, majority);
+    }
+  });
+  return bad;
+}
+
+// +1 or -1: the orientation of most fan triangles.
+int majorityOrientation(const FanRings& fans, const std::vector<SpherePoint>& x)
+{
+  std::atomic<long long> balance{0};
+  parallelChunks(fans.Graph.vertexCount(), [&](std::size_t begin, std::size_t end, unsigned) {
+    long long local = 0;
+    for (std::size_t v = begin; v < end; ++v)
+    {
+      fans.triangles(static_cast<Index>(v), x, [&](double s) { local += s > 0 ? 1 : (s < 0 ? -1 : 0); });
+    }
+    balance += local;
+  });
+  return balance.load() >= 0 ? 1 : -1;
+}
+
+std::vector<float> toFloats(const std::vector<SpherePoint>& x)
+{
+  std::vector<float> out(3 * x.size());
+  for (std::size_t j = 0; j < x.size(); ++j)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out[3 * j + c] = static_cast<float>(x[j][c]);
+    }
+  }
+  return out;
+}
+
+// Part 1 of the repair: every eSIG-connected patch of folded surfels (foldedSurfels:
+// the triangle test also marks slivers of noise, which would join the patches up) is
+// reflected across the plane through the centre nearest the images of its rim (the
+// unfolded surfels next to it), i.e. the great circle nearest the rim. A reflection is
+// kept only where it leaves fewer misoriented fan triangles in the patch and its rim
+// (the only fans it changes). Largest patches first; the passes repeat while a
+// reflection was kept (a patch can hold a smaller mirrored one).
+// Tried and dropped: the inversion in the small circle fitted to the rim (keeps a small
+// rim in place): on bunny00 2.9 % of the faces folded as with the great circle, but eq.
+// 3.3 0.258 against 0.226.
+std::size_t reflectPatches(const FanRings& fans, const SurfelView& surfels, std::vector<SpherePoint>& x, int majority)
+{
+  const SurfelGraph& graph = fans.Graph;
+  const std::size_t N = graph.vertexCount();
+  std::size_t reflected = 0;
+  std::vector<char> mark(N, 0); // 1: in the patch, 2: on its rim
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, toFloats(x));
+    std::vector<std::vector<Index>> patches; // internal ids
+    std::vector<char> seen(N, 0);
+    for (std::size_t s = 0; s < N; ++s)
+    {
+      if (seen[s] || !folded[graph.inputId(static_cast<Index>(s))])
+      {
+        continue;
+      }
+      std::vector<Index> patch{ static_cast<Index>(s) };
+      seen[s] = 1;
+      for (std::size_t head = 0; head < patch.size(); ++head)
+      {
+        for (const Index* w = graph.neighborsBegin(patch[head]); w != graph.neighborsEnd(patch[head]); ++w)
+        {
+          if (!seen[*w] && folded[graph.inputId(*w)])
+          {
+            seen[*w] = 1;
+            patch.push_back(*w);
+          }
+        }
+      }
+      patches.push_back(std::move(patch));
+    }
+    std::sort(patches.begin(), patches.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    bool kept = false;
+    for (const std::vector<Index>& patch : patches)
+    {
+      for (Index v : patch)
+      {
+        mark[v] = 1;
+      }
+      std::vector<Index> rim;
+      for (Index v : patch)
+      {
+        for (const Index* w = graph.neighborsBegin(v); w != graph.neighborsEnd(v); ++w)
+        {
+          if (!mark[*w])
+          {
+            mark[*w] = 2;
+            rim.push_back(*w);
+          }
+        }
+      }
+      auto badCount = [&] {
+        std::size_t count = 0;
+        for (const std::vector<Index>* set : std::initializer_list<const std::vector<Index>*>{ &patch, &rim })
+        {
+          for (Index v : *set)
+          {
+            count += std::size_t(fans.bad(v, x, majority));
+          }
+        }
+        return count;
+      };
+      if (rim.size() >= 3)
+      {
+        Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+        for (Index v : rim)
+        {
+          const SpherePoint& p = x[graph.inputId(v)];
+          scatter += p * p.transpose();
+        }
+        // The smallest eigenvalue's vector: the normal of the plane through the centre.
+        const SpherePoint c = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+        const std::size_t before = badCount();
+        std::vector<SpherePoint> old(patch.size());
+        for (std::size_t q = 0; q < patch.size(); ++q)
+        {
+          SpherePoint& p = x[graph.inputId(patch[q])];
+          old[q] = p;
+          p = (p - 2.0 * p.dot(c) * c).normalized();
+        }
+        if (badCount() < before)
+        {
+          ++reflected;
+          kept = true;
+        }
+        else
+        {
+          for (std::size_t q = 0; q < patch.size(); ++q)
+          {
+            x[graph.inputId(patch[q])] = old[q];
+          }
+        }
+      }
+      for (const std::vector<Index>* set : std::initializer_list<const std::vector<Index>*>{ &patch, &rim })
+      {
+        for (Index v : *set)
+        {
+          mark[v] = 0;
+        }
+      }
+    }
+    if (!kept)
+    {
+      break;
+    }
+  }
+  return reflected;
+}
+
+// Part 2: a fold guard on moves. proposal[i] is where point i would go. All points move
+// at once; every fan with more misoriented triangles than before then halves the steps
+// of its surfel and its neighbours, and the moves are retried; after MaxHalvings those
+// steps are dropped (repeated until no fan got worse). Judging the moves together, not
+// each with its neighbours held, lets a coherent move (a patch shifting as a whole)
+// through at full length. One pass is O(N k), k the fan size. Returns the points moved.
+std::size_t guardedMoves(const FanRings& fans, std::vector<SpherePoint>& x, const std::vector<SpherePoint>& proposal,
+  int majority)
+{
+  constexpr int MaxHalvings = 6;
+  const SurfelGraph& graph = fans.Graph;
+  const std::size_t N = graph.vertexCount();
+  const std::vector<int> badBefore = fanBad(fans, x, majority);
+  const std::vector<SpherePoint> start = x;
+  std::vector<double> scale(N, 1.0);
+  std::vector<char> shrink(N, 0);
+  for (int attempt = 0;; ++attempt)
+  {
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      x[i] = scale[i] == 1.0 ? proposal[i] : SpherePoint((start[i] + scale[i] * (proposal[i] - start[i])).normalized());
+    }
+    const std::vector<int> badNow = fanBad(fans, x, majority);
+    std::fill(shrink.begin(), shrink.end(), 0);
+    std::size_t worse = 0;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      if (badNow[i] <= badBefore[i])
+      {
+        continue;
+      }
+      ++worse;
+      const Index v = graph.internalId(static_cast<Index>(i));
+      shrink[i] = 1;
+      for (const Index* w = graph.neighborsBegin(v); w != graph.neighborsEnd(v); ++w)
+      {
+        shrink[graph.inputId(*w)] = 1;
+      }
+    }
+    if (worse == 0)
+    {
+      break;
+    }
+    if (attempt > MaxHalvings + 50)
+    {
+      x = start; // not settled: the pass is dropped, so that it never folds
+      return 0;
+    }
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      if (shrink[i])
+      {
+        scale[i] = attempt < MaxHalvings ? 0.5 * scale[i] : 0.0;
+      }
+    }
+  }
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    moved += scale[i] > 0 && (proposal[i] - start[i]).squaredNorm() > 1e-20;
+  }
+  return moved;
+}
+
+// The repair's driver: reflect the mirrored patches, then `rounds` guarded passes in
+// which the surfels of misoriented fans move to the mean of their neighbours
+// (untangling; the others stay). Returns the folded fraction (foldedSurfels) before and
+// the patches reflected.
+std::pair<double, std::size_t> runFoldRepair(const SurfelGraph& graph, const SurfelView& surfels,
+  std::vector<SpherePoint>& x, int rounds)
+{
+  const std::size_t N = graph.vertexCount();
+  const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, toFloats(x));
+  const double before = double(std::count(folded.begin(), folded.end(), 1)) / double(N);
+  if (before == 0)
+  {
+    return { 0.0, 0 }; // fold-free: left as it is
+  }
+  const FanRings fans(graph, surfels);
+  const int majority = majorityOrientation(fans, x);
+  const std::size_t reflected = reflectPatches(fans, surfels, x, majority);
+  std::vector<SpherePoint> proposal;
+  for (int round = 0; round < rounds; ++round)
+  {
+    proposal = x;
+    const std::vector<int> bad = fanBad(fans, x, majority);
+    parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        const Index i = graph.inputId(static_cast<Index>(v));
+        if (bad[i] == 0)
+        {
+          continue;
+        }
+        SpherePoint sum = SpherePoint::Zero();
+        for (const Index* w = graph.neighborsBegin(static_cast<Index>(v)); w != graph.neighborsEnd(static_cast<Index>(v)); ++w)
+        {
+          sum += x[graph.inputId(*w)];
+        }
+        if (sum.squaredNorm() > 0)
+        {
+          proposal[i] = sum.normalized();
+        }
+      }
+    });
+    guardedMoves(fans, x, proposal, majority);
+  }
+  return { before, reflected };
+}
+
 void requireGenusZeroMesh(std::size_t vertexCount, const MeshFaces& faces)
 {
   const MeshTopology t = meshTopology(vertexCount, faces);
@@ -662,6 +1162,10 @@ void requireGenusZeroMesh(std::size_t vertexCount, const MeshFaces& faces)
 
 MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces)
 {
+  if (vertexCount >= (std::size_t(1) << 31))
+  {
+    throw Error(std::string(Who) + ": meshes of 2^31 vertices or more are not supported.");
+  }
   std::vector<std::uint64_t> edges;
   for (std::size_t f = 0; f < faces.FaceCount; ++f)
   {
@@ -673,7 +1177,8 @@ MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces)
       {
         throw Error(std::string(Who) + ": face " + std::to_string(f) + " refers to a point id out of range.");
       }
-      edges.push_back((std::uint64_t(std::min(u, v)) << 32) | std::uint64_t(std::max(u, v)));
+      // The key is the undirected edge; the lowest bit says which way this face runs it.
+      edges.push_back((std::uint64_t(std::min(u, v)) << 33) | (std::uint64_t(std::max(u, v)) << 1) | (u > v ? 1u : 0u));
     }
   }
   std::sort(edges.begin(), edges.end());
@@ -681,14 +1186,16 @@ MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces)
   std::size_t unique = 0;
   for (std::size_t i = 0; i < edges.size();)
   {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i])
+    std::size_t j = i, reversed = 0;
+    while (j < edges.size() && edges[j] >> 1 == edges[i] >> 1)
     {
+      reversed += edges[j] & 1u;
       ++j;
     }
     ++unique;
     t.BoundaryEdges += j - i == 1;
     t.NonManifoldEdges += j - i > 2;
+    t.MisorientedEdges += j - i == 2 && reversed != 1;
     i = j;
   }
   t.EulerCharacteristic =
@@ -763,6 +1270,77 @@ std::vector<std::uint8_t> foldedSurfels(
     folded[i] = sign[i] != majority;
   }
   return folded;
+}
+
+std::size_t repairFolds(const SurfelGraph& graph, const SurfelView& surfels, std::vector<float>& sphere, int rounds)
+{
+  const std::size_t N = graph.vertexCount();
+  if (sphere.size() != 3 * N)
+  {
+    throw Error(std::string(Who) + ": repairFolds needs 3 coordinates per surfel.");
+  }
+  std::vector<SpherePoint> x(N);
+  for (std::size_t j = 0; j < N; ++j)
+  {
+    x[j] = spherePointOf(&sphere[3 * j]);
+  }
+  const std::vector<SpherePoint> given = x;
+  const std::size_t reflected = runFoldRepair(graph, surfels, x, rounds).second;
+  for (std::size_t j = 0; j < N; ++j)
+  {
+    if (x[j] == given[j])
+    {
+      continue; // untouched points keep their exact input (not renormalised)
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      sphere[3 * j + c] = static_cast<float>(x[j][c]);
+    }
+  }
+  return reflected;
+}
+
+FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<float>& sphere)
+{
+  const std::size_t count = sphere.size() / 3;
+  auto at = [&](std::int64_t i, std::size_t f) {
+    if (i < 0 || std::uint64_t(i) >= count)
+    {
+      throw Error(std::string(Who) + ": face " + std::to_string(f) + " refers to a point id out of range.");
+    }
+    return spherePointOf(&sphere[3 * std::size_t(i)]);
+  };
+  std::vector<signed char> sign(faces.FaceCount, 0);
+  FaceFolds out;
+  out.Faces = faces.FaceCount;
+  for (std::size_t f = 0; f < faces.FaceCount; ++f)
+  {
+    const std::int64_t b = faces.Offsets[f], e = faces.Offsets[f + 1];
+    double turn = 0;
+    for (std::int64_t k = b + 1; k + 1 < e; ++k)
+    {
+      const SpherePoint a = at(faces.Indices[b], f), p = at(faces.Indices[k], f), q = at(faces.Indices[k + 1], f);
+      turn += (p - a).cross(q - a).dot(a + p + q);
+    }
+    sign[f] = turn > 0 ? 1 : (turn < 0 ? -1 : 0);
+    out.Positive += turn > 0;
+    out.Negative += turn < 0;
+  }
+  const signed char majority = out.Positive >= out.Negative ? 1 : -1;
+  out.OnFoldedFace.assign(count, 0);
+  for (std::size_t f = 0; f < faces.FaceCount; ++f)
+  {
+    if (sign[f] == majority)
+    {
+      continue;
+    }
+    ++out.Folded;
+    for (std::int64_t k = faces.Offsets[f]; k < faces.Offsets[f + 1]; ++k)
+    {
+      out.OnFoldedFace[std::size_t(faces.Indices[k])] = 1;
+    }
+  }
+  return out;
 }
 
 SphericalMappingResult sphericalMapping(const SurfelView& surfels, const SphericalMappingOptions& o,
@@ -866,7 +1444,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     // against the validation samples V (eq. 3.3 on fields apart from S_r) and undone,
     // ending the iteration, when it raised their error; rounds go on while the stress
     // and that error drop.
-    DenseRefinement refine(data, x);
+    DenseRefinement refine(data, graph, x);
     if (o.Iterations > 0)
     {
       refine.fitNonReferences(20); // step 3
@@ -875,6 +1453,21 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     double check = refine.validationError();
     result.ValidationError = check;
     std::vector<SpherePoint> before;
+    // Ends a round: reports `done`, and undoes the round since `before` when it raised
+    // the held-out error (never without V).
+    auto undoneIfWorse = [&](double done, double newCheck, bool& rejected) {
+      if (progress)
+      {
+        progress(done);
+      }
+      if (data.ValidationSamples.empty() || newCheck <= check)
+      {
+        return false;
+      }
+      x = before;
+      rejected = true;
+      return true;
+    };
     for (int it = 0; it < o.Iterations; ++it)
     {
       before = x;
@@ -888,14 +1481,8 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       refine.fitNonReferences(5); // step 3 again, the pole surfels too
       const double newStress = refine.stress();
       const double newCheck = refine.validationError();
-      if (progress)
+      if (undoneIfWorse(0.62 + 0.33 * double(it + 1) / double(o.Iterations), newCheck, result.RelaxationRejected))
       {
-        progress(0.62 + 0.33 * double(it + 1) / double(o.Iterations));
-      }
-      if (!data.ValidationSamples.empty() && newCheck > check)
-      {
-        x = before;
-        result.RelaxationRejected = true;
         break;
       }
       result.OuterIterations = it + 1;
@@ -909,12 +1496,50 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
         break;
       }
     }
-    result.Stress = stress;
     clock.lap("steps3to5");
+    // Step 6, each round checked on V like the relaxation; not with Iterations 0, which
+    // stops after step 2.
+    for (int round = 0; o.Iterations > 0 && round < o.PartnerRounds && o.PartnerCount > 0; ++round)
+    {
+      before = x;
+      refine.fitPartners(o.PartnerCount, o.Seed * 0x100000001b3ull + std::uint64_t(round));
+      const double newCheck = refine.validationError();
+      if (undoneIfWorse(0.95 + 0.04 * double(round + 1) / double(o.PartnerRounds), newCheck, result.PartnerRejected))
+      {
+        break;
+      }
+      result.PartnerRoundsKept = round + 1;
+      check = newCheck;
+      result.ValidationError = check;
+    }
+    clock.lap("step6");
+    if (o.FoldRepair)
+    {
+      // Untangling only, as for the baseline: proposals from step 4's fits, tried first,
+      // gained nothing in eq. 3.3 under the guard (bunny00 .2260 vs .2262) and left
+      // more faces folded (2.82 % vs 2.45 %; camel 13.7 vs 13.2 %, homer 7.5 vs 6.7 %)
+      // at 3x the time: every step toward lower stress folds a fan, the stress
+      // preferring the mirrored patch.
+      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
+      result.FoldRepaired = true;
+      result.FoldedFractionBeforeRepair = repaired.first;
+      result.PatchesReflected = repaired.second;
+      result.ValidationError = refine.validationError();
+      clock.lap("foldrepair");
+    }
+    result.Stress = refine.stress();
   }
   else
   {
     result.Stress = referenceStress(refs, delta);
+    if (o.FoldRepair)
+    {
+      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
+      result.FoldRepaired = true;
+      result.FoldedFractionBeforeRepair = repaired.first;
+      result.PatchesReflected = repaired.second;
+      clock.lap("foldrepair");
+    }
   }
 
   result.SphereCoordinates.resize(3 * N);
@@ -933,6 +1558,10 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     folded += f;
   }
   result.FoldedFraction = double(folded) / double(N);
+  if (!result.FoldRepaired)
+  {
+    result.FoldedFractionBeforeRepair = result.FoldedFraction;
+  }
   clock.lap("evaluation");
   if (progress)
   {

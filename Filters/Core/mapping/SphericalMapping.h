@@ -19,6 +19,11 @@
 //   Step 5: the solution is turned by 90 degrees about the x axis and relaxed once
 //           more with the surfels near the new poles held (the thesis' cure for its
 //           pole instability; see SphericalMapping.cpp).
+//   Step 6 (ours, Dense): PartnerRounds rounds in which every non-reference surfel is
+//           fitted against its references and PartnerCount random surfels too, with
+//           the distances estimated through the references (triangle-inequality bounds
+//           from the matrix, so memory stays O(nN)); after steps 3-5, none when
+//           Iterations is 0; see SphericalMapping.cpp.
 // Steps 4-5 (then 3) repeat up to Iterations times, while the stress and the error of
 // eq. 3.3 against ValidationSampleCount held-out random surfels V (not in S_r; their
 // fields cost |V| more shortest-path runs) drop by more than Tolerance; a round that
@@ -79,6 +84,10 @@ struct SphericalMappingOptions
   double ConjugateGradientTolerance = 1e-7;   // step 1: stop when the stress changes by less (relative)
   int ErrorSampleCount = 100;      // |S_r| of eq. 3.3
   int ValidationSampleCount = 16;  // Dense: |V|, the held-out check of the relaxation (0: none)
+  int PartnerCount = 100;          // Dense step 6: random partners per surfel (0: no step 6)
+  int PartnerRounds = 1;           // Dense step 6: rounds, each checked on V (one: 3.7 s on 134,345 surfels at load 4)
+  bool FoldRepair = false;         // after the last step, both methods; see repairFolds (off: it does not reach 1 %)
+  int FoldRepairRounds = 3;        // guarded passes of the repair
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
   SurfelGraphOptions Graph;
@@ -97,6 +106,7 @@ struct MeshTopology
   std::int64_t EulerCharacteristic = 0; // V - E + F, V = all surfels
   std::size_t BoundaryEdges = 0;         // edges of one face
   std::size_t NonManifoldEdges = 0;      // edges of more than two faces
+  std::size_t MisorientedEdges = 0;      // edges two faces run the same way (faces not consistently oriented)
 };
 MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces);
 
@@ -115,10 +125,15 @@ struct SphericalMappingResult
   double Stress = 0;          // Dense: S_D of eq. 3.2; SquareInterpolated: S_C (eq. 3.1) of the references
   int OuterIterations = 0;    // relaxation rounds (steps 4-5) kept
   bool RelaxationRejected = false; // Dense: a round raised the validation error and was undone
+  int PartnerRoundsKept = 0;  // Dense: rounds of step 6 kept
+  bool PartnerRejected = false; // Dense: a round of step 6 raised the validation error and was undone
   double ValidationError = 0; // Dense: eq. 3.3 against V (RMS) of the final mapping
   int ConjugateGradientIterations = 0; // step 1
   std::vector<std::uint8_t> Folded; // N: 1 where the local orientation flips (see below)
   double FoldedFraction = 0;
+  bool FoldRepaired = false;         // the repair ran
+  double FoldedFractionBeforeRepair = 0; // folded surfels before it (= FoldedFraction without it)
+  std::size_t PatchesReflected = 0;  // mirrored patches it turned back
   // Wall-clock seconds per stage, in order ("graph", "distances", "step1", ...).
   std::vector<std::pair<std::string, double>> Seconds;
 };
@@ -137,4 +152,43 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
 // (surfels mapped onto one spot).
 std::vector<std::uint8_t> foldedSurfels(
   const SurfelGraph& graph, const SurfelView& surfels, const std::vector<float>& sphereCoordinates);
+
+// The fold repair (not in the thesis; FoldRepair, off by default). The stress sees only
+// distances, so a patch (an ear, a limb) can come out as its mirror image, folded over
+// its rim, at about the same stress: the map is then not bijective.
+//   1. Every eSIG-connected patch of folded surfels (foldedSurfels) is reflected across
+//      the great circle fitted to the images of its rim (the plane through the centre
+//      nearest them); kept only where it leaves fewer misoriented fan triangles in the
+//      patch and its rim (fan: the nearest neighbour in each of 8 tangent-plane sectors,
+//      in angular order).
+//   2. FoldRepairRounds guarded passes: the surfels of misoriented fans move to the
+//      mean of their neighbours (untangling); all move at once, and the surfels around
+//      any fan that got more misoriented triangles halve their steps (6 times, then
+//      drop them). So no pass folds a fan triangle that was not folded. (Stress moves,
+//      step 4's fits, under the same guard gained nothing in eq. 3.3 and left more
+//      folds: the stress prefers the mirrored patch.)
+// A map with no folded surfel is left as it is. Measured (Dense n = 100, faces folded,
+// eq. 3.3): bunny00 20.5 % -> 2.4 %, 0.180 -> 0.226; camel 48.5 -> 13.2 %, 0.170 -> 0.331;
+// armadillo 41.5 -> 4.9 %, 0.196 -> 0.379; homer 43.0 -> 6.7 %, 0.151 -> 0.290: short of
+// 1 % and at a high cost in error, hence off by default.
+// This function is that repair for a given map (both methods use it); it returns the
+// patches reflected.
+// sphereCoordinates is 3N unit vectors in input order, changed in place (points not
+// moved keep their exact values).
+std::size_t repairFolds(
+  const SurfelGraph& graph, const SurfelView& surfels, std::vector<float>& sphereCoordinates, int rounds = 3);
+
+// The mesh check of that measure (for inputs with faces, e.g. surfels at mesh vertices):
+// each face's image on the sphere (the triangles of the fan from its first vertex) is
+// oriented by the sign of ((x_b - x_a) x (x_c - x_a)) . (x_a + x_b + x_c), i.e. as seen
+// from outside the sphere. With consistently oriented faces (MisorientedEdges == 0) a
+// fold-free mapping turns them all one way; a face is folded when its sign differs from
+// that of most faces (a mirrored mapping is as good) or is 0. Surfels on a folded face
+// are marked in OnFoldedFace. Throws surfelkit::Error for an index out of range.
+struct FaceFolds
+{
+  std::size_t Faces = 0, Positive = 0, Negative = 0, Folded = 0;
+  std::vector<std::uint8_t> OnFoldedFace; // per surfel (sphereCoordinates.size() / 3)
+};
+FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<float>& sphereCoordinates);
 } // namespace surfelkit
