@@ -44,4 +44,16 @@ struct SurfelSet
     return v;
   }
 };
+
+// Mean disk radius of a view with radii (0 when empty): the length unit that the
+// geodesic solver, the MLS bandwidth and the noise level are all expressed in.
+inline double meanRadius(const SurfelView& s)
+{
+  double sum = 0;
+  for (std::size_t i = 0; i < s.count; ++i)
+  {
+    sum += s.radii[i];
+  }
+  return s.count ? sum / static_cast<double>(s.count) : 0.0;
+}
 } // namespace surfelkit

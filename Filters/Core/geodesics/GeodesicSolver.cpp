@@ -313,11 +313,7 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   {
     P->Distance = std::make_unique<MlsDistance>(*P->Mls);
   }
-  for (std::size_t i = 0; i < surfels.count; ++i)
-  {
-    P->MeanRadius += surfels.radii[i];
-  }
-  P->MeanRadius /= double(surfels.count);
+  P->MeanRadius = meanRadius(surfels);
   if (options.Surface == SurfaceModel::Surfels && options.Method == GeodesicMethod::Energy)
   {
     if (options.NoiseThreshold >= 0)

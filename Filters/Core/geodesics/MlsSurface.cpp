@@ -30,12 +30,7 @@ MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options)
   {
     throw Error("MLS surface: the bandwidth factor must be positive and finite.");
   }
-  double sum = 0;
-  for (std::size_t i = 0; i < Surfels.count; ++i)
-  {
-    sum += Surfels.radii[i];
-  }
-  Bandwidth = Options.BandwidthFactor * sum / static_cast<double>(Surfels.count);
+  Bandwidth = Options.BandwidthFactor * meanRadius(Surfels);
 }
 
 bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, Eigen::Vector3d* normal) const

@@ -18,16 +18,6 @@ Eigen::Vector3d centre(const SurfelView& s, std::size_t i)
 {
   return Eigen::Vector3d(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
 }
-
-double meanRadius(const SurfelView& s)
-{
-  double sum = 0;
-  for (std::size_t i = 0; i < s.count; ++i)
-  {
-    sum += s.radii[i];
-  }
-  return s.count ? sum / double(s.count) : 0.0;
-}
 } // namespace
 
 double estimateNoiseLevel(const SurfelView& surfels, std::size_t samples)
