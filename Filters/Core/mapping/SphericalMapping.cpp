@@ -122,6 +122,23 @@ struct GeodesicData
   double Scale = 0;          // the geodesic length that maps to normalised arc 1
 };
 
+// Eq. 3.3 squared for one surfel at x: sum (arc - delta)^2 / sum delta^2 over its sample
+// partners (their images and raw geodesic lengths, scaled by invScale); 0 when every
+// delta is 0. Shared by the reported error and the held-out check, so both read it alike.
+double squaredMappingError(
+  const SpherePoint& x, const std::vector<SpherePoint>& samples, const float* lengths, double invScale)
+{
+  double num = 0, den = 0;
+  for (std::size_t s = 0; s < samples.size(); ++s)
+  {
+    const double delta = lengths[s] * invScale;
+    const double r = normalisedArc(x, samples[s]) - delta;
+    num += r * r;
+    den += delta * delta;
+  }
+  return den > 0 ? num / den : 0.0;
+}
+
 // Farthest point sampling with one distance field per reference: the field of a new
 // reference is its row of the n x N matrix and lowers the distance-to-the-set that
 // picks the next one (the same result as a multi-source field over all references
@@ -479,15 +496,7 @@ public:
       double sum = 0;
       for (std::size_t j = begin; j < end; ++j)
       {
-        double num = 0, den = 0;
-        for (std::size_t s = 0; s < v; ++s)
-        {
-          const double delta = Data.ToValidationSamples[j * v + s] * InvScale;
-          const double r = normalisedArc(X[j], samples[s]) - delta;
-          num += r * r;
-          den += delta * delta;
-        }
-        sum += den > 0 ? num / den : 0.0;
+        sum += squaredMappingError(X[j], samples, &Data.ToValidationSamples[j * v], InvScale);
       }
       sums[thread] += sum;
     });
@@ -722,15 +731,7 @@ void mappingErrors(const GeodesicData& data, const std::vector<SpherePoint>& x, 
   parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
     for (std::size_t j = begin; j < end; ++j)
     {
-      double num = 0, den = 0;
-      for (std::size_t s = 0; s < m; ++s)
-      {
-        const double delta = data.ToErrorSamples[j * m + s] * inv;
-        const double r = normalisedArc(x[j], samples[s]) - delta;
-        num += r * r;
-        den += delta * delta;
-      }
-      result.MappingError[j] = static_cast<float>(den > 0 ? std::sqrt(num / den) : 0.0);
+      result.MappingError[j] = static_cast<float>(std::sqrt(squaredMappingError(x[j], samples, &data.ToErrorSamples[j * m], inv)));
     }
   });
   double sum = 0;
