@@ -3,7 +3,8 @@
 //
 //   BenchSphericalMapping [--meshes DIR] [--models a,b,...] [--runs METHOD:n,...] [--iterations K] [--validation K]
 //                         [--partners K] [--partner-rounds R] [--fold-repair on|off]
-//                         [--fold-repair-rounds R] [--quick] [--large] [--huge]
+//                         [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off]
+//                         [--error-samples K] [--seed S] [--quick] [--large] [--huge]
 //
 // Models: the closed meshes of DIR (libcgal-demo's data/meshes) turned into surfels at
 // their vertices (surfelsFromMesh: face-averaged normals, covering radii), skipped with
@@ -20,7 +21,10 @@
 // ellipsoid on the level-L sphere; '' for none); --runs replaces the table (e.g.
 // Dense:100,SquareInterpolated:5000). --iterations and --validation set the Dense
 // options Iterations and ValidationSampleCount (0: the relaxation unchecked), --partners
-// and --partner-rounds PartnerCount and PartnerRounds (step 6; 0: none, for before/after). --quick: one
+// and --partner-rounds PartnerCount and PartnerRounds (step 6; 0: none, for before/after),
+// --cell-weights and --error-weights CellWeights and ErrorWeights (steps 3-6), --error-samples
+// ErrorSampleCount (|S_r| of eq. 3.3, 100; more partners lower its sampling noise, and change
+// the scale D, which is taken from their fields), --seed the Seed (1). --quick: one
 // small ellipsoid, two runs. Prints one JSON object; progress to stderr.
 #include "common/Error.h"
 #include "graph/SurfelGraph.h"
@@ -121,6 +125,10 @@ int OuterIterations = SphericalMappingOptions().Iterations; // --iterations
 int ValidationSamples = SphericalMappingOptions().ValidationSampleCount; // --validation
 int Partners = SphericalMappingOptions().PartnerCount; // --partners
 int PartnerRounds = SphericalMappingOptions().PartnerRounds; // --partner-rounds
+bool CellWeights = SphericalMappingOptions().CellWeights;     // --cell-weights
+int ErrorSamples = SphericalMappingOptions().ErrorSampleCount; // --error-samples
+std::uint64_t Seed = 1; // --seed
+bool ErrorWeights = SphericalMappingOptions().ErrorWeights;   // --error-weights
 bool FoldRepair = SphericalMappingOptions().FoldRepair; // --fold-repair on|off
 int FoldRepairRounds = SphericalMappingOptions().FoldRepairRounds; // --fold-repair-rounds
 
@@ -132,11 +140,14 @@ std::string runJson(const Model& model, const Run& run)
   options.Iterations = OuterIterations;
   options.ValidationSampleCount = ValidationSamples;
   options.PartnerCount = Partners;
+  options.CellWeights = CellWeights;
+  options.ErrorWeights = ErrorWeights;
   options.PartnerRounds = PartnerRounds;
   options.FoldRepair = FoldRepair;
   options.FoldRepairRounds = FoldRepairRounds;
   options.ReferenceCount = run.References;
-  options.Seed = 1;
+  options.Seed = Seed;
+  options.ErrorSampleCount = ErrorSamples;
   MeshFaces faces;
   faces.Offsets = model.Mesh.faceOffsets.data();
   faces.Indices = model.Mesh.faceIndices.data();
@@ -270,6 +281,22 @@ int main(int argc, char* argv[])
     {
       PartnerRounds = std::stoi(argv[++i]);
     }
+    else if (a == "--error-samples" && i + 1 < argc)
+    {
+      ErrorSamples = std::stoi(argv[++i]);
+    }
+    else if (a == "--seed" && i + 1 < argc)
+    {
+      Seed = std::stoull(argv[++i]);
+    }
+    else if (a == "--cell-weights" && i + 1 < argc)
+    {
+      CellWeights = std::string(argv[++i]) == "on";
+    }
+    else if (a == "--error-weights" && i + 1 < argc)
+    {
+      ErrorWeights = std::string(argv[++i]) == "on";
+    }
     else if (a == "--fold-repair" && i + 1 < argc)
     {
       const std::string m = argv[++i];
@@ -297,7 +324,7 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off] [--error-samples K] [--seed S] [--quick] [--large] [--huge]\n", argv[0]);
       return 2;
     }
   }
@@ -370,8 +397,8 @@ int main(int argc, char* argv[])
     }
     return s;
   };
-  std::printf("{\"benchmark\": \"spherical_mapping\", \"seed\": 1, \"error_samples\": 100,\n  \"models\": [%s],\n"
+  std::printf("{\"benchmark\": \"spherical_mapping\", \"seed\": %llu, \"error_samples\": %d,\n  \"models\": [%s],\n"
               "  \"skipped\": [%s],\n  \"timing\": [%s]}\n",
-    list(rows).c_str(), list(skipped).c_str(), list(timing).c_str());
+    (unsigned long long)Seed, ErrorSamples, list(rows).c_str(), list(skipped).c_str(), list(timing).c_str());
   return 0;
 }

@@ -253,6 +253,9 @@ TEST(SphericalMapping, PartnerRoundsLowerTheHeldOutError)
   const SurfelSet ellipsoid = makeEllipsoid(5, 1.5, 1.0, 0.5);
   const MeshFaces faces = facesOf(ellipsoid);
   SphericalMappingOptions o = denseOptions(100);
+  // The uniform stress, as measured below (the weights are tested apart).
+  o.CellWeights = false;
+  o.ErrorWeights = false;
   o.PartnerRounds = 0;
   const SphericalMappingResult without = sphericalMapping(ellipsoid.view(), o, {}, &faces);
   EXPECT_EQ(without.PartnerRoundsKept, 0);
@@ -273,6 +276,29 @@ TEST(SphericalMapping, PartnerRoundsLowerTheHeldOutError)
   EXPECT_EQ(unchecked.FoldedFraction, 0.0);
   // Not quite fold-free on the faces (measured: 7 of 8,192 after 3 unchecked rounds).
   EXPECT_LT(foldedFaces(faces, unchecked.SphereCoordinates).Folded, faces.FaceCount / 500);
+}
+
+// The weights of steps 3-6 aim at the expectation of eq. 3.3 over its random partners, so
+// they are judged against many partners (100 leave differences of this size in the
+// sampling noise). Measured here: 0.12549 uniform, 0.12532 weighted.
+TEST(SphericalMapping, WeightsLowerTheErrorAgainstManyPartners)
+{
+  const SurfelSet ellipsoid = makeEllipsoid(5, 1.5, 1.0, 0.5);
+  const MeshFaces faces = facesOf(ellipsoid);
+  SphericalMappingOptions o = denseOptions(100);
+  o.ErrorSampleCount = 1000;
+  const SphericalMappingResult weighted = sphericalMapping(ellipsoid.view(), o, {}, &faces);
+  o.CellWeights = false;
+  o.ErrorWeights = false;
+  const SphericalMappingResult uniform = sphericalMapping(ellipsoid.view(), o, {}, &faces);
+  EXPECT_EQ(weighted.ErrorSamples, uniform.ErrorSamples);
+  EXPECT_LT(weighted.RMSMappingError, uniform.RMSMappingError - 1e-4);
+  EXPECT_EQ(weighted.FoldedFraction, 0.0);
+  EXPECT_EQ(foldedFaces(faces, weighted.SphereCoordinates).Folded, 0u);
+  // Each weighting alone: the cell weights carry most of the gain.
+  o.CellWeights = true;
+  const SphericalMappingResult cells = sphericalMapping(ellipsoid.view(), o, {}, &faces);
+  EXPECT_LT(cells.RMSMappingError, uniform.RMSMappingError);
 }
 
 TEST(SphericalMapping, SquareInterpolatedBaselineOnASphere)

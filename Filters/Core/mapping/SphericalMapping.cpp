@@ -432,13 +432,56 @@ void averageOverNeighbours(const SurfelGraph& graph, std::vector<SpherePoint>& v
 class DenseRefinement
 {
 public:
-  DenseRefinement(const GeodesicData& data, const SurfelGraph& graph, std::vector<SpherePoint>& x)
+  DenseRefinement(const GeodesicData& data, const SurfelGraph& graph, std::vector<SpherePoint>& x,
+    bool cellWeights, bool errorWeights)
     : Data(data)
     , Graph(graph)
     , X(x)
     , InvScale(1.0 / data.Scale)
     , Held(data.N, 0)
+    , Cell(data.n, 1.0)
+    , Weight(data.N, 0.5)
+    , ReferenceNumber(data.N, -1)
   {
+    const std::size_t N = data.N, n = data.n;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      ReferenceNumber[data.References[k]] = int(k);
+    }
+    // Both weightings are explained at the top of the header; off, every term weighs 1
+    // (Cell 1, W 1/2) and the fits are the thesis' uniform stress.
+    if (cellWeights)
+    {
+      std::fill(Cell.begin(), Cell.end(), 0.0);
+      for (std::size_t j = 0; j < N; ++j)
+      {
+        Cell[data.NearestReference[j * NearestCount]] += double(n) / double(N);
+      }
+    }
+    if (errorWeights)
+    {
+      double total = 0;
+      for (std::size_t j = 0; j < N; ++j)
+      {
+        double meanSquare = 0;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          const double delta = data.ToReferences[j * n + k] * InvScale;
+          meanSquare += Cell[k] * delta * delta;
+        }
+        Weight[j] = meanSquare > 0 ? double(n) / meanSquare : 0.0;
+        total += Weight[j];
+      }
+      for (double& w : Weight)
+      {
+        w *= 0.5 * double(N) / total;
+      }
+    }
+    ReferenceWeight.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      ReferenceWeight[k] = Weight[data.References[k]];
+    }
   }
 
   // S_D of eq. 3.2 (the reference's own entry left out).
@@ -460,8 +503,9 @@ public:
           }
           const double delta = row[k] * InvScale;
           const double r = normalisedArc(X[j], refs[k]) - delta;
-          a += r * r;
-          b += delta * delta;
+          const double w = pairWeight(j, k);
+          a += w * r * r;
+          b += w * delta * delta;
         }
       }
       num[thread] += a;
@@ -527,11 +571,43 @@ public:
           [&](std::size_t k, SpherePoint& a, double& t, double& w) {
             a = refs[k];
             t = row[k] * InvScale;
-            w = 1;
+            w = pairWeight(j, k);
           },
           maxIterations);
       }
     }, 1024);
+  }
+
+  // After the weighted step 3 (CellWeights, ErrorWeights): each reference moves by the
+  // mean move of the non-reference surfels next to it on the eSIG. The references stay
+  // where step 1 put them, at the optimum of the uniform stress among themselves, while
+  // their neighbours go to the weighted optimum; left behind, they fold the faces around
+  // them (measured: blobby 0.20 % of the faces, 3:2:1 ellipsoid level 6 0.10 %, against
+  // 0 % carried along, or without the weights). Fitting each reference to the other
+  // references under the weights instead also unfolds them, but worsens eq. 3.3 against
+  // 1000 partners on camel, 0.1726 -> 0.1776.
+  void carryReferences(const std::vector<SpherePoint>& start)
+  {
+    for (std::size_t k = 0; k < Data.n; ++k)
+    {
+      const Index self = Data.References[k];
+      const Index v = Graph.internalId(self);
+      SpherePoint sum = SpherePoint::Zero();
+      int count = 0;
+      for (const Index* w = Graph.neighborsBegin(v); w != Graph.neighborsEnd(v); ++w)
+      {
+        const Index i = Graph.inputId(*w);
+        if (!Data.IsReference[i])
+        {
+          sum += X[i] - start[i];
+          ++count;
+        }
+      }
+      if (count > 0)
+      {
+        X[self] = SpherePoint((start[self] + sum / double(count)).normalized());
+      }
+    }
   }
 
   // First half of step 4: every free reference against all N surfels (the others held).
@@ -558,7 +634,9 @@ public:
           [&](std::size_t j, SpherePoint& a, double& t, double& w) {
             a = X[j];
             t = Data.ToReferences[j * n + k] * InvScale;
-            w = j == self ? 0.0 : (Data.IsReference[j] ? 2.0 : 1.0);
+            // A pair of references is in both of their rows.
+            w = j == self ? 0.0
+                          : pairWeight(j, k) + (Data.IsReference[j] ? pairWeight(self, std::size_t(ReferenceNumber[j])) : 0.0);
           },
           maxIterations);
       }
@@ -658,12 +736,12 @@ public:
             {
               a = refs[m];
               t = row[m] * InvScale;
-              w = 1;
+              w = pairWeight(j, m);
               return;
             }
             a = start[partner[m - n]];
             t = estimate[m - n];
-            w = partner[m - n] == j ? 0.0 : 1.0;
+            w = partner[m - n] == j ? 0.0 : Weight[j] + Weight[partner[m - n]];
           },
           2); // a few steps: each surfel starts near its optimum, and the rounds repeat
       }
@@ -682,6 +760,12 @@ public:
   }
 
 private:
+  // The weight of the term between surfel j and reference k: its cell's size times
+  // W_j + W_k (1 with both weightings off).
+  double pairWeight(std::size_t j, std::size_t k) const
+  {
+    return Cell[k] * (Weight[j] + ReferenceWeight[k]);
+  }
   std::vector<SpherePoint> referencePositions() const
   {
     std::vector<SpherePoint> refs(Data.n);
@@ -704,6 +788,10 @@ private:
   std::vector<SpherePoint>& X;
   const double InvScale;
   std::vector<char> Held;
+  std::vector<double> Cell;   // n: surfels nearest each reference, times n / N (mean 1)
+  std::vector<double> Weight; // N: W_j of eq. 3.3, mean 1/2
+  std::vector<int> ReferenceNumber; // N: k for reference k, else -1
+  std::vector<double> ReferenceWeight; // n: W of reference k
 };
 
 // S_C of eq. 3.1 over the references.
@@ -1445,10 +1533,15 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     // against the validation samples V (eq. 3.3 on fields apart from S_r) and undone,
     // ending the iteration, when it raised their error; rounds go on while the stress
     // and that error drop.
-    DenseRefinement refine(data, graph, x);
+    DenseRefinement refine(data, graph, x, o.CellWeights, o.ErrorWeights);
     if (o.Iterations > 0)
     {
+      const std::vector<SpherePoint> interpolated = x;
       refine.fitNonReferences(20); // step 3
+      if (o.CellWeights || o.ErrorWeights)
+      {
+        refine.carryReferences(interpolated);
+      }
     }
     double stress = refine.stress();
     double check = refine.validationError();

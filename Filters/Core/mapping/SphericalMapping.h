@@ -24,6 +24,20 @@
 //           the distances estimated through the references (triangle-inequality bounds
 //           from the matrix, so memory stays O(nN)); after steps 3-5, none when
 //           Iterations is 0; see SphericalMapping.cpp.
+// Weights in steps 3-6 (ours, Dense; CellWeights, ErrorWeights): the fits minimise the
+// expectation of eq. 3.3 over its random partners, the sum over pairs (i, j) of
+// (W_i + W_j) (d_ij - delta_ij)^2 with W_i = 1 / mean_j delta_ij^2 (eq. 3.3 divides each
+// surfel's sum by its sum of delta^2, and a pair counts in both surfels' sums), not the
+// uniform stress. The references stand for all surfels in those sums: farthest point
+// sampling spreads them by geodesic length, not by surfel count, so the terms of
+// reference k carry the number of surfels nearest it (its cell, times n / N), and W_i
+// is estimated from the matrix row with those cell weights. After step 3 each reference
+// moves by the mean move of its eSIG neighbours (see carryReferences). Measured, Dense
+// n = 100, eq. 3.3 against 1000 partners (against 100 the differences are within the
+// sampling noise), uniform -> weighted: bunny00 0.1776 -> 0.1766, camel 0.1742 -> 0.1726,
+// armadillo 0.1997 -> 0.1947, homer 0.1453 -> 0.1442, blobby 0.1398 -> 0.1387, 3:2:1
+// ellipsoid level 5 0.12376 -> 0.12362, level 6 0.12426 -> 0.12413; the cell weights
+// alone give most of it.
 // Steps 4-5 (then 3) repeat up to Iterations times, while the stress and the error of
 // eq. 3.3 against ValidationSampleCount held-out random surfels V (not in S_r; their
 // fields cost |V| more shortest-path runs) drop by more than Tolerance; a round that
@@ -86,6 +100,8 @@ struct SphericalMappingOptions
   int ValidationSampleCount = 16;  // Dense: |V|, the held-out check of the relaxation (0: none)
   int PartnerCount = 100;          // Dense step 6: random partners per surfel (0: no step 6)
   int PartnerRounds = 1;           // Dense step 6: rounds, each checked on V (one: 3.7 s on 134,345 surfels at load 4)
+  bool CellWeights = true;         // Dense steps 3-6: a reference's terms weigh the surfels nearest it (see the top)
+  bool ErrorWeights = true;        // Dense steps 3-6: a pair (i, j) weighs W_i + W_j (see the top)
   bool FoldRepair = false;         // after the last step, both methods; see repairFolds (off: it does not reach 1 %)
   int FoldRepairRounds = 3;        // guarded passes of the repair
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
