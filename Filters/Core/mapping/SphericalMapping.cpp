@@ -579,13 +579,15 @@ public:
   }
 
   // After the weighted step 3 (CellWeights, ErrorWeights): each reference moves by the
-  // mean move of the non-reference surfels next to it on the eSIG. The references stay
-  // where step 1 put them, at the optimum of the uniform stress among themselves, while
-  // their neighbours go to the weighted optimum; left behind, they fold the faces around
-  // them (measured: blobby 0.20 % of the faces, 3:2:1 ellipsoid level 6 0.10 %, against
-  // 0 % carried along, or without the weights). Fitting each reference to the other
-  // references under the weights instead also unfolds them, but worsens eq. 3.3 against
-  // 1000 partners on camel, 0.1726 -> 0.1776.
+  // mean move of the non-reference surfels next to it on the eSIG, then fits the other
+  // references under the weights (against their positions before this). The references
+  // stay where step 1 put them, at the optimum of the uniform stress among themselves,
+  // while their neighbours go to the weighted optimum; left behind, they fold the faces
+  // around them (measured: blobby 0.20 % of the faces, 3:2:1 ellipsoid level 6 0.10 %,
+  // against 0 % carried along). The carry alone still left a few faces at references
+  // folded under other seeds (blobby seed 2: 0.07 %, level 5 seed 3: 0.05 %; 0 % with the
+  // fit), and the fit alone cost eq. 3.3 on camel (1000 partners: 0.1776 against 0.1731
+  // with both; the carry alone 0.1726).
   void carryReferences(const std::vector<SpherePoint>& start)
   {
     for (std::size_t k = 0; k < Data.n; ++k)
@@ -608,6 +610,22 @@ public:
         X[self] = SpherePoint((start[self] + sum / double(count)).normalized());
       }
     }
+    const std::size_t n = Data.n;
+    const std::vector<SpherePoint> carried = referencePositions();
+    std::vector<SpherePoint> fitted = carried;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const Index self = Data.References[k];
+      fitPoint(
+        fitted[k], n,
+        [&](std::size_t m, SpherePoint& a, double& t, double& w) {
+          a = carried[m];
+          t = Data.BetweenReferences[k * n + m] * InvScale;
+          w = m == k ? 0.0 : pairWeight(self, m);
+        },
+        20);
+    }
+    setReferencePositions(fitted);
   }
 
   // First half of step 4: every free reference against all N surfels (the others held).
