@@ -81,6 +81,7 @@ vtkSphericalMapping::vtkSphericalMapping()
   this->Iterations = defaults.Iterations;
   this->Tolerance = defaults.Tolerance;
   this->FoldRepair = defaults.FoldRepair;
+  this->Bijective = defaults.Bijective;
 }
 
 vtkSphericalMapping::~vtkSphericalMapping() = default;
@@ -100,6 +101,7 @@ int vtkSphericalMapping::RequestData(
   options.Iterations = this->Iterations;
   options.Tolerance = this->Tolerance;
   options.FoldRepair = this->FoldRepair;
+  options.Bijective = this->Bijective;
 
   surfelkit::SphericalMappingResult result;
   try
@@ -173,4 +175,5 @@ void vtkSphericalMapping::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "FoldRepair: " << (this->FoldRepair ? "on" : "off") << "\n";
+  os << indent << "Bijective: " << (this->Bijective ? "on" : "off") << "\n";
 }

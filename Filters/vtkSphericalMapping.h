@@ -114,6 +114,21 @@ public:
   vtkBooleanMacro(FoldRepair, bool);
   ///@}
 
+  ///@{
+  /**
+   * Bijective mapping (default off; Dense, meshes only): instead of steps 3-6, a
+   * fold-free start (Tutte embedding lifted to the sphere) is fitted to the same distances
+   * by Gauss-Newton targets and per-vertex barrier steps that never turn a triangle over
+   * (surfelkit::bijectiveSphericalMap). The output has no folded face, at a higher error
+   * on limbed models (see the plugin documentation for figures). A point set without
+   * polygons is refused with an error (the start and the guard need triangles).
+   * FoldRepair is ignored when this is on.
+   */
+  vtkSetMacro(Bijective, bool);
+  vtkGetMacro(Bijective, bool);
+  vtkBooleanMacro(Bijective, bool);
+  ///@}
+
 protected:
   vtkSphericalMapping();
   ~vtkSphericalMapping() override;
@@ -126,6 +141,7 @@ protected:
   int Iterations;
   double Tolerance;
   bool FoldRepair;
+  bool Bijective;
 
 private:
   vtkSphericalMapping(const vtkSphericalMapping&) = delete;

@@ -3,7 +3,7 @@
 //
 //   BenchSphericalMapping [--meshes DIR] [--models a,b,...] [--runs METHOD:n,...] [--iterations K] [--validation K]
 //                         [--partners K] [--partner-rounds R] [--fold-repair on|off]
-//                         [--fold-repair-rounds R] [--quick] [--large] [--huge]
+//                         [--fold-repair-rounds R] [--bijective on|off] [--bijective-rounds R] [--quick] [--large] [--huge]
 //
 // Models: the closed meshes of DIR (libcgal-demo's data/meshes) turned into surfels at
 // their vertices (surfelsFromMesh: face-averaged normals, covering radii), skipped with
@@ -123,6 +123,8 @@ int Partners = SphericalMappingOptions().PartnerCount; // --partners
 int PartnerRounds = SphericalMappingOptions().PartnerRounds; // --partner-rounds
 bool FoldRepair = SphericalMappingOptions().FoldRepair; // --fold-repair on|off
 int FoldRepairRounds = SphericalMappingOptions().FoldRepairRounds; // --fold-repair-rounds
+bool Bijective = SphericalMappingOptions().Bijective; // --bijective on|off
+int BijectiveRounds = SphericalMappingOptions().BijectiveRounds; // --bijective-rounds
 
 // One mapping as a JSON object.
 std::string runJson(const Model& model, const Run& run)
@@ -135,6 +137,8 @@ std::string runJson(const Model& model, const Run& run)
   options.PartnerRounds = PartnerRounds;
   options.FoldRepair = FoldRepair;
   options.FoldRepairRounds = FoldRepairRounds;
+  options.Bijective = Bijective && model.Mesh.faceCount() > 0;
+  options.BijectiveRounds = BijectiveRounds;
   options.ReferenceCount = run.References;
   options.Seed = 1;
   MeshFaces faces;
@@ -160,6 +164,7 @@ std::string runJson(const Model& model, const Run& run)
       << ", \"n_used\": " << r.References.size() << ", \"rms_mapping_error\": " << r.RMSMappingError
       << ", \"stress\": " << r.Stress << ", \"folded_fraction\": " << r.FoldedFraction
       << ", \"fold_repaired\": " << (r.FoldRepaired ? "true" : "false")
+      << ", \"bijective\": " << (r.Bijective ? "true" : "false") << ", \"inverted_triangles\": " << r.InvertedTriangles
       << ", \"folded_fraction_before_repair\": " << r.FoldedFractionBeforeRepair
       << ", \"patches_reflected\": " << r.PatchesReflected
       << ", \"folded_face_fraction\": " << (folds.Faces ? double(folds.Folded) / double(folds.Faces) : -1.0)
@@ -279,6 +284,15 @@ int main(int argc, char* argv[])
     {
       FoldRepairRounds = std::stoi(argv[++i]);
     }
+    else if (a == "--bijective" && i + 1 < argc)
+    {
+      const std::string m = argv[++i];
+      Bijective = m == "on";
+    }
+    else if (a == "--bijective-rounds" && i + 1 < argc)
+    {
+      BijectiveRounds = std::stoi(argv[++i]);
+    }
     else if (a == "--iterations" && i + 1 < argc)
     {
       OuterIterations = std::stoi(argv[++i]);
@@ -297,7 +311,7 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--bijective on|off] [--bijective-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
       return 2;
     }
   }

@@ -54,6 +54,23 @@ repaired = np.asarray(skt.point_array(skt.fetch(SphericalMapping(Input=sphere, R
                                                                  FoldRepair=1), 0), "SphereCoordinates"))
 assert np.array_equal(repaired, coords)
 
+# Bijective (off by default) on a mesh: a triangulated sphere with a Radius array; no
+# triangle of the map turns over.
+mesh = Calculator(Input=Sphere(Radius=1.0, ThetaResolution=32, PhiResolution=17), ResultArrayName="Radius",
+                  Function="0.25")
+bijective = skt.fetch(SphericalMapping(Input=mesh, ReferenceCount=30, Seed=2, Bijective=1), 0)
+polys = bijective.GetPolys()
+assert polys.GetNumberOfCells() > 0
+tri = np.asarray(polys.GetConnectivityArray()).reshape(-1, 3)
+mapped = np.asarray(skt.point_array(bijective, "SphereCoordinates")).astype(float)
+a, b, c = mapped[tri[:, 0]], mapped[tri[:, 1]], mapped[tri[:, 2]]
+turn = np.einsum("ij,ij->i", a, np.cross(b, c))
+assert np.all(turn > 0) or np.all(turn < 0), (np.sum(turn > 0), np.sum(turn < 0))
+assert field(bijective, "RMSMappingError") < 0.05, field(bijective, "RMSMappingError")
+# A point set has no triangles for it: refused, with the reason.
+text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Bijective=1).UpdatePipeline())
+assert "Bijective needs a mesh" in text, text
+
 # The Elad-Kimmel baseline on a sphere is as good.
 square = skt.fetch(SphericalMapping(Input=sphere, Method="Square Interpolated", ReferenceCount=200), 0)
 assert field(square, "RMSMappingError") < 0.03, field(square, "RMSMappingError")

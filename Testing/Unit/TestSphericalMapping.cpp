@@ -9,6 +9,7 @@
 #include "mapping/SphericalMapping.h"
 #include "mapping/SphericalStress.h"
 #include "surfaces/AnalyticSurfaces.h"
+#include "surfaces/MeshSurfels.h"
 
 #include <gtest/gtest.h>
 
@@ -567,4 +568,80 @@ TEST(SphericalMapping, FoldRepairTurnsAMirroredCapBack)
   const std::vector<float> before = turned;
   EXPECT_EQ(repairFolds(graph, sphere.view(), turned), 0u);
   EXPECT_EQ(turned, before);
+}
+
+namespace
+{
+// A sphere with two long ears (radial bumps of height 2.5 around two axes 50 degrees
+// apart), its triangulation kept: the stress maps an ear as its mirror image (the
+// unconstrained map folds), a shape like bunny00's ears in 2,562 vertices.
+SurfelSet earedSphere()
+{
+  SurfelSet mesh = makeSphere(4);
+  const Eigen::Vector3d axes[2] = { Eigen::Vector3d(std::sin(0.44), 0, std::cos(0.44)),
+    Eigen::Vector3d(-std::sin(0.44), 0, std::cos(0.44)) };
+  for (std::size_t i = 0; i < mesh.size(); ++i)
+  {
+    const Eigen::Vector3d p = point(mesh.points, i).normalized();
+    double r = 1;
+    for (const auto& axis : axes)
+    {
+      r += 2.5 * std::exp(-(1 - p.dot(axis)) / 0.02);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      mesh.points[3 * i + c] = float(r * p[c]);
+    }
+  }
+  SurfelSet surfels = surfelsFromMesh(mesh);
+  surfels.faceOffsets = mesh.faceOffsets;
+  surfels.faceIndices = mesh.faceIndices;
+  return surfels;
+}
+} // namespace
+
+TEST(SphericalMapping, BijectiveLeavesNoFoldedFaceWhereTheStressFolds)
+{
+  const SurfelSet ears = earedSphere();
+  const MeshFaces faces = facesOf(ears);
+  SphericalMappingOptions o = denseOptions(50);
+  const SphericalMappingResult free = sphericalMapping(ears.view(), o, {}, &faces);
+  // Measured: 322 of 5,120 faces folded, RMS 0.292 (the ears mirrored).
+  EXPECT_GT(foldedFaces(faces, free.SphereCoordinates).Folded, 100u);
+  o.Bijective = true;
+  const SphericalMappingResult bijective = sphericalMapping(ears.view(), o, {}, &faces);
+  EXPECT_TRUE(bijective.Bijective);
+  expectTrianglesAgree(ears, bijective.SphereCoordinates);
+  EXPECT_EQ(bijective.InvertedTriangles, 0u);
+  // Measured 0.169: here the fold-free map fits the distances better than the folded one.
+  EXPECT_LT(bijective.RMSMappingError, free.RMSMappingError);
+  EXPECT_LT(bijective.RMSMappingError, 0.2);
+  EXPECT_GT(closestPairOverSpacing(bijective.SphereCoordinates), 1e-4);
+
+  // Bit-reproducible: the colour classes make the sweeps independent of the threads.
+  const SphericalMappingResult again = sphericalMapping(ears.view(), o, {}, &faces);
+  EXPECT_EQ(again.SphereCoordinates, bijective.SphereCoordinates);
+  EXPECT_EQ(again.RMSMappingError, bijective.RMSMappingError);
+}
+
+TEST(SphericalMapping, BijectiveRefusesPointSetsAndTheBaseline)
+{
+  const SurfelSet ellipsoid = makeEllipsoid(3, 3, 2, 1);
+  SphericalMappingOptions o = denseOptions(20);
+  o.Bijective = true;
+  try
+  {
+    sphericalMapping(ellipsoid.view(), o); // no faces given: a point set
+    FAIL() << "a point set was mapped bijectively";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("Bijective needs a mesh"), std::string::npos) << e.what();
+  }
+  const MeshFaces faces = facesOf(ellipsoid);
+  o.Method = SphericalMappingMethod::SquareInterpolated;
+  EXPECT_THROW(sphericalMapping(ellipsoid.view(), o, {}, &faces), Error);
+  o.Method = SphericalMappingMethod::Dense;
+  o.BijectiveRounds = 0;
+  EXPECT_THROW(sphericalMapping(ellipsoid.view(), o, {}, &faces), Error);
 }

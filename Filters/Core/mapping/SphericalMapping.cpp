@@ -5,6 +5,7 @@
 #include "common/Parallel.h"
 #include "common/Validate.h"
 #include "graph/ShortestPaths.h"
+#include "mapping/BijectiveRefinement.h"
 #include "mapping/SphericalStress.h"
 
 #include <Eigen/Dense>
@@ -65,6 +66,14 @@ void checkOptions(const SphericalMappingOptions& o)
   if (o.Iterations < 0)
   {
     fail("Iterations must not be negative, got " + std::to_string(o.Iterations) + ".");
+  }
+  if (o.Bijective && o.Method != SphericalMappingMethod::Dense)
+  {
+    fail("Bijective works with Method Dense only (it fits the n x N distances of the dense method).");
+  }
+  if (o.BijectiveRounds < 1)
+  {
+    fail("BijectiveRounds must be at least 1, got " + std::to_string(o.BijectiveRounds) + ".");
   }
   if (!(o.Tolerance >= 0) || !std::isfinite(o.Tolerance))
   {
@@ -1370,6 +1379,11 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   {
     requireGenusZeroMesh(surfels.count, *faces);
   }
+  else if (o.Bijective)
+  {
+    throw Error(std::string(Who) + ": Bijective needs a mesh (surfels at its vertices, with its faces): its fold-free "
+      "start and its orientation guard work on triangles, and a point set has none. Switch Bijective off for point sets.");
+  }
   const SurfelGraph graph = SurfelGraph::build(surfels, o.Graph, report(0.0, 0.05));
   if (graph.componentCount() != 1)
   {
@@ -1446,7 +1460,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     // ending the iteration, when it raised their error; rounds go on while the stress
     // and that error drop.
     DenseRefinement refine(data, graph, x);
-    if (o.Iterations > 0)
+    if (o.Iterations > 0 && !o.Bijective)
     {
       refine.fitNonReferences(20); // step 3
     }
@@ -1469,7 +1483,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       rejected = true;
       return true;
     };
-    for (int it = 0; it < o.Iterations; ++it)
+    for (int it = 0; it < (o.Bijective ? 0 : o.Iterations); ++it)
     {
       before = x;
       refine.fitReferences(2); // step 4
@@ -1500,7 +1514,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     clock.lap("steps3to5");
     // Step 6, each round checked on V like the relaxation; not with Iterations 0, which
     // stops after step 2.
-    for (int round = 0; o.Iterations > 0 && round < o.PartnerRounds && o.PartnerCount > 0; ++round)
+    for (int round = 0; !o.Bijective && o.Iterations > 0 && round < o.PartnerRounds && o.PartnerCount > 0; ++round)
     {
       before = x;
       refine.fitPartners(o.PartnerCount, o.Seed * 0x100000001b3ull + std::uint64_t(round));
@@ -1514,7 +1528,35 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       result.ValidationError = check;
     }
     clock.lap("step6");
-    if (o.FoldRepair)
+    if (o.Bijective)
+    {
+      // Replaces steps 3-6, whose folded optimum it cannot start from (the stress would
+      // have to unfold ears and limbs through their rims); FoldRepair has nothing to do.
+      BijectiveProblem problem;
+      problem.N = N;
+      problem.n = n;
+      problem.References = data.References.data();
+      problem.ToReferences = data.ToReferences.data();
+      problem.Scale = data.Scale;
+      problem.Points = surfels.points;
+      problem.FaceOffsets = faces ? faces->Offsets : nullptr;
+      problem.FaceIndices = faces ? faces->Indices : nullptr;
+      problem.FaceCount = faces ? faces->FaceCount : 0;
+      BijectiveOptions bo;
+      bo.Rounds = o.BijectiveRounds;
+      bo.PartnerCount = o.PartnerCount;
+      bo.Seed = o.Seed * 0x100000001b3ull;
+      x = bijectiveSphericalMap(problem, bo, report(0.62, 0.99)).X;
+      for (auto& p : x)
+      {
+        p = SpherePoint(p.cast<float>().cast<double>());
+      }
+      result.Bijective = true;
+      result.InvertedTriangles = countInvertedTriangles(problem, x);
+      result.ValidationError = refine.validationError();
+      clock.lap("bijective");
+    }
+    else if (o.FoldRepair)
     {
       // Untangling only, as for the baseline: proposals from step 4's fits, tried first,
       // gained nothing in eq. 3.3 under the guard (bunny00 .2260 vs .2262) and left

@@ -88,6 +88,8 @@ struct SphericalMappingOptions
   int PartnerRounds = 1;           // Dense step 6: rounds, each checked on V (one: 3.7 s on 134,345 surfels at load 4)
   bool FoldRepair = false;         // after the last step, both methods; see repairFolds (off: it does not reach 1 %)
   int FoldRepairRounds = 3;        // guarded passes of the repair
+  bool Bijective = false;          // Dense, meshes only: a fold-free map instead of steps 3-6 (BijectiveRefinement.h)
+  int BijectiveRounds = 15;        // its target updates
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
   SurfelGraphOptions Graph;
@@ -134,6 +136,8 @@ struct SphericalMappingResult
   bool FoldRepaired = false;         // the repair ran
   double FoldedFractionBeforeRepair = 0; // folded surfels before it (= FoldedFraction without it)
   std::size_t PatchesReflected = 0;  // mirrored patches it turned back
+  bool Bijective = false;            // the bijective mode ran
+  std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way in the float output (0 expected)
   // Wall-clock seconds per stage, in order ("graph", "distances", "step1", ...).
   std::vector<std::pair<std::string, double>> Seconds;
 };

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// A fold-free (bijective) spherical map of a closed genus-0 triangle mesh that fits the
+// same distances as the Dense stress (SphericalMapping's Bijective option; not in the
+// thesis).
+//
+// The stress of eqs. 3.2/3.3 sees only distances, so it cannot tell a patch from its
+// mirror image: ears and limbs come out mirrored, folded over their rims (bunny00 20 %
+// of the faces, camel 48 %). Here orientation is a constraint instead:
+//   1. Start: the Tutte embedding (uniform weights) of the mesh minus one triangle into
+//      a triangle in the plane, lifted to the sphere by inverse stereographic
+//      projection, then Moebius-centred (the vertex mean moved to the centre). Each of
+//      the three keeps every face turned the same way, so the start is fold-free.
+//   2. Rounds. Each vertex gets a target: one damped Gauss-Newton step from its
+//      position on its share of the stress (non-reference vertices: their n reference
+//      distances plus PartnerCount partners whose distances are estimated through the
+//      references, as in step 6; references: their column, every stride-th vertex so
+//      that at most 4,096 terms), with the Gauss-Newton matrix as the local model of
+//      that share. The moves toward the targets are averaged over mesh neighbours
+//      (estimation errors scatter them, see step 6).
+//   3. Within a round, Gauss-Seidel sweeps over the vertices, one colour class at a
+//      time (vertices of one colour share no face, so they move in parallel and the
+//      result does not depend on the threads): each vertex minimises its quadratic
+//      model plus the barrier -mu sum log det(x, a, b) over its incident faces (a, b
+//      the face's other vertices, det > 0 for a correctly turned spherical triangle),
+//      by Newton steps in its tangent plane. det(x, a, b) is linear in the tangent
+//      offset of x, so each face is a half-plane there and the feasible set is the
+//      1-ring's kernel, a convex polygon: the largest step that keeps every face
+//      turned correctly is exact, and no face ever inverts. mu is set per vertex from
+//      its model and its edge lengths (see the .cpp) and falls over the rounds.
+//   Every face also keeps det >= MinimumArea times its longest edge (or half its
+//   current value, if it started below), so that rounding the result to float (the
+//   output) does not flip it either.
+#include "mapping/SphericalStress.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace surfelkit
+{
+struct BijectiveProblem
+{
+  std::size_t N = 0, n = 0;                  // vertices, references
+  const std::uint32_t* References = nullptr; // n vertex ids
+  const float* ToReferences = nullptr;       // N x n geodesic lengths, vertex-major
+  double Scale = 1;                          // the length that maps to normalised arc 1
+  const float* Points = nullptr;             // 3N vertex positions (the start's weights)
+  // Mesh faces (polygons split into fans from their first vertex), consistently
+  // oriented, closed, genus 0 (the caller checks).
+  const std::int64_t* FaceOffsets = nullptr; // FaceCount + 1
+  const std::int64_t* FaceIndices = nullptr;
+  std::size_t FaceCount = 0;
+};
+
+struct BijectiveOptions
+{
+  int Rounds = 15;          // target updates
+  int SweepsPerRound = 8;   // Gauss-Seidel sweeps toward one set of targets
+  int PartnerCount = 100;   // estimated-distance partners per non-reference vertex
+  int SmoothingPasses = 3;  // averaging of the moves over mesh neighbours
+  double BarrierStart = 0.3;  // mu factor of the first round ...
+  double BarrierEnd = 1e-3;   // ... and of the last (geometric in between)
+  double MinimumArea = 2e-6;  // det floor per unit longest edge (float safety: rounding moves a point by 6e-8)
+  std::uint64_t Seed = 0;     // partners
+};
+
+struct BijectiveResult
+{
+  std::vector<SpherePoint> X;       // N unit vectors, fold-free
+  std::size_t Triangles = 0;
+  std::size_t FoldedAtStart = 0;    // triangles not turned the majority way by the start (0 expected)
+  std::size_t BelowFloorAtStart = 0; // triangles of the start under the det floor (crushed)
+  int Colours = 0;
+  double StartSeconds = 0;
+};
+
+// Throws surfelkit::Error when the faces are missing or not triangulable, or the start's
+// linear solve fails. progress gets fractions in [0, 1].
+BijectiveResult bijectiveSphericalMap(const BijectiveProblem& problem, const BijectiveOptions& options,
+  const std::function<void(double)>& progress = {});
+
+// Triangles whose image on the sphere is turned against the majority, or degenerate,
+// computed in double from the given (e.g. float-rounded) coordinates.
+std::size_t countInvertedTriangles(const BijectiveProblem& problem, const std::vector<SpherePoint>& x);
+} // namespace surfelkit
