@@ -21,7 +21,9 @@
 // Dense:100,SquareInterpolated:5000). --iterations and --validation set the Dense
 // options Iterations and ValidationSampleCount (0: the relaxation unchecked), --partners
 // and --partner-rounds PartnerCount and PartnerRounds (step 6; 0: none, for before/after). --quick: one
-// small ellipsoid, two runs. Prints one JSON object; progress to stderr.
+// small ellipsoid, two runs. --bijective on runs the Bijective mode on every model with
+// faces (the meshes, and the generated ellipsoids, which then get their triangulation;
+// --bijective-rounds sets BijectiveRounds). Prints one JSON object; progress to stderr.
 #include "common/Error.h"
 #include "graph/SurfelGraph.h"
 #include "io/OffIO.h"
@@ -330,6 +332,10 @@ int main(int argc, char* argv[])
       if (name.rfind(generated, 0) == 0)
       {
         Model m{ name, makeEllipsoid(std::stoi(name.substr(generated.size())), 1.5, 1.0, 0.5), {} };
+        if (Bijective)
+        {
+          m.Mesh = m.Surfels; // its triangulation: the bijective mode needs it
+        }
         rows.push_back(modelJson(m, table, false));
       }
       else if (!meshDir.empty())

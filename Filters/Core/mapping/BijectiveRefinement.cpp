@@ -346,6 +346,7 @@ std::size_t countInvertedTriangles(const BijectiveProblem& problem, const std::v
 BijectiveResult bijectiveSphericalMap(
   const BijectiveProblem& problem, const BijectiveOptions& o, const std::function<void(double)>& progress)
 {
+
   const auto clockStart = std::chrono::steady_clock::now();
   const std::size_t N = problem.N, n = problem.n;
   const std::vector<Triangle> tris = triangles(problem);
@@ -416,6 +417,7 @@ BijectiveResult bijectiveSphericalMap(
     }
   }, 256);
 
+  const std::size_t stride = std::size_t(std::max(1, o.TermStride));
   std::vector<Model> model(N);
   std::vector<SpherePoint> snapshot, move(N), averaged(N);
   const int rounds = std::max(1, o.Rounds);
@@ -449,17 +451,25 @@ BijectiveResult bijectiveSphericalMap(
           const float* row = &problem.ToReferences[j * n];
           const std::uint32_t* mine = &partner[j * P];
           const float* estimate = &partnerDistance[j * P];
+          // One in TermStride of the terms per round, rotating with the round and the
+          // vertex, at weight TermStride (the rounds repeat; the model is a sum).
+          const std::size_t phase = (std::size_t(round) + j) % stride;
           pointStress(snapshot[j], n + P, [&](std::size_t m, SpherePoint& a, double& t, double& w) {
+            if (m % stride != phase)
+            {
+              w = 0;
+              return;
+            }
             if (m < n)
             {
               a = snapshot[problem.References[m]];
               t = row[m] * inv;
-              w = 1;
+              w = double(stride);
               return;
             }
             a = snapshot[mine[m - n]];
             t = estimate[m - n];
-            w = t < 0 ? 0.0 : 1.0;
+            w = t < 0 ? 0.0 : double(stride);
           }, e1, e2, &g, &h);
         }
         // Levenberg damping keeps the step inside the model's reach where the terms
@@ -493,122 +503,206 @@ BijectiveResult bijectiveSphericalMap(
     {
       model[j].Target = (snapshot[j] + move[j]).normalized();
     }
+    if (o.CoherentMoves)
+    {
+      // All vertices jump toward their targets at once (the averaged moves are smooth, so
+      // a crushed part opens in one go instead of a ring per sweep); the vertices of any
+      // triangle that would fall under its floor halve their steps, until none does
+      // (all steps 0 is the fold-free position itself, so this ends).
+      std::vector<double> floorOf(tris.size());
+      for (std::size_t f = 0; f < tris.size(); ++f)
+      {
+        const SpherePoint &a = x[tris[f][0]], &b = x[tris[f][1]], &c = x[tris[f][2]];
+        const double required = 0.5 * o.MinimumArea * std::max({(a - b).norm(), (b - c).norm(), (c - a).norm()});
+        const double d = det3(a, b, c);
+        floorOf[f] = d >= required ? required : (d > 0 ? (1 - 1e-3) * d : d);
+      }
+      std::vector<double> alpha(N, 1.0);
+      std::vector<SpherePoint> trial(N);
+      std::vector<char> flagged(N);
+      for (int attempt = 0; attempt < 40; ++attempt)
+      {
+        for (std::size_t v = 0; v < N; ++v)
+        {
+          trial[v] = alpha[v] > 0 ? SpherePoint((x[v] + alpha[v] * (model[v].Target - x[v])).normalized()) : x[v];
+        }
+        std::fill(flagged.begin(), flagged.end(), 0);
+        bool any = false;
+        for (std::size_t f = 0; f < tris.size(); ++f)
+        {
+          const Triangle& tri = tris[f];
+          if (alpha[tri[0]] == 0 && alpha[tri[1]] == 0 && alpha[tri[2]] == 0)
+          {
+            continue;
+          }
+          if (!(det3(trial[tri[0]], trial[tri[1]], trial[tri[2]]) >= floorOf[f]))
+          {
+            flagged[tri[0]] = flagged[tri[1]] = flagged[tri[2]] = 1;
+            any = true;
+          }
+        }
+        if (!any)
+        {
+          x.swap(trial);
+          break;
+        }
+        for (std::size_t v = 0; v < N; ++v)
+        {
+          if (flagged[v])
+          {
+            alpha[v] = (alpha[v] < 1.0 / 64 || attempt >= 30) ? 0.0 : 0.5 * alpha[v];
+          }
+        }
+      }
+    }
 
     const double beta = o.BarrierStart *
       std::pow(o.BarrierEnd / o.BarrierStart, rounds > 1 ? double(round) / double(rounds - 1) : 1.0);
-    for (int sweep = 0; sweep < o.SweepsPerRound; ++sweep)
+    auto sweepOver = [&](const std::vector<std::vector<std::uint32_t>>& sets) {
+    for (const auto& cls : sets)
     {
-      for (const auto& cls : classes)
-      {
-        parallelChunks(cls.size(), [&](std::size_t begin, std::size_t end, unsigned) {
-          std::vector<Eigen::Vector2d> grad;
-          std::vector<double> c0, floor;
-          for (std::size_t q = begin; q < end; ++q)
+      parallelChunks(cls.size(), [&](std::size_t begin, std::size_t end, unsigned) {
+        std::vector<Eigen::Vector2d> grad;
+        std::vector<double> c0, floor;
+        for (std::size_t q = begin; q < end; ++q)
+        {
+          const std::uint32_t v = cls[q];
+          const SpherePoint xv = x[v];
+          SpherePoint e1, e2;
+          tangentBasis(xv, e1, e2);
+          Eigen::Matrix<double, 3, 2> basis;
+          basis.col(0) = e1;
+          basis.col(1) = e2;
+          const Model& mv = model[v];
+          const Eigen::Matrix2d hq = basis.transpose() * mv.Q * basis;
+          const Eigen::Vector2d gq0 = basis.transpose() * (mv.Q * (xv - mv.Target));
+          // Faces as half-planes of the tangent offset d: det(xv + E d, a, b) = c + grad . d.
+          const std::size_t faces = inc.Offsets[v + 1] - inc.Offsets[v];
+          grad.resize(faces);
+          c0.resize(faces);
+          floor.resize(faces);
+          double edge2 = 0;
+          for (std::size_t i = 0; i < faces; ++i)
           {
-            const std::uint32_t v = cls[q];
-            const SpherePoint xv = x[v];
-            SpherePoint e1, e2;
-            tangentBasis(xv, e1, e2);
-            Eigen::Matrix<double, 3, 2> basis;
-            basis.col(0) = e1;
-            basis.col(1) = e2;
-            const Model& mv = model[v];
-            const Eigen::Matrix2d hq = basis.transpose() * mv.Q * basis;
-            const Eigen::Vector2d gq0 = basis.transpose() * (mv.Q * (xv - mv.Target));
-            // Faces as half-planes of the tangent offset d: det(xv + E d, a, b) = c + grad . d.
-            const std::size_t faces = inc.Offsets[v + 1] - inc.Offsets[v];
-            grad.resize(faces);
-            c0.resize(faces);
-            floor.resize(faces);
-            double edge2 = 0;
+            const auto& ab = inc.Others[inc.Offsets[v] + i];
+            const SpherePoint& a = x[ab[0]];
+            const SpherePoint& b = x[ab[1]];
+            const SpherePoint normal = a.cross(b);
+            grad[i] = Eigen::Vector2d(e1.dot(normal), e2.dot(normal));
+            c0[i] = xv.dot(normal);
+            const double longest = std::max({(xv - a).norm(), (xv - b).norm(), (a - b).norm()});
+            // Half the floor, so that a face just above it (the normalisation of the
+            // previous step shrinks det by |p| >= 1) is not taken for a crushed one;
+            // a face under it (crushed in the start) may not shrink at all.
+            const double required = 0.5 * o.MinimumArea * longest;
+            floor[i] = c0[i] >= required ? required : (c0[i] > 0 ? (1 - 1e-3) * c0[i] : c0[i] - required);
+            edge2 += normal.squaredNorm();
+          }
+          // mu: the barrier's push mu / h (h the distance to a face's line) balances the
+          // model's pull 0.5 tr(H) D at h = beta * l for a target D = l away, l the
+          // edge length (|a x b| ~ l).
+          const double mu = beta * 0.5 * hq.trace() * edge2 / double(faces);
+          auto energy = [&](const Eigen::Vector2d& d, bool& feasible) {
+            double e = gq0.dot(d) + 0.5 * d.dot(hq * d);
+            feasible = true;
             for (std::size_t i = 0; i < faces; ++i)
             {
-              const auto& ab = inc.Others[inc.Offsets[v] + i];
-              const SpherePoint& a = x[ab[0]];
-              const SpherePoint& b = x[ab[1]];
-              const SpherePoint normal = a.cross(b);
-              grad[i] = Eigen::Vector2d(e1.dot(normal), e2.dot(normal));
-              c0[i] = xv.dot(normal);
-              const double longest = std::max({(xv - a).norm(), (xv - b).norm(), (a - b).norm()});
-              // Half the floor, so that a face just above it (the normalisation of the
-              // previous step shrinks det by |p| >= 1) is not taken for a crushed one;
-              // a face under it (crushed in the start) may not shrink at all.
-              const double required = 0.5 * o.MinimumArea * longest;
-              floor[i] = c0[i] >= required ? required : (c0[i] > 0 ? (1 - 1e-3) * c0[i] : c0[i] - required);
-              edge2 += normal.squaredNorm();
+              const double slack = c0[i] + grad[i].dot(d) - floor[i];
+              if (!(slack > 0))
+              {
+                feasible = false;
+                return 0.0;
+              }
+              e -= mu * std::log(slack);
             }
-            // mu: the barrier's push mu / h (h the distance to a face's line) balances the
-            // model's pull 0.5 tr(H) D at h = beta * l for a target D = l away, l the
-            // edge length (|a x b| ~ l).
-            const double mu = beta * 0.5 * hq.trace() * edge2 / double(faces);
-            auto energy = [&](const Eigen::Vector2d& d, bool& feasible) {
-              double e = gq0.dot(d) + 0.5 * d.dot(hq * d);
-              feasible = true;
-              for (std::size_t i = 0; i < faces; ++i)
-              {
-                const double slack = c0[i] + grad[i].dot(d) - floor[i];
-                if (!(slack > 0))
-                {
-                  feasible = false;
-                  return 0.0;
-                }
-                e -= mu * std::log(slack);
-              }
-              return e;
-            };
-            Eigen::Vector2d d = Eigen::Vector2d::Zero();
-            bool feasible = true;
-            double e = energy(d, feasible);
-            if (!feasible)
-            {
-              continue; // a face already under its floor: leave the vertex where it is
-            }
-            for (int it = 0; it < 8; ++it)
-            {
-              Eigen::Vector2d g = gq0 + hq * d;
-              Eigen::Matrix2d h = hq;
-              for (std::size_t i = 0; i < faces; ++i)
-              {
-                const double slack = c0[i] + grad[i].dot(d) - floor[i];
-                g -= (mu / slack) * grad[i];
-                h += (mu / (slack * slack)) * grad[i] * grad[i].transpose();
-              }
-              const Eigen::Vector2d step = -(h.inverse() * g);
-              if (!step.allFinite())
-              {
-                break;
-              }
-              // The largest step that keeps every face above its floor (the kernel).
-              double alpha = 1.0;
-              for (std::size_t i = 0; i < faces; ++i)
-              {
-                const double rate = grad[i].dot(step);
-                if (rate < 0)
-                {
-                  alpha = std::min(alpha, 0.95 * (c0[i] + grad[i].dot(d) - floor[i]) / -rate);
-                }
-              }
-              const double slope = g.dot(step);
-              bool accepted = false;
-              for (int halving = 0; halving < 20 && !accepted; ++halving, alpha *= 0.5)
-              {
-                bool ok = false;
-                const double trial = energy(d + alpha * step, ok);
-                if (ok && trial <= e + 1e-4 * alpha * slope)
-                {
-                  d += alpha * step;
-                  e = trial;
-                  accepted = true;
-                }
-              }
-              if (!accepted || alpha * step.norm() < 1e-12)
-              {
-                break;
-              }
-            }
-            x[v] = (xv + basis * d).normalized();
+            return e;
+          };
+          Eigen::Vector2d d = Eigen::Vector2d::Zero();
+          bool feasible = true;
+          double e = energy(d, feasible);
+          if (!feasible)
+          {
+            continue; // a face already under its floor: leave the vertex where it is
           }
-        }, 512);
+          for (int it = 0; it < 8; ++it)
+          {
+            Eigen::Vector2d g = gq0 + hq * d;
+            Eigen::Matrix2d h = hq;
+            for (std::size_t i = 0; i < faces; ++i)
+            {
+              const double slack = c0[i] + grad[i].dot(d) - floor[i];
+              g -= (mu / slack) * grad[i];
+              h += (mu / (slack * slack)) * grad[i] * grad[i].transpose();
+            }
+            const Eigen::Vector2d step = -(h.inverse() * g);
+            if (!step.allFinite())
+            {
+              break;
+            }
+            // The largest step that keeps every face above its floor (the kernel).
+            double alpha = 1.0;
+            for (std::size_t i = 0; i < faces; ++i)
+            {
+              const double rate = grad[i].dot(step);
+              if (rate < 0)
+              {
+                alpha = std::min(alpha, 0.95 * (c0[i] + grad[i].dot(d) - floor[i]) / -rate);
+              }
+            }
+            const double slope = g.dot(step);
+            bool accepted = false;
+            for (int halving = 0; halving < 20 && !accepted; ++halving, alpha *= 0.5)
+            {
+              bool ok = false;
+              const double trial = energy(d + alpha * step, ok);
+              if (ok && trial <= e + 1e-4 * alpha * slope)
+              {
+                d += alpha * step;
+                e = trial;
+                accepted = true;
+              }
+            }
+            if (!accepted || alpha * step.norm() < 1e-12)
+            {
+              break;
+            }
+          }
+          x[v] = (xv + basis * d).normalized();
+        }
+      }, 512);
+    }
+    };
+    for (int sweep = 0; sweep < o.SweepsPerRound; ++sweep)
+    {
+      sweepOver(classes);
+    }
+
+    // Crushed parts (limbs squeezed by the harmonic start) open by about one ring of
+    // vertices per sweep: their vertices get more sweeps, which cost little as they are few.
+    if (o.CrushedSweeps > 0)
+    {
+      // det is twice the area of a small triangle; the mean area is 4 pi / triangles.
+      const double crushedDet = o.CrushedFraction * 8 * M_PI / double(tris.size());
+      std::vector<std::vector<std::uint32_t>> crushed(classes.size());
+      for (std::size_t c = 0; c < classes.size(); ++c)
+      {
+        for (std::uint32_t v : classes[c])
+        {
+          for (std::size_t i = inc.Offsets[v]; i < inc.Offsets[v + 1]; ++i)
+          {
+            const SpherePoint& a = x[inc.Others[i][0]];
+            const SpherePoint& b = x[inc.Others[i][1]];
+            if (det3(x[v], a, b) < crushedDet)
+            {
+              crushed[c].push_back(v);
+              break;
+            }
+          }
+        }
+      }
+      for (int sweep = 0; sweep < o.CrushedSweeps; ++sweep)
+      {
+        sweepOver(crushed);
       }
     }
     if (progress)

@@ -56,9 +56,13 @@ struct BijectiveProblem
 
 struct BijectiveOptions
 {
-  int Rounds = 15;          // target updates
-  int SweepsPerRound = 8;   // Gauss-Seidel sweeps toward one set of targets
-  int PartnerCount = 100;   // estimated-distance partners per non-reference vertex
+  int Rounds = 30;          // target updates
+  int SweepsPerRound = 3;   // Gauss-Seidel sweeps toward one set of targets
+  bool CoherentMoves = true; // all vertices toward their targets at once, guarded, before the sweeps
+  int CrushedSweeps = 20;   // extra sweeps per round over the vertices of crushed triangles ...
+  double CrushedFraction = 1e-3; // ... those smaller than this fraction of the mean triangle
+  int TermStride = 2;       // non-references use every TermStride-th term per round (rotating)
+  int PartnerCount = 50;    // estimated-distance partners per non-reference vertex
   int SmoothingPasses = 3;  // averaging of the moves over mesh neighbours
   double BarrierStart = 0.3;  // mu factor of the first round ...
   double BarrierEnd = 1e-3;   // ... and of the last (geometric in between)

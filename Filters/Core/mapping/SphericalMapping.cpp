@@ -1544,7 +1544,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       problem.FaceCount = faces ? faces->FaceCount : 0;
       BijectiveOptions bo;
       bo.Rounds = o.BijectiveRounds;
-      bo.PartnerCount = o.PartnerCount;
+      bo.PartnerCount = std::min(bo.PartnerCount, o.PartnerCount); // 0 switches partners off, as for step 6
       bo.Seed = o.Seed * 0x100000001b3ull;
       x = bijectiveSphericalMap(problem, bo, report(0.62, 0.99)).X;
       for (auto& p : x)

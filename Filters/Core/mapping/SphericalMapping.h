@@ -89,7 +89,7 @@ struct SphericalMappingOptions
   bool FoldRepair = false;         // after the last step, both methods; see repairFolds (off: it does not reach 1 %)
   int FoldRepairRounds = 3;        // guarded passes of the repair
   bool Bijective = false;          // Dense, meshes only: a fold-free map instead of steps 3-6 (BijectiveRefinement.h)
-  int BijectiveRounds = 15;        // its target updates
+  int BijectiveRounds = 30;        // its target updates
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
   SurfelGraphOptions Graph;
