@@ -119,8 +119,9 @@ public:
    * Bijective mapping (default off; Dense, meshes only): instead of steps 3-6, a
    * fold-free start (Tutte embedding lifted to the sphere) is fitted to the same distances
    * by Gauss-Newton targets and per-vertex barrier steps that never turn a triangle over
-   * (surfelkit::bijectiveSphericalMap). The output has no folded face, at a higher error
-   * on limbed models (see the plugin documentation for figures). A point set without
+   * (surfelkit::bijectiveSphericalMap). Faces fold only where the start crushed them
+   * below float precision (camel 0.19 %, bunny00, armadillo, homer, blobby 0 %), at a
+   * higher error on limbed models (bunny00 0.186 against 0.180, homer 0.206 against 0.151). A point set without
    * polygons is refused with an error (the start and the guard need triangles).
    * FoldRepair is ignored when this is on.
    */

@@ -9,15 +9,20 @@
 // of the faces, camel 48 %). Here orientation is a constraint instead:
 //   1. Start: the Tutte embedding (uniform weights) of the mesh minus one triangle into
 //      a triangle in the plane, lifted to the sphere by inverse stereographic
-//      projection, then Moebius-centred (the vertex mean moved to the centre). Each of
-//      the three keeps every face turned the same way, so the start is fold-free.
+//      projection, then Moebius-centred (the vertex mean moved to the centre), the
+//      centring redone with a guard if it turned any triangle (see moebiusCentre).
+//      The start is fold-free but, being nearly conformal, crushes limbs: camel has
+//      3,135 of its 19,536 triangles under the float floor below.
 //   2. Rounds. Each vertex gets a target: one damped Gauss-Newton step from its
 //      position on its share of the stress (non-reference vertices: their n reference
 //      distances plus PartnerCount partners whose distances are estimated through the
-//      references, as in step 6; references: their column, every stride-th vertex so
-//      that at most 4,096 terms), with the Gauss-Newton matrix as the local model of
-//      that share. The moves toward the targets are averaged over mesh neighbours
-//      (estimation errors scatter them, see step 6).
+//      references, as in step 6, one in TermStride of these terms per round, rotating;
+//      references: their column, every stride-th vertex so that at most 4,096 terms),
+//      with the Gauss-Newton matrix as the local model of that share. The moves toward
+//      the targets are averaged over mesh neighbours (estimation errors scatter them,
+//      see step 6). With CoherentMoves all vertices then jump toward their targets at
+//      once, the vertices of any triangle that would fall under its floor halving their
+//      steps until none does.
 //   3. Within a round, Gauss-Seidel sweeps over the vertices, one colour class at a
 //      time (vertices of one colour share no face, so they move in parallel and the
 //      result does not depend on the threads): each vertex minimises its quadratic
@@ -27,10 +32,18 @@
 //      offset of x, so each face is a half-plane there and the feasible set is the
 //      1-ring's kernel, a convex polygon: the largest step that keeps every face
 //      turned correctly is exact, and no face ever inverts. mu is set per vertex from
-//      its model and its edge lengths (see the .cpp) and falls over the rounds.
-//   Every face also keeps det >= MinimumArea times its longest edge (or half its
-//   current value, if it started below), so that rounding the result to float (the
+//      its model and its edge lengths (see the .cpp) and falls over the rounds from
+//      BarrierStart to BarrierEnd. A crushed part opens by about one ring per sweep, so
+//      the vertices of triangles smaller than CrushedFraction of the mean get
+//      CrushedSweeps more sweeps per round.
+//   Every face also keeps det >= MinimumArea / 2 times its longest edge (or, if it is
+//   already below, does not shrink), so that rounding the result to float (the
 //   output) does not flip it either.
+// Measured (Dense n = 100, faces folded / eq. 3.3, load 5.4-6; unconstrained in
+// brackets): bunny00 0 % / 0.186 (20.5 % / 0.180), camel 0.19 % / 0.270 (48.5 % /
+// 0.170), armadillo 0 % / 0.301 (41.5 % / 0.196), homer 0 % / 0.206 (43.0 % / 0.151),
+// blobby 0 % / 0.144 (0.02 % / 0.143). Time: 15.3 s for bunny00's 37,706 vertices at
+// that load, linear in N per round (targets, sweeps) plus the crushed sweeps.
 #include "mapping/SphericalStress.h"
 
 #include <cstddef>

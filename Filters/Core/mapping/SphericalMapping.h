@@ -31,6 +31,13 @@
 // the mapping, see SphericalMapping.cpp).
 // Memory is O(nN): the distances are stored as n floats per surfel, never N x N.
 //
+// Bijective (Dense, meshes only; off by default): steps 3-6 are replaced by
+// bijectiveSphericalMap (mapping/BijectiveRefinement.h), which starts from a fold-free
+// Tutte embedding and fits the same distances without ever turning a triangle over, so
+// ears and limbs are not mirrored; the error is higher on limbed models (bunny00 0.186
+// against 0.180, homer 0.206 against 0.151, with 0 % folded faces against 20-43 %). A
+// point set is refused (the start and the guard need triangles); FoldRepair is skipped.
+//
 // Method SquareInterpolated is the baseline of Elad & Kimmel: step 1 on the n
 // references only (square n x n matrix), then step 2 as the final answer.
 //
@@ -89,7 +96,7 @@ struct SphericalMappingOptions
   bool FoldRepair = false;         // after the last step, both methods; see repairFolds (off: it does not reach 1 %)
   int FoldRepairRounds = 3;        // guarded passes of the repair
   bool Bijective = false;          // Dense, meshes only: a fold-free map instead of steps 3-6 (BijectiveRefinement.h)
-  int BijectiveRounds = 30;        // its target updates
+  int BijectiveRounds = 30;        // its target updates (each one damped Gauss-Newton step, then 3 guarded sweeps)
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
   SurfelGraphOptions Graph;
