@@ -82,6 +82,7 @@ vtkSphericalMapping::vtkSphericalMapping()
   this->Tolerance = defaults.Tolerance;
   this->FoldRepair = defaults.FoldRepair;
   this->Bijective = defaults.Bijective;
+  this->BijectiveRounds = defaults.BijectiveRounds;
 }
 
 vtkSphericalMapping::~vtkSphericalMapping() = default;
@@ -102,6 +103,7 @@ int vtkSphericalMapping::RequestData(
   options.Tolerance = this->Tolerance;
   options.FoldRepair = this->FoldRepair;
   options.Bijective = this->Bijective;
+  options.BijectiveRounds = this->BijectiveRounds;
 
   surfelkit::SphericalMappingResult result;
   try
@@ -176,4 +178,5 @@ void vtkSphericalMapping::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "FoldRepair: " << (this->FoldRepair ? "on" : "off") << "\n";
   os << indent << "Bijective: " << (this->Bijective ? "on" : "off") << "\n";
+  os << indent << "BijectiveRounds: " << this->BijectiveRounds << "\n";
 }

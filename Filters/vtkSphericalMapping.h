@@ -130,6 +130,16 @@ public:
   vtkBooleanMacro(Bijective, bool);
   ///@}
 
+  ///@{
+  /**
+   * Rounds of the bijective mode (default 30): each one Gauss-Newton target per vertex,
+   * then guarded sweeps. More rounds lower the error at proportional cost (homer: 0.206
+   * with 30, 0.198 with 60).
+   */
+  vtkSetClampMacro(BijectiveRounds, int, 1, 1000);
+  vtkGetMacro(BijectiveRounds, int);
+  ///@}
+
 protected:
   vtkSphericalMapping();
   ~vtkSphericalMapping() override;
@@ -143,6 +153,7 @@ protected:
   double Tolerance;
   bool FoldRepair;
   bool Bijective;
+  int BijectiveRounds;
 
 private:
   vtkSphericalMapping(const vtkSphericalMapping&) = delete;

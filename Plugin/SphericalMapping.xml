@@ -73,6 +73,12 @@
         <Documentation>Bijective (fold-free) mapping, off by default; Dense and meshes only (an input with polygons: a point set is refused with an error, as the start and the guard need triangles). Instead of steps 3-6, the Tutte embedding of the mesh lifted to the sphere (fold-free) is fitted to the same distances: Gauss-Newton targets, then per-vertex Newton steps with a barrier on the signed area of the incident triangles, each limited so that no triangle turns over; only triangles that the start already crushed below float precision can stay degenerate (camel's legs). Measured with Dense n = 100 (faces folded, mapping error; without it -> with it): bunny00 20.5 % / 0.180 -> 0 % / 0.186, camel 48.5 % / 0.170 -> 0.19 % / 0.270, armadillo 41.5 % / 0.196 -> 0 % / 0.301, homer 43.0 % / 0.151 -> 0 % / 0.206, blobby 0.02 % / 0.143 -> 0 % / 0.144; bunny00 takes about twice as long (17.5 s against 9.4 s on a loaded 2-core machine). FoldRepair is ignored when this is on.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="BijectiveRounds" command="SetBijectiveRounds" number_of_elements="1" default_values="30"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Rounds of the bijective mode: each gives every vertex a Gauss-Newton target, then guarded sweeps move the vertices toward them. More rounds lower the error at proportional cost (homer: 0.206 with 30, 0.198 with 60).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Bijective" value="1" /></Hints>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="SurfelKit" />
         <RepresentationType view="RenderView" type="Point Gaussian" />

@@ -58,7 +58,7 @@ assert np.array_equal(repaired, coords)
 # triangle of the map turns over.
 mesh = Calculator(Input=Sphere(Radius=1.0, ThetaResolution=32, PhiResolution=17), ResultArrayName="Radius",
                   Function="0.25")
-bijective = skt.fetch(SphericalMapping(Input=mesh, ReferenceCount=30, Seed=2, Bijective=1), 0)
+bijective = skt.fetch(SphericalMapping(Input=mesh, ReferenceCount=30, Seed=2, Bijective=1, BijectiveRounds=20), 0)
 polys = bijective.GetPolys()
 assert polys.GetNumberOfCells() > 0
 tri = np.asarray(polys.GetConnectivityArray()).reshape(-1, 3)

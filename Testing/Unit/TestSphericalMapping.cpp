@@ -6,6 +6,7 @@
 
 #include "common/Error.h"
 #include "graph/SurfelGraph.h"
+#include "io/OffIO.h"
 #include "mapping/SphericalMapping.h"
 #include "mapping/SphericalStress.h"
 #include "surfaces/AnalyticSurfaces.h"
@@ -16,6 +17,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -644,4 +646,26 @@ TEST(SphericalMapping, BijectiveRefusesPointSetsAndTheBaseline)
   o.Method = SphericalMappingMethod::Dense;
   o.BijectiveRounds = 0;
   EXPECT_THROW(sphericalMapping(ellipsoid.view(), o, {}, &faces), Error);
+}
+
+// Real data (SURFELKIT_CGAL_DATA=<libcgal-demo>/data, skipped without): bunny00, whose ears
+// the unconstrained map mirrors (20.5 % of the faces, RMS 0.180), maps without a fold.
+TEST(SphericalMapping, BijectiveBunnyHasNoFoldedFace)
+{
+  const char* root = std::getenv("SURFELKIT_CGAL_DATA");
+  if (!root)
+  {
+    GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
+  }
+  const SurfelSet mesh = readOff(std::string(root) + "/meshes/bunny00.off");
+  const SurfelSet surfels = surfelsFromMesh(mesh);
+  ASSERT_EQ(surfels.size(), mesh.size());
+  const MeshFaces faces = facesOf(mesh);
+  SphericalMappingOptions o;
+  o.Seed = 1;
+  o.Bijective = true;
+  const SphericalMappingResult r = sphericalMapping(surfels.view(), o, {}, &faces);
+  EXPECT_EQ(foldedFaces(faces, r.SphereCoordinates).Folded, 0u);
+  EXPECT_EQ(r.InvertedTriangles, 0u);
+  EXPECT_LT(r.RMSMappingError, 0.19); // measured 0.1856 (unconstrained 0.1799, FoldRepair 0.2262)
 }
