@@ -59,7 +59,6 @@ struct BijectiveProblem
   const std::uint32_t* References = nullptr; // n vertex ids
   const float* ToReferences = nullptr;       // N x n geodesic lengths, vertex-major
   double Scale = 1;                          // the length that maps to normalised arc 1
-  const float* Points = nullptr;             // 3N vertex positions (the start's weights)
   // Mesh faces (polygons split into fans from their first vertex), consistently
   // oriented, closed, genus 0 (the caller checks).
   const std::int64_t* FaceOffsets = nullptr; // FaceCount + 1

@@ -1538,7 +1538,6 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       problem.References = data.References.data();
       problem.ToReferences = data.ToReferences.data();
       problem.Scale = data.Scale;
-      problem.Points = surfels.points;
       problem.FaceOffsets = faces ? faces->Offsets : nullptr;
       problem.FaceIndices = faces ? faces->Indices : nullptr;
       problem.FaceCount = faces ? faces->FaceCount : 0;
