@@ -114,6 +114,32 @@ public:
   vtkBooleanMacro(FoldRepair, bool);
   ///@}
 
+  ///@{
+  /**
+   * Bijective mapping (default off; Dense, meshes only): instead of steps 3-6, a
+   * fold-free start (Tutte embedding lifted to the sphere) is fitted to the same distances
+   * by Gauss-Newton targets and per-vertex barrier steps that never turn a triangle over
+   * (surfelkit::bijectiveSphericalMap). Faces fold only where the start crushed them
+   * below float precision (camel 0.19 %, bunny00, armadillo, homer, blobby 0 %), at a
+   * higher error on limbed models (bunny00 0.186 against 0.180, homer 0.206 against 0.151). A point set without
+   * polygons is refused with an error (the start and the guard need triangles).
+   * FoldRepair is ignored when this is on.
+   */
+  vtkSetMacro(Bijective, bool);
+  vtkGetMacro(Bijective, bool);
+  vtkBooleanMacro(Bijective, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Rounds of the bijective mode (default 30): each one Gauss-Newton target per vertex,
+   * then guarded sweeps. More rounds lower the error at proportional cost (homer: 0.206
+   * with 30, 0.198 with 60).
+   */
+  vtkSetClampMacro(BijectiveRounds, int, 1, 1000);
+  vtkGetMacro(BijectiveRounds, int);
+  ///@}
+
 protected:
   vtkSphericalMapping();
   ~vtkSphericalMapping() override;
@@ -126,6 +152,8 @@ protected:
   int Iterations;
   double Tolerance;
   bool FoldRepair;
+  bool Bijective;
+  int BijectiveRounds;
 
 private:
   vtkSphericalMapping(const vtkSphericalMapping&) = delete;

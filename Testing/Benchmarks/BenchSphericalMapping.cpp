@@ -4,7 +4,8 @@
 //   BenchSphericalMapping [--meshes DIR] [--models a,b,...] [--runs METHOD:n,...] [--iterations K] [--validation K]
 //                         [--partners K] [--partner-rounds R] [--fold-repair on|off]
 //                         [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off]
-//                         [--error-samples K] [--seed S] [--quick] [--large] [--huge]
+//                         [--error-samples K] [--seed S] [--bijective on|off] [--bijective-rounds R]
+//                         [--quick] [--large] [--huge]
 //
 // Models: the closed meshes of DIR (libcgal-demo's data/meshes) turned into surfels at
 // their vertices (surfelsFromMesh: face-averaged normals, covering radii), skipped with
@@ -24,8 +25,10 @@
 // and --partner-rounds PartnerCount and PartnerRounds (step 6; 0: none, for before/after),
 // --cell-weights and --error-weights CellWeights and ErrorWeights (steps 3-6), --error-samples
 // ErrorSampleCount (|S_r| of eq. 3.3, 100; more partners lower its sampling noise, and change
-// the scale D, which is taken from their fields), --seed the Seed (1). --quick: one
-// small ellipsoid, two runs. Prints one JSON object; progress to stderr.
+// the scale D, which is taken from their fields), --seed the Seed (1). --bijective on runs
+// the Bijective mode on every model with faces (the meshes, and the generated ellipsoids,
+// which then get their triangulation; --bijective-rounds sets BijectiveRounds). --quick:
+// one small ellipsoid, two runs. Prints one JSON object; progress to stderr.
 #include "common/Error.h"
 #include "graph/SurfelGraph.h"
 #include "io/OffIO.h"
@@ -131,6 +134,8 @@ std::uint64_t Seed = 1; // --seed
 bool ErrorWeights = SphericalMappingOptions().ErrorWeights;   // --error-weights
 bool FoldRepair = SphericalMappingOptions().FoldRepair; // --fold-repair on|off
 int FoldRepairRounds = SphericalMappingOptions().FoldRepairRounds; // --fold-repair-rounds
+bool Bijective = SphericalMappingOptions().Bijective; // --bijective on|off
+int BijectiveRounds = SphericalMappingOptions().BijectiveRounds; // --bijective-rounds
 
 // One mapping as a JSON object.
 std::string runJson(const Model& model, const Run& run)
@@ -145,6 +150,8 @@ std::string runJson(const Model& model, const Run& run)
   options.PartnerRounds = PartnerRounds;
   options.FoldRepair = FoldRepair;
   options.FoldRepairRounds = FoldRepairRounds;
+  options.Bijective = Bijective && model.Mesh.faceCount() > 0;
+  options.BijectiveRounds = BijectiveRounds;
   options.ReferenceCount = run.References;
   options.Seed = Seed;
   options.ErrorSampleCount = ErrorSamples;
@@ -171,6 +178,7 @@ std::string runJson(const Model& model, const Run& run)
       << ", \"n_used\": " << r.References.size() << ", \"rms_mapping_error\": " << r.RMSMappingError
       << ", \"stress\": " << r.Stress << ", \"folded_fraction\": " << r.FoldedFraction
       << ", \"fold_repaired\": " << (r.FoldRepaired ? "true" : "false")
+      << ", \"bijective\": " << (r.Bijective ? "true" : "false") << ", \"inverted_triangles\": " << r.InvertedTriangles
       << ", \"folded_fraction_before_repair\": " << r.FoldedFractionBeforeRepair
       << ", \"patches_reflected\": " << r.PatchesReflected
       << ", \"folded_face_fraction\": " << (folds.Faces ? double(folds.Folded) / double(folds.Faces) : -1.0)
@@ -306,6 +314,15 @@ int main(int argc, char* argv[])
     {
       FoldRepairRounds = std::stoi(argv[++i]);
     }
+    else if (a == "--bijective" && i + 1 < argc)
+    {
+      const std::string m = argv[++i];
+      Bijective = m == "on";
+    }
+    else if (a == "--bijective-rounds" && i + 1 < argc)
+    {
+      BijectiveRounds = std::stoi(argv[++i]);
+    }
     else if (a == "--iterations" && i + 1 < argc)
     {
       OuterIterations = std::stoi(argv[++i]);
@@ -324,7 +341,7 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off] [--error-samples K] [--seed S] [--quick] [--large] [--huge]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off] [--error-samples K] [--seed S] [--bijective on|off] [--bijective-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
       return 2;
     }
   }
@@ -343,6 +360,10 @@ int main(int argc, char* argv[])
       if (name.rfind(generated, 0) == 0)
       {
         Model m{ name, makeEllipsoid(std::stoi(name.substr(generated.size())), 1.5, 1.0, 0.5), {} };
+        if (Bijective)
+        {
+          m.Mesh = m.Surfels; // its triangulation: the bijective mode needs it
+        }
         rows.push_back(modelJson(m, table, false));
       }
       else if (!meshDir.empty())
