@@ -633,6 +633,10 @@ TEST(SphericalMapping, BijectiveLeavesNoFoldedFaceWhereTheStressFolds)
   const SurfelSet ears = earedSphere();
   const MeshFaces faces = facesOf(ears);
   SphericalMappingOptions o = denseOptions(50);
+  // Uniform fits, the premise: they mirror the ears (the eq. 3.3 weights fold only 4 faces
+  // here, RMS 0.152, so they would not show what Bijective adds).
+  o.CellWeights = false;
+  o.ErrorWeights = false;
   const SphericalMappingResult free = sphericalMapping(ears.view(), o, {}, &faces);
   // Measured: 322 of 5,120 faces folded, RMS 0.292 (the ears mirrored).
   EXPECT_GT(foldedFaces(faces, free.SphereCoordinates).Folded, 100u);
