@@ -15,11 +15,14 @@
 // its check on the faces: folded faces and the surfels on them) for Dense with n = 10, 50, 100, 150 and
 // SquareInterpolated with n = 1000, 2000, 5000 (n clamped to N, reported as n_used).
 // --large adds the timing row of a 134,345-surfel ellipsoid (Igea's size; Fibonacci
-// points with estimated surfels), --huge the 1,048,578-surfel ellipsoid (level-9
+// points with estimated surfels; with --bijective on also ellipsoid_3_2_1_lattice183, the
+// 133,958-vertex mesh of the same ellipsoid), --huge the 1,048,578-surfel ellipsoid (level-9
 // sphere scaled), both with Dense n = 100 (or the --runs when given), with the peak
 // resident memory of the process.
-// --models picks models (mesh names in DIR, or ellipsoid_3_2_1_levelL for the 3:2:1
-// ellipsoid on the level-L sphere; '' for none); --runs replaces the table (e.g.
+// --models picks models (mesh names in DIR, ellipsoid_3_2_1_levelL for the 3:2:1
+// ellipsoid on the level-L sphere, or ellipsoid_3_2_1_latticeK for the 3:2:1 ellipsoid
+// meshed by the octahedron's edges cut into K, 4 K^2 + 2 vertices, a mesh of any size
+// between the levels: K = 183 gives 133,958, near Igea's 134,345; '' for none); --runs replaces the table (e.g.
 // Dense:100,SquareInterpolated:5000). --iterations and --validation set the Dense
 // options Iterations and ValidationSampleCount (0: the relaxation unchecked), --partners
 // and --partner-rounds PartnerCount and PartnerRounds (step 6; 0: none, for before/after),
@@ -83,6 +86,88 @@ double peakMemoryMiB()
     }
   }
   return -1;
+}
+
+// The 3:2:1 ellipsoid (semi-axes a, b, c) as a closed mesh of 4 k^2 + 2 vertices: the
+// integer points of the octahedron |x| + |y| + |z| = k, each face a triangular grid,
+// pushed radially onto the sphere and scaled. Unlike the Loop levels (x4 per level) it
+// reaches any size, e.g. the 134 K of the Bijective speed bar with a mesh, which the
+// Fibonacci points lack.
+SurfelSet latticeEllipsoidMesh(int k, double a, double b, double c)
+{
+  const long side = 2L * k + 1;
+  std::vector<long> id(std::size_t(side * side * side), -1);
+  SurfelSet mesh;
+  auto vertex = [&](long i, long j, long l) {
+    long& v = id[std::size_t(((i + k) * side + (j + k)) * side + (l + k))];
+    if (v < 0)
+    {
+      v = long(mesh.size());
+      const double norm = std::sqrt(double(i * i + j * j + l * l));
+      mesh.points.push_back(float(a * double(i) / norm));
+      mesh.points.push_back(float(b * double(j) / norm));
+      mesh.points.push_back(float(c * double(l) / norm));
+    }
+    return v;
+  };
+  mesh.faceOffsets.push_back(0);
+  auto face = [&](long p, long q, long r, int sx, int sy, int sz) {
+    // Outward: the grid triangle's normal along the octant's diagonal (sx, sy, sz).
+    const long u[3] = { sx, sy, sz };
+    const long* P[3];
+    long coords[3][3];
+    for (int t = 0; t < 3; ++t)
+    {
+      const long w = t == 0 ? p : (t == 1 ? q : r);
+      for (int d = 0; d < 3; ++d)
+      {
+        coords[t][d] = (w >> (20 * d)) & 0xfffff;
+      }
+      P[t] = coords[t];
+    }
+    long e1[3], e2[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      e1[d] = P[1][d] - P[0][d];
+      e2[d] = P[2][d] - P[0][d];
+    }
+    const long n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0] };
+    // coords are the octant's magnitudes (a, b, c >= 0); its sign flips turn the normal
+    // by sx sy sz, so the orientation is right when n . (1,1,1) * sx sy sz > 0.
+    const bool outward = (n[0] + n[1] + n[2]) * u[0] * u[1] * u[2] > 0;
+    long ids[3];
+    for (int t = 0; t < 3; ++t)
+    {
+      ids[t] = vertex(sx * P[t][0], sy * P[t][1], sz * P[t][2]);
+    }
+    mesh.faceIndices.push_back(ids[0]);
+    mesh.faceIndices.push_back(outward ? ids[1] : ids[2]);
+    mesh.faceIndices.push_back(outward ? ids[2] : ids[1]);
+    mesh.faceOffsets.push_back(std::int64_t(mesh.faceIndices.size()));
+  };
+  auto pack = [](long i, long j, long l) { return i | (j << 20) | (l << 40); };
+  for (int sx : { 1, -1 })
+  {
+    for (int sy : { 1, -1 })
+    {
+      for (int sz : { 1, -1 })
+      {
+        for (long i = 0; i < k; ++i)
+        {
+          for (long j = 0; i + j < k; ++j)
+          {
+            const long l = k - i - j;
+            face(pack(i, j, l), pack(i + 1, j, l - 1), pack(i, j + 1, l - 1), sx, sy, sz);
+            if (i + j + 2 <= k)
+            {
+              face(pack(i + 1, j, l - 1), pack(i + 1, j + 1, l - 2), pack(i, j + 1, l - 1), sx, sy, sz);
+            }
+          }
+        }
+      }
+    }
+  }
+  return mesh;
 }
 
 // N points of a Fibonacci lattice on the sphere, scaled onto the ellipsoid, with
@@ -179,6 +264,7 @@ std::string runJson(const Model& model, const Run& run)
       << ", \"stress\": " << r.Stress << ", \"folded_fraction\": " << r.FoldedFraction
       << ", \"fold_repaired\": " << (r.FoldRepaired ? "true" : "false")
       << ", \"bijective\": " << (r.Bijective ? "true" : "false") << ", \"inverted_triangles\": " << r.InvertedTriangles
+      << ", \"joint_attempts\": " << r.BijectiveJointAttempts << ", \"crushed_visits\": " << r.BijectiveCrushedVisits
       << ", \"folded_fraction_before_repair\": " << r.FoldedFractionBeforeRepair
       << ", \"patches_reflected\": " << r.PatchesReflected
       << ", \"folded_face_fraction\": " << (folds.Faces ? double(folds.Folded) / double(folds.Faces) : -1.0)
@@ -354,10 +440,16 @@ int main(int argc, char* argv[])
   }
   else
   {
-    const std::string generated = "ellipsoid_3_2_1_level";
+    const std::string generated = "ellipsoid_3_2_1_level", lattice = "ellipsoid_3_2_1_lattice";
     for (const std::string& name : names)
     {
-      if (name.rfind(generated, 0) == 0)
+      if (name.rfind(lattice, 0) == 0)
+      {
+        Model m{ name, {}, latticeEllipsoidMesh(std::stoi(name.substr(lattice.size())), 1.5, 1.0, 0.5) };
+        m.Surfels = surfelsFromMesh(m.Mesh);
+        rows.push_back(modelJson(m, table, false));
+      }
+      else if (name.rfind(generated, 0) == 0)
       {
         Model m{ name, makeEllipsoid(std::stoi(name.substr(generated.size())), 1.5, 1.0, 0.5), {} };
         if (Bijective)
@@ -404,6 +496,13 @@ int main(int argc, char* argv[])
   {
     Model m{ "fibonacci_ellipsoid_134345", fibonacciEllipsoid(134345, 1.5, 1.0, 0.5), {} };
     timing.push_back(modelJson(m, dense100, true));
+    if (Bijective)
+    {
+      // The same size as a mesh, for the Bijective mode (which needs faces).
+      Model meshed{ "ellipsoid_3_2_1_lattice183", {}, latticeEllipsoidMesh(183, 1.5, 1.0, 0.5) };
+      meshed.Surfels = surfelsFromMesh(meshed.Mesh);
+      timing.push_back(modelJson(meshed, dense100, true));
+    }
   }
   if (huge)
   {

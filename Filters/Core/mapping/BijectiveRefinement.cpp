@@ -66,6 +66,7 @@ struct Incidence
 {
   std::vector<std::size_t> Offsets; // N + 1
   std::vector<std::array<std::uint32_t, 2>> Others;
+  std::vector<std::uint32_t> Faces; // the triangle of each entry of Others
 };
 Incidence incidence(const std::vector<Triangle>& t, std::size_t N)
 {
@@ -83,11 +84,14 @@ Incidence incidence(const std::vector<Triangle>& t, std::size_t N)
     inc.Offsets[v + 1] += inc.Offsets[v];
   }
   inc.Others.resize(inc.Offsets[N]);
+  inc.Faces.resize(inc.Offsets[N]);
   std::vector<std::size_t> fill(inc.Offsets.begin(), inc.Offsets.end() - 1);
-  for (const Triangle& tri : t)
+  for (std::size_t f = 0; f < t.size(); ++f)
   {
+    const Triangle& tri = t[f];
     for (int c = 0; c < 3; ++c)
     {
+      inc.Faces[fill[tri[c]]] = std::uint32_t(f);
       inc.Others[fill[tri[c]]++] = {tri[(c + 1) % 3], tri[(c + 2) % 3]};
     }
   }
@@ -417,6 +421,18 @@ BijectiveResult bijectiveSphericalMap(
     }
   }, 256);
 
+  // The references' terms (every columnStride-th vertex of their column, see the
+  // targets), gathered once: read in place they are a cache miss each, N x n apart.
+  const std::size_t columnStride = std::max<std::size_t>(1, N / ReferenceTerms);
+  const std::size_t columnLength = (N + columnStride - 1) / columnStride;
+  std::vector<double> column(n * columnLength);
+  for (std::size_t m = 0; m < columnLength; ++m)
+  {
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      column[k * columnLength + m] = problem.ToReferences[m * columnStride * n + k] * inv;
+    }
+  }
   const std::size_t stride = std::size_t(std::max(1, o.TermStride));
   std::vector<Model> model(N);
   std::vector<SpherePoint> snapshot, move(N), averaged(N);
@@ -425,26 +441,39 @@ BijectiveResult bijectiveSphericalMap(
   {
     // Targets from one Gauss-Newton model per vertex at the round's positions (the
     // rounds repeat, so one damped step each is enough and costs one pass over the terms).
+    const auto clockTargets = std::chrono::steady_clock::now();
     snapshot = x;
     parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      std::vector<double> ax, ay, az, at, aw;
+      auto add = [&](const SpherePoint& a, double t, double w) {
+        ax.push_back(a.x());
+        ay.push_back(a.y());
+        az.push_back(a.z());
+        at.push_back(t);
+        aw.push_back(w);
+      };
       for (std::size_t j = begin; j < end; ++j)
       {
         SpherePoint e1, e2;
         tangentBasis(snapshot[j], e1, e2);
-        Eigen::Vector2d g;
-        Eigen::Matrix2d h;
+        ax.clear();
+        ay.clear();
+        az.clear();
+        at.clear();
+        aw.clear();
         if (isReference[j])
         {
           // Every stride-th vertex of the column: a 2-D model needs no more than a few
           // thousand terms, and all N would cost as much as the other vertices together.
           const std::size_t k = std::size_t(referenceNumber[j]);
-          const std::size_t stride = std::max<std::size_t>(1, N / ReferenceTerms);
-          pointStress(snapshot[j], (N + stride - 1) / stride, [&](std::size_t m, SpherePoint& a, double& t, double& w) {
-            const std::size_t i = m * stride;
-            a = snapshot[i];
-            t = problem.ToReferences[i * n + k] * inv;
-            w = i == j ? 0.0 : double(stride);
-          }, e1, e2, &g, &h);
+          for (std::size_t m = 0; m < columnLength; ++m)
+          {
+            const std::size_t i = m * columnStride;
+            if (i != j)
+            {
+              add(snapshot[i], column[k * columnLength + m], double(columnStride));
+            }
+          }
         }
         else
         {
@@ -454,24 +483,21 @@ BijectiveResult bijectiveSphericalMap(
           // One in TermStride of the terms per round, rotating with the round and the
           // vertex, at weight TermStride (the rounds repeat; the model is a sum).
           const std::size_t phase = (std::size_t(round) + j) % stride;
-          pointStress(snapshot[j], n + P, [&](std::size_t m, SpherePoint& a, double& t, double& w) {
-            if (m % stride != phase)
-            {
-              w = 0;
-              return;
-            }
+          for (std::size_t m = phase; m < n + P; m += stride)
+          {
             if (m < n)
             {
-              a = snapshot[problem.References[m]];
-              t = row[m] * inv;
-              w = double(stride);
-              return;
+              add(snapshot[problem.References[m]], row[m] * inv, double(stride));
             }
-            a = snapshot[mine[m - n]];
-            t = estimate[m - n];
-            w = t < 0 ? 0.0 : double(stride);
-          }, e1, e2, &g, &h);
+            else if (estimate[m - n] >= 0)
+            {
+              add(snapshot[mine[m - n]], estimate[m - n], double(stride));
+            }
+          }
         }
+        Eigen::Vector2d g;
+        Eigen::Matrix2d h;
+        pointStressPacked(snapshot[j], e1, e2, at.size(), ax.data(), ay.data(), az.data(), at.data(), aw.data(), g, h);
         // Levenberg damping keeps the step inside the model's reach where the terms
         // nearly cancel (h near singular).
         const Eigen::Matrix2d damped = h + 1e-3 * (h.trace() + 1e-12) * Eigen::Matrix2d::Identity();
@@ -503,6 +529,8 @@ BijectiveResult bijectiveSphericalMap(
     {
       model[j].Target = (snapshot[j] + move[j]).normalized();
     }
+    const auto clockJoint = std::chrono::steady_clock::now();
+    result.TargetSeconds += std::chrono::duration<double>(clockJoint - clockTargets).count();
     if (o.CoherentMoves)
     {
       // All vertices jump toward their targets at once (the averaged moves are smooth, so
@@ -510,51 +538,91 @@ BijectiveResult bijectiveSphericalMap(
       // triangle that would fall under its floor halve their steps, until none does
       // (all steps 0 is the fold-free position itself, so this ends).
       std::vector<double> floorOf(tris.size());
-      for (std::size_t f = 0; f < tris.size(); ++f)
-      {
-        const SpherePoint &a = x[tris[f][0]], &b = x[tris[f][1]], &c = x[tris[f][2]];
-        const double required = 0.5 * o.MinimumArea * std::max({(a - b).norm(), (b - c).norm(), (c - a).norm()});
-        const double d = det3(a, b, c);
-        floorOf[f] = d >= required ? required : (d > 0 ? (1 - 1e-3) * d : d);
-      }
+      parallelChunks(tris.size(), [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t f = begin; f < end; ++f)
+        {
+          const SpherePoint &a = x[tris[f][0]], &b = x[tris[f][1]], &c = x[tris[f][2]];
+          const double required = 0.5 * o.MinimumArea * std::max({(a - b).norm(), (b - c).norm(), (c - a).norm()});
+          const double d = det3(a, b, c);
+          floorOf[f] = d >= required ? required : (d > 0 ? (1 - 1e-3) * d : d);
+        }
+      });
       std::vector<double> alpha(N, 1.0);
       std::vector<SpherePoint> trial(N);
-      std::vector<char> flagged(N);
+      parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t v = begin; v < end; ++v)
+        {
+          trial[v] = (x[v] + (model[v].Target - x[v])).normalized();
+        }
+      });
+      // A face's test depends only on its vertices' trial positions, so after the first
+      // attempt only the faces around the vertices that halved their steps are tested
+      // again: the outcome is that of testing all faces every attempt, at a fraction of
+      // the cost (most attempts touch a few hundred vertices).
+      std::vector<std::uint32_t> toTest(tris.size()), changed;
+      for (std::size_t f = 0; f < tris.size(); ++f)
+      {
+        toTest[f] = std::uint32_t(f);
+      }
+      std::vector<char> failed, flagged(N, 0), queued(tris.size(), 0);
       for (int attempt = 0; attempt < 40; ++attempt)
       {
-        for (std::size_t v = 0; v < N; ++v)
-        {
-          trial[v] = alpha[v] > 0 ? SpherePoint((x[v] + alpha[v] * (model[v].Target - x[v])).normalized()) : x[v];
-        }
-        std::fill(flagged.begin(), flagged.end(), 0);
-        bool any = false;
-        for (std::size_t f = 0; f < tris.size(); ++f)
-        {
-          const Triangle& tri = tris[f];
-          if (alpha[tri[0]] == 0 && alpha[tri[1]] == 0 && alpha[tri[2]] == 0)
+        failed.assign(toTest.size(), 0);
+        parallelChunks(toTest.size(), [&](std::size_t begin, std::size_t end, unsigned) {
+          for (std::size_t k = begin; k < end; ++k)
           {
-            continue;
+            const Triangle& tri = tris[toTest[k]];
+            if (alpha[tri[0]] == 0 && alpha[tri[1]] == 0 && alpha[tri[2]] == 0)
+            {
+              continue;
+            }
+            failed[k] = !(det3(trial[tri[0]], trial[tri[1]], trial[tri[2]]) >= floorOf[toTest[k]]);
           }
-          if (!(det3(trial[tri[0]], trial[tri[1]], trial[tri[2]]) >= floorOf[f]))
+        });
+        ++result.JointAttempts;
+        changed.clear();
+        for (std::size_t k = 0; k < toTest.size(); ++k)
+        {
+          if (failed[k])
           {
-            flagged[tri[0]] = flagged[tri[1]] = flagged[tri[2]] = 1;
-            any = true;
+            for (std::uint32_t v : tris[toTest[k]])
+            {
+              if (!flagged[v])
+              {
+                flagged[v] = 1;
+                changed.push_back(v);
+              }
+            }
           }
         }
-        if (!any)
+        if (changed.empty())
         {
           x.swap(trial);
           break;
         }
-        for (std::size_t v = 0; v < N; ++v)
+        toTest.clear();
+        for (std::uint32_t v : changed)
         {
-          if (flagged[v])
+          flagged[v] = 0;
+          alpha[v] = (alpha[v] < 1.0 / 64 || attempt >= 30) ? 0.0 : 0.5 * alpha[v];
+          trial[v] = alpha[v] > 0 ? SpherePoint((x[v] + alpha[v] * (model[v].Target - x[v])).normalized()) : x[v];
+          for (std::size_t i = inc.Offsets[v]; i < inc.Offsets[v + 1]; ++i)
           {
-            alpha[v] = (alpha[v] < 1.0 / 64 || attempt >= 30) ? 0.0 : 0.5 * alpha[v];
+            if (!queued[inc.Faces[i]])
+            {
+              queued[inc.Faces[i]] = 1;
+              toTest.push_back(inc.Faces[i]);
+            }
           }
+        }
+        for (std::uint32_t f : toTest)
+        {
+          queued[f] = 0;
         }
       }
     }
+    const auto clockSweeps = std::chrono::steady_clock::now();
+    result.JointSeconds += std::chrono::duration<double>(clockSweeps - clockJoint).count();
 
     const double beta = o.BarrierStart *
       std::pow(o.BarrierEnd / o.BarrierStart, rounds > 1 ? double(round) / double(rounds - 1) : 1.0);
@@ -676,6 +744,8 @@ BijectiveResult bijectiveSphericalMap(
     {
       sweepOver(classes);
     }
+    const auto clockCrushed = std::chrono::steady_clock::now();
+    result.SweepSeconds += std::chrono::duration<double>(clockCrushed - clockSweeps).count();
 
     // Crushed parts (limbs squeezed by the harmonic start) open by about one ring of
     // vertices per sweep: their vertices get more sweeps, which cost little as they are few.
@@ -700,11 +770,16 @@ BijectiveResult bijectiveSphericalMap(
           }
         }
       }
+      for (const auto& c : crushed)
+      {
+        result.CrushedVisits += c.size();
+      }
       for (int sweep = 0; sweep < o.CrushedSweeps; ++sweep)
       {
         sweepOver(crushed);
       }
     }
+    result.CrushedSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - clockCrushed).count();
     if (progress)
     {
       progress(double(round + 1) / double(rounds));

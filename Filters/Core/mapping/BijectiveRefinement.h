@@ -90,6 +90,10 @@ struct BijectiveResult
   std::size_t BelowFloorAtStart = 0; // triangles of the start under the det floor (crushed)
   int Colours = 0;
   double StartSeconds = 0;
+  // Where the rounds' time goes (summed over the rounds), and the work behind it.
+  double TargetSeconds = 0, JointSeconds = 0, SweepSeconds = 0, CrushedSeconds = 0;
+  std::size_t JointAttempts = 0; // guarded joint-move attempts (at most 40 per round)
+  std::size_t CrushedVisits = 0; // vertices given the crushed sweeps, summed over the rounds
 };
 
 // Throws surfelkit::Error when the faces are missing or not triangulable, or the start's

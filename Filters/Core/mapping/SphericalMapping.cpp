@@ -1656,7 +1656,8 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       bo.Rounds = o.BijectiveRounds;
       bo.PartnerCount = std::min(bo.PartnerCount, o.PartnerCount); // 0 switches partners off, as for step 6
       bo.Seed = o.Seed * 0x100000001b3ull;
-      x = bijectiveSphericalMap(problem, bo, report(0.62, 0.99)).X;
+      BijectiveResult mapped = bijectiveSphericalMap(problem, bo, report(0.62, 0.99));
+      x.swap(mapped.X);
       for (auto& p : x)
       {
         p = SpherePoint(p.cast<float>().cast<double>());
@@ -1665,6 +1666,14 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       result.InvertedTriangles = countInvertedTriangles(problem, x);
       result.ValidationError = refine.validationError();
       clock.lap("bijective");
+      // Its parts, within "bijective" (not further stages).
+      result.Seconds.emplace_back("bijective_start", mapped.StartSeconds);
+      result.Seconds.emplace_back("bijective_targets", mapped.TargetSeconds);
+      result.Seconds.emplace_back("bijective_joint_moves", mapped.JointSeconds);
+      result.Seconds.emplace_back("bijective_sweeps", mapped.SweepSeconds);
+      result.Seconds.emplace_back("bijective_crushed_sweeps", mapped.CrushedSeconds);
+      result.BijectiveJointAttempts = mapped.JointAttempts;
+      result.BijectiveCrushedVisits = mapped.CrushedVisits;
     }
     else if (o.FoldRepair)
     {

@@ -10,8 +10,10 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <vector>
 
 namespace surfelkit
@@ -103,6 +105,65 @@ double pointStress(const SpherePoint& x, std::size_t count, const Term& term, co
     *g = grad;
     *h = gn;
   }
+  return f;
+}
+
+// atan2(s, c) for s >= 0 (the angle of a point at height s above the axis c) without
+// the library call, whose argument checks cost as much as the rest of a stress term:
+// the ratio of the smaller to the larger of s and |c| goes through atan(t) = t p(t^2),
+// p interpolating atan(sqrt z) / sqrt z at 14 Chebyshev nodes of z in [0, 1]; measured
+// error under 1e-12 rad over [0, 1] (0.3e-12 in normalised arc, far under the float
+// distances). Branch-free, so a loop of them vectorises.
+inline double arcAngle(double s, double c)
+{
+  const double ac = std::abs(c);
+  const double small = std::min(s, ac), large = std::max(s, ac);
+  const double t = large > 0 ? small / large : 0.0;
+  const double z = t * t;
+  double p = -0.00026658909129244937;
+  for (double k : { 0.0021627093665301795, -0.0082416493927926875, 0.019937008906189085, -0.035267229958533007,
+         0.050455197015513216, -0.063660716403579232, 0.07614242425224152, -0.090767968723083306,
+         0.11109428026403885, -0.14285592359757754, 0.19999995338500684, -0.33333333262435011,
+         0.99999999999819378 })
+  {
+    p = p * z + k;
+  }
+  double angle = t * p;
+  angle = s > ac ? 0.5 * M_PI - angle : angle;
+  return c < 0 ? M_PI - angle : angle;
+}
+
+// pointStress over anchors given as arrays (coordinates ax, ay, az, targets t, weights
+// w), in the dot-product form: with the tangent basis (e1, e2) at x, an anchor a has
+// cos = x . a and the tangent part (a . e1, a . e2) of length sin, whose direction is the
+// gradient's, so a term costs three dot products, one square root and arcAngle instead of
+// a tangent vector, its normalisation and atan2. The same f, g and H as pointStress up
+// to rounding (not bit for bit: the Bijective mode uses it, steps 3-6 keep pointStress).
+inline double pointStressPacked(const SpherePoint& x, const SpherePoint& e1, const SpherePoint& e2,
+  std::size_t count, const double* ax, const double* ay, const double* az, const double* t, const double* w,
+  Eigen::Vector2d& g, Eigen::Matrix2d& h)
+{
+  double f = 0, g0 = 0, g1 = 0, h00 = 0, h01 = 0, h11 = 0;
+  for (std::size_t m = 0; m < count; ++m)
+  {
+    const double c = x.x() * ax[m] + x.y() * ay[m] + x.z() * az[m];
+    const double u = e1.x() * ax[m] + e1.y() * ay[m] + e1.z() * az[m];
+    const double v = e2.x() * ax[m] + e2.y() * ay[m] + e2.z() * az[m];
+    const double sine = std::sqrt(u * u + v * v);
+    const double r = arcAngle(sine, c) * (1.0 / M_PI) - t[m];
+    // d r / d(tangent move) = -(u, v) / (pi sin), zero where the direction is undefined.
+    const double scale = sine > 1e-15 ? -1.0 / (M_PI * sine) : 0.0;
+    const double ju = u * scale, jv = v * scale;
+    const double wr = w[m] * r;
+    f += wr * r;
+    g0 += wr * ju;
+    g1 += wr * jv;
+    h00 += w[m] * ju * ju;
+    h01 += w[m] * ju * jv;
+    h11 += w[m] * jv * jv;
+  }
+  g = Eigen::Vector2d(2 * g0, 2 * g1);
+  h << 2 * h00, 2 * h01, 2 * h01, 2 * h11;
   return f;
 }
 
