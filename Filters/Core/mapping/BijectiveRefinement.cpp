@@ -392,6 +392,8 @@ BijectiveResult bijectiveSphericalMap(
   result.StartSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
 
   const double inv = 1.0 / problem.Scale;
+  auto cell = [&](std::size_t k) { return problem.ReferenceCell ? problem.ReferenceCell[k] : 1.0; };
+  auto weightOf = [&](std::size_t j) { return problem.VertexWeight ? problem.VertexWeight[j] : 0.5; };
   std::vector<char> isReference(N, 0);
   std::vector<long> referenceNumber(N, -1);
   for (std::size_t k = 0; k < n; ++k)
@@ -471,7 +473,7 @@ BijectiveResult bijectiveSphericalMap(
             const std::size_t i = m * columnStride;
             if (i != j)
             {
-              add(snapshot[i], column[k * columnLength + m], double(columnStride));
+              add(snapshot[i], column[k * columnLength + m], double(columnStride) * (weightOf(i) + weightOf(j)));
             }
           }
         }
@@ -487,11 +489,12 @@ BijectiveResult bijectiveSphericalMap(
           {
             if (m < n)
             {
-              add(snapshot[problem.References[m]], row[m] * inv, double(stride));
+              add(snapshot[problem.References[m]], row[m] * inv,
+                double(stride) * cell(m) * (weightOf(j) + weightOf(problem.References[m])));
             }
             else if (estimate[m - n] >= 0)
             {
-              add(snapshot[mine[m - n]], estimate[m - n], double(stride));
+              add(snapshot[mine[m - n]], estimate[m - n], double(stride) * (weightOf(j) + weightOf(mine[m - n])));
             }
           }
         }

@@ -39,10 +39,12 @@
 //   Every face also keeps det >= MinimumArea / 2 times its longest edge (or, if it is
 //   already below, does not shrink), so that rounding the result to float (the
 //   output) does not flip it either.
-// Measured (Dense n = 100, faces folded / eq. 3.3, load 5.4-6; unconstrained in
-// brackets): bunny00 0 % / 0.186 (20.5 % / 0.180), camel 0.19 % / 0.270 (48.5 % /
-// 0.170), armadillo 0 % / 0.301 (41.5 % / 0.196), homer 0 % / 0.206 (43.0 % / 0.151),
-// blobby 0 % / 0.144 (0.02 % / 0.143). Time: 15.3 s for bunny00's 37,706 vertices at
+// The terms carry the eq. 3.3 weights of the Dense fits when the caller gives them
+// (ReferenceCell, VertexWeight). Measured (Dense n = 100, faces folded / eq. 3.3, load
+// 2.6-5; uniform terms in brackets): bunny00 0 % / 0.1840 (0 % / 0.1859), camel 0.49 % /
+// 0.2425 (0.01 % / 0.2739), armadillo 0 % / 0.2872 (0.002 % / 0.2966), homer 0 % /
+// 0.1955 (0 % / 0.2073), blobby 0 % / 0.1433 (0 % / 0.1436); the unconstrained Dense
+// map folds 20-49 % of the faces of the first four at 0.151-0.196. Time: 15.3 s for bunny00's 37,706 vertices at
 // that load, linear in N per round (targets, sweeps) plus the crushed sweeps.
 #include "mapping/SphericalStress.h"
 
@@ -59,6 +61,12 @@ struct BijectiveProblem
   const std::uint32_t* References = nullptr; // n vertex ids
   const float* ToReferences = nullptr;       // N x n geodesic lengths, vertex-major
   double Scale = 1;                          // the length that maps to normalised arc 1
+  // The eq. 3.3 weights of the Dense fits (SphericalMapping.h, CellWeights/ErrorWeights),
+  // null for uniform terms: the term of vertex j and reference k weighs
+  // Cell[k] (W[j] + W[r_k]), that of j and a partner q W[j] + W[q] (uniform: Cell 1,
+  // W 1/2, every term 1).
+  const double* ReferenceCell = nullptr;     // n
+  const double* VertexWeight = nullptr;      // N
   // Mesh faces (polygons split into fans from their first vertex), consistently
   // oriented, closed, genus 0 (the caller checks).
   const std::int64_t* FaceOffsets = nullptr; // FaceCount + 1

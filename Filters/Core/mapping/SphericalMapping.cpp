@@ -702,6 +702,9 @@ public:
     }
   }
   void releaseAll() { std::fill(Held.begin(), Held.end(), 0); }
+  // The term weights (see pairWeight): per reference its cell, per surfel its W.
+  const std::vector<double>& cells() const { return Cell; }
+  const std::vector<double>& weights() const { return Weight; }
 
   // Step 6 (not in the thesis): one round of fitting every non-reference surfel against
   // its n references and `partners` random surfels, so that the fit sees pairs between
@@ -1649,6 +1652,8 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       problem.References = data.References.data();
       problem.ToReferences = data.ToReferences.data();
       problem.Scale = data.Scale;
+      problem.ReferenceCell = refine.cells().data();
+      problem.VertexWeight = refine.weights().data();
       problem.FaceOffsets = faces ? faces->Offsets : nullptr;
       problem.FaceIndices = faces ? faces->Indices : nullptr;
       problem.FaceCount = faces ? faces->FaceCount : 0;
