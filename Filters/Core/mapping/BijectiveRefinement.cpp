@@ -676,6 +676,10 @@ BijectiveResult bijectiveSphericalMap(
           auto energy = [&](const Eigen::Vector2d& d, bool& feasible) {
             double e = gq0.dot(d) + 0.5 * d.dot(hq * d);
             feasible = true;
+            // The sum of the logs as the log of the product: one log per evaluation
+            // instead of one per face (the logs were the sweeps' main cost). Slacks are
+            // at most 2, and the product is folded into the sum before it could underflow.
+            double product = 1, logs = 0;
             for (std::size_t i = 0; i < faces; ++i)
             {
               const double slack = c0[i] + grad[i].dot(d) - floor[i];
@@ -684,9 +688,14 @@ BijectiveResult bijectiveSphericalMap(
                 feasible = false;
                 return 0.0;
               }
-              e -= mu * std::log(slack);
+              product *= slack;
+              if (product < 1e-150)
+              {
+                logs += std::log(product);
+                product = 1;
+              }
             }
-            return e;
+            return e - mu * (logs + std::log(product));
           };
           Eigen::Vector2d d = Eigen::Vector2d::Zero();
           bool feasible = true;
