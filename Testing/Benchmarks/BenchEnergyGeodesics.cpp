@@ -27,7 +27,8 @@
 //
 // --only keeps the rows whose name contains TEXT; --energy-only skips Energy-MLS and HP;
 // --alpha, --beta, --distance-threshold, --curvature-threshold, --max-refinements,
-// --noise-threshold, --denoise-bandwidth and --flat-disks override the Energy-on-surfels
+// --noise-threshold, --denoise-bandwidth, --flat-disks, --penalty-rounds, --penalty-growth
+// and --tolerance override the Energy-on-surfels
 // defaults (GeodesicOptions) to explore them; --verbose prints every pair's g, EG and
 // EP to stderr. Prints one JSON object on stdout; progress goes to stderr. Timings are wall-clock on
 // this machine (single thread per path).
@@ -449,6 +450,10 @@ int main(int argc, char* argv[])
     {
       energyOptions.PenaltyGrowth = number(i);
     }
+    else if (a == "--tolerance" && i + 1 < argc)
+    {
+      energyOptions.Tolerance = number(i);
+    }
     else if (a == "--energy-only")
     {
       energyOnly = true;
@@ -466,7 +471,7 @@ int main(int argc, char* argv[])
       std::fprintf(stderr,
         "usage: %s [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--energy-only] [--alpha A] [--beta B] "
         "[--distance-threshold K] [--curvature-threshold DEG] [--max-refinements N] [--noise-threshold X] "
-        "[--denoise-bandwidth F] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--verbose]\n",
+        "[--denoise-bandwidth F] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--tolerance T] [--verbose]\n",
         argv[0]);
       return 2;
     }

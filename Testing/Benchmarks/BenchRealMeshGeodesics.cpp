@@ -22,6 +22,7 @@
 // per path. Prints one JSON object; progress to stderr.
 #include "common/Error.h"
 #include "geodesics/GeodesicSolver.h"
+#include "geodesics/PathEnergy.h"
 #include "io/OffIO.h"
 #include "normals/EstimateSurfels.h"
 #include "surfaces/MeshSurfels.h"
@@ -117,6 +118,23 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   const auto t0 = std::chrono::steady_clock::now();
   GeodesicSolver solver(surfels.view(), options);
   const double setup = seconds(t0);
+  // --verbose: how far each path strays from the disks it should run on (the solver's own
+  // surface model), sampled along the segments, in mean surfel radii.
+  const double radius = meanRadius(surfels.view());
+  const DiskDistance disks(surfels.view(), 0.5 * radius, nullptr, options.CurvedDisks);
+  auto largestGap = [&](const std::vector<Vec3>& path) {
+    CandidateCache cache;
+    double largest = 0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    {
+      for (int k = 0; k < 8; ++k)
+      {
+        const Vec3 q = path[i] + (k / 8.0) * (path[i + 1] - path[i]);
+        largest = std::max(largest, std::sqrt(disks.squared(q, nullptr, nullptr, cache)));
+      }
+    }
+    return largest / radius;
+  };
   // A graph path of chords is a little shorter than the polyhedral geodesic wherever
   // it skips curvature or fine relief, but one 5 % or more shorter must use an eSIG
   // edge across a gap the mesh does not bridge (e.g. between an elephant's trunk and
@@ -137,9 +155,10 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
       energy.add(r.Length, p.Distance, t);
       if (verbose)
       {
-        std::fprintf(stderr, "    %s %u-%u exact %.6g graph %+.3f %% energy %+.3f %% (%zu points, %.1f ms)\n", name.c_str(),
-          p.Source, p.Target, p.Distance, 100 * (r.InitialLength - p.Distance) / p.Distance,
-          100 * (r.Length - p.Distance) / p.Distance, r.Path.size(), 1e3 * t);
+        std::fprintf(stderr,
+          "    %s %u-%u exact %.6g graph %+.3f %% energy %+.3f %% (%zu points, %.1f ms, largest gap %.3g radii)\n",
+          name.c_str(), p.Source, p.Target, p.Distance, 100 * (r.InitialLength - p.Distance) / p.Distance,
+          100 * (r.Length - p.Distance) / p.Distance, r.Path.size(), 1e3 * t, largestGap(r.Path));
       }
       if (r.InitialLength < 0.95 * p.Distance)
       {
