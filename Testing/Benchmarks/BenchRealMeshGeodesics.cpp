@@ -1,9 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Accurate geodesics on real triangle meshes (issue 3): surfels at the mesh vertices,
-// scored against CGAL's exact polyhedral geodesic distances.
+// or made by the feature-preserving surfelizer (issue 4), scored against CGAL's exact
+// polyhedral geodesic distances.
 //
 //   ExactMeshGeodesics MESH.off > MESH.tsv          (built only when CGAL is found)
 //   BenchRealMeshGeodesics [--noise-threshold X] [--flat-disks] MESH.off MESH.tsv [MESH2.off MESH2.tsv ...]
+//
+// Surfelized meshes (the workflow recommended to users: a mesh's vertices are a poor
+// sampling of its surface), in two passes around the ground truth:
+//   BenchRealMeshGeodesics --surfelize [--target-count N] --write-points P.tsv MESH.off MESH.tsv
+//   ExactMeshGeodesics MESH.off --points P.tsv > S.tsv
+//   BenchRealMeshGeodesics --surfelize [--target-count N] MESH.off S.tsv [...]
+// The first pass surfelizes the mesh (Surfelizer defaults but --crease-angle, lattice
+// spacing searched for N surfels, 100,000 by default: at 30,000 the feature rows alone
+// exceed the count on CGAL's bull and armadillo, whose 30-degree creases are most edges,
+// and the lattice all but vanishes) and replaces each vertex pair of MESH.tsv by the
+// surfels nearest to its two vertices; CGAL then measures the exact distance between
+// those surfel centres located on the mesh; the second pass surfelizes again (the
+// surfelizer is deterministic; the centres in S.tsv are checked against the surfels) and
+// scores Dijkstra and Energy on those pairs.
 //
 // The flags set GeodesicOptions::NoiseThreshold and CurvedDisks = false (to compare
 // with the defaults); the JSON reports the noise level the solver measured.
@@ -24,8 +39,10 @@
 #include "geodesics/GeodesicSolver.h"
 #include "geodesics/PathEnergy.h"
 #include "io/OffIO.h"
+#include "common/KdTree.h"
 #include "normals/EstimateSurfels.h"
 #include "surfaces/MeshSurfels.h"
+#include "surfelize/Surfelizer.h"
 
 #include <Eigen/Geometry>
 
@@ -36,6 +53,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -48,6 +66,8 @@ struct ExactPair
 {
   std::uint32_t Source = 0, Target = 0;
   double Distance = 0;
+  // ExactMeshGeodesics --points also echoes the two points it located (else NaN).
+  Vec3 SourcePoint = Vec3::Constant(std::nan("")), TargetPoint = Vec3::Constant(std::nan(""));
 };
 
 std::vector<ExactPair> readExact(const std::string& path)
@@ -70,6 +90,12 @@ std::vector<ExactPair> readExact(const std::string& path)
     if (!(row >> p.Source >> p.Target >> p.Distance))
     {
       throw Error(path + ": bad row '" + line + "'");
+    }
+    double c[6];
+    if (row >> c[0] >> c[1] >> c[2] >> c[3] >> c[4] >> c[5])
+    {
+      p.SourcePoint = Vec3(c[0], c[1], c[2]);
+      p.TargetPoint = Vec3(c[3], c[4], c[5]);
     }
     pairs.push_back(p);
   }
@@ -112,6 +138,93 @@ struct Errors
 GeodesicOptions options; // the defaults unless a flag changes them
 bool meshOnly = false;   // --mesh-only: skip the estimated-normal surfels
 bool verbose = false;    // --verbose: one stderr line per pair
+bool surfelizeMode = false;          // --surfelize: surfels from the surfelizer instead of the vertices
+std::size_t targetCount = 100000;    // --target-count
+std::string writePoints;             // --write-points: the first pass of --surfelize
+double creaseAngle = SurfelizeOptions().CreaseAngle; // --crease-angle (degrees)
+
+// The surfelizer can put two surfels at exactly one place (measured on CGAL's elephant),
+// which the eSIG rejects: each place keeps its first surfel. Returns how many went and
+// the largest angle (degrees) between the normals of a dropped surfel and the kept one.
+std::pair<std::size_t, double> dropDuplicateCentres(SurfelSet& s)
+{
+  std::vector<std::uint32_t> order(s.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = i;
+  }
+  auto key = [&](std::uint32_t i) { return std::make_tuple(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]); };
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  std::vector<char> drop(s.size(), 0);
+  double largestAngle = 0;
+  for (std::size_t k = 1; k < order.size(); ++k)
+  {
+    std::size_t keep = k - 1;
+    while (drop[order[keep]])
+    {
+      --keep; // the run's first surfel is never dropped
+    }
+    if (key(order[k]) == key(order[keep]))
+    {
+      drop[order[k]] = 1;
+      const Eigen::Map<const Eigen::Vector3f> a(&s.normals[3 * order[k]]), b(&s.normals[3 * order[keep]]);
+      largestAngle = std::max(largestAngle, std::acos(std::clamp(double(a.dot(b)), -1.0, 1.0)) * 180.0 / M_PI);
+    }
+  }
+  SurfelSet kept;
+  for (std::size_t i = 0; i < s.size(); ++i)
+  {
+    if (drop[i])
+    {
+      continue;
+    }
+    kept.points.insert(kept.points.end(), &s.points[3 * i], &s.points[3 * i] + 3);
+    kept.normals.insert(kept.normals.end(), &s.normals[3 * i], &s.normals[3 * i] + 3);
+    kept.radii.push_back(s.radii[i]);
+  }
+  const std::size_t dropped = s.size() - kept.size();
+  s = std::move(kept);
+  return { dropped, largestAngle };
+}
+
+// Pass 1 of --surfelize: the surfels nearest to each vertex pair's two vertices, as
+// `source target sx sy sz tx ty tz` for ExactMeshGeodesics --points.
+void writeSurfelPairs(const SurfelSet& mesh, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
+{
+  std::FILE* out = std::fopen(writePoints.c_str(), "w");
+  if (!out)
+  {
+    throw Error("cannot write " + writePoints);
+  }
+  const KdTree tree(surfels.points.data(), surfels.size());
+  const double radius = meanRadius(surfels.view());
+  double largestOffset = 0;
+  int written = 0;
+  std::fprintf(out, "source\ttarget\tsx\tsy\tsz\ttx\tty\ttz\n");
+  for (const ExactPair& p : pairs)
+  {
+    std::uint32_t ends[2];
+    for (int k = 0; k < 2; ++k)
+    {
+      const float* vertex = &mesh.points[3 * std::size_t(k == 0 ? p.Source : p.Target)];
+      float d2;
+      tree.knn(vertex, 1, &ends[k], &d2);
+      largestOffset = std::max(largestOffset, std::sqrt(double(d2)) / radius);
+    }
+    if (ends[0] == ends[1])
+    {
+      continue;
+    }
+    const float* a = tree.point(ends[0]);
+    const float* b = tree.point(ends[1]);
+    // %.9g prints a float exactly, so pass 2 can compare the centres bit for bit.
+    std::fprintf(out, "%u\t%u\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\n", ends[0], ends[1], a[0], a[1], a[2], b[0], b[1], b[2]);
+    ++written;
+  }
+  std::fclose(out);
+  std::fprintf(stderr, "  %d surfel pairs written to %s (vertex to nearest surfel centre: at most %.3g mean radii)\n",
+    written, writePoints.c_str(), largestOffset);
+}
 
 std::string scoreSet(const std::string& name, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
 {
@@ -229,15 +342,35 @@ int main(int argc, char* argv[])
     {
       meshOnly = true;
     }
+    else if (a == "--surfelize")
+    {
+      surfelizeMode = true;
+    }
+    else if (a == "--target-count" && first + 1 < argc)
+    {
+      targetCount = std::size_t(std::max(1L, std::atol(argv[++first])));
+    }
+    else if (a == "--crease-angle" && first + 1 < argc)
+    {
+      creaseAngle = std::atof(argv[++first]);
+    }
+    else if (a == "--write-points" && first + 1 < argc)
+    {
+      writePoints = argv[++first];
+    }
     else
     {
       break;
     }
   }
-  if (argc - first < 2 || (argc - first) % 2 != 0)
+  if (argc - first < 2 || (argc - first) % 2 != 0 || (!writePoints.empty() && (!surfelizeMode || argc - first != 2)))
   {
-    std::fprintf(stderr, "usage: %s [--alpha A] [--beta B] [--noise-threshold X] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--mesh-only] [--verbose] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n",
-      argv[0]);
+    std::fprintf(stderr,
+      "usage: %s [--alpha A] [--beta B] [--noise-threshold X] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] "
+      "[--mesh-only] [--verbose] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n"
+      "       %s --surfelize [--target-count N] [--crease-angle DEG] --write-points POINTS.tsv MESH.off EXACT.tsv\n"
+      "       %s --surfelize [--target-count N] [--crease-angle DEG] [flags as above] MESH.off SURFEL_EXACT.tsv [...]\n",
+      argv[0], argv[0], argv[0]);
     return 2;
   }
   std::vector<std::string> rows;
@@ -249,23 +382,71 @@ int main(int argc, char* argv[])
     {
       const SurfelSet mesh = readOff(meshFile);
       const std::vector<ExactPair> pairs = readExact(exactFile);
-      for (const ExactPair& p : pairs)
-      {
-        if (p.Source >= mesh.size() || p.Target >= mesh.size())
-        {
-          throw Error(exactFile + " names vertex ids beyond the " + std::to_string(mesh.size()) +
-            " vertices of " + meshFile + ": not its ground truth");
-        }
-      }
       Eigen::AlignedBox3d box;
       for (std::size_t k = 0; k < mesh.size(); ++k)
       {
         box.extend(Vec3(mesh.points[3 * k], mesh.points[3 * k + 1], mesh.points[3 * k + 2]));
       }
+      const std::string base = meshFile.substr(meshFile.find_last_of('/') + 1);
+      SurfelizeResult surfelized;
+      std::pair<std::size_t, double> duplicates{ 0, 0.0 };
+      if (surfelizeMode)
+      {
+        SurfelizeOptions so;
+        so.UseTargetCount = true;
+        so.TargetCount = targetCount;
+        so.CreaseAngle = creaseAngle;
+        surfelized = surfelize(meshView(mesh), so);
+        duplicates = dropDuplicateCentres(surfelized.surfels);
+        std::fprintf(stderr, "  surfelized: %zu surfels (%zu feature, %zu vertex, %zu lattice; %zu duplicate centres dropped), "
+          "lattice spacing %.3g of the diagonal, feature relaxation %.3g\n", surfelized.surfels.size(), surfelized.featureSurfels,
+          surfelized.vertexSurfels, surfelized.latticeSurfels, duplicates.first, surfelized.latticeSpacing / box.diagonal().norm(),
+          surfelized.featureRelaxation);
+      }
+      const SurfelSet& set = surfelizeMode ? surfelized.surfels : mesh;
+      const char* what = surfelizeMode && writePoints.empty() ? " surfels" : " vertices";
+      for (const ExactPair& p : pairs)
+      {
+        if (p.Source >= set.size() || p.Target >= set.size())
+        {
+          throw Error(exactFile + " names ids beyond the " + std::to_string(set.size()) + what + " of " + meshFile +
+            ": not its ground truth");
+        }
+      }
+      if (surfelizeMode && !writePoints.empty())
+      {
+        writeSurfelPairs(mesh, surfelized.surfels, pairs);
+        rows.push_back("{\"mesh\": \"" + base + "\", \"surfels\": " + std::to_string(set.size()) + ", \"points_file\": \"" +
+          writePoints + "\"}");
+        continue;
+      }
+      if (surfelizeMode)
+      {
+        // The ground truth must be for these very surfels (same surfelizer, same count).
+        for (const ExactPair& p : pairs)
+        {
+          const Vec3 a(set.points[3 * p.Source], set.points[3 * p.Source + 1], set.points[3 * p.Source + 2]);
+          const Vec3 b(set.points[3 * p.Target], set.points[3 * p.Target + 1], set.points[3 * p.Target + 2]);
+          if (!((a - p.SourcePoint).norm() <= 1e-6 * box.diagonal().norm()) ||
+            !((b - p.TargetPoint).norm() <= 1e-6 * box.diagonal().norm()))
+          {
+            throw Error(exactFile + ": pair " + std::to_string(p.Source) + "-" + std::to_string(p.Target) +
+              " is not at these surfels' centres (made for another surfelization or target count?)");
+          }
+        }
+        std::ostringstream o;
+        o << "{\"mesh\": \"" << base << "\", \"vertices\": " << mesh.size() << ", \"faces\": " << mesh.faceCount()
+          << ", \"bbox_diagonal\": " << box.diagonal().norm() << ", \"target_count\": " << targetCount << ", \"crease_angle_deg\": " << creaseAngle
+          << ", \"surfels\": " << set.size() << ", \"duplicate_centres_dropped\": " << duplicates.first
+          << ", \"duplicate_largest_normal_angle_deg\": " << duplicates.second << ", \"lattice_spacing\": " << surfelized.latticeSpacing
+          << ", \"feature_surfels\": " << surfelized.featureSurfels << ", \"vertex_surfels\": " << surfelized.vertexSurfels
+          << ", \"mean_radius\": " << meanRadius(set.view()) << ",\n      " << scoreSet("surfelized", set, pairs) << "}";
+        rows.push_back(o.str());
+        continue;
+      }
       SurfelSet cloud;
       cloud.points = mesh.points;
       std::ostringstream o;
-      const std::string base = meshFile.substr(meshFile.find_last_of('/') + 1);
       o << "{\"mesh\": \"" << base << "\", \"vertices\": " << mesh.size() << ", \"faces\": " << mesh.faceCount()
         << ", \"bbox_diagonal\": " << box.diagonal().norm() << ",\n      " << scoreSet("mesh_surfels", surfelsFromMesh(mesh), pairs)
         << (meshOnly ? std::string() : ",\n      " + scoreSet("estimated_surfels", estimateSurfels(cloud.view()), pairs)) << "}";

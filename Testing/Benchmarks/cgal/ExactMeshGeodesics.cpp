@@ -6,6 +6,7 @@
 //
 //   ExactMeshGeodesics MESH.off [--sources S] [--targets T] [--seed K] > exact.tsv
 //   ExactMeshGeodesics MESH.off --pairs OTHER.tsv > exact.tsv
+//   ExactMeshGeodesics MESH.off --points POINTS.tsv > exact.tsv
 //
 // Prints a TSV: '#' comment lines (mesh, counts, timing), then `source target distance`
 // per pair (0-based vertex ids in file order, the order SurfelKit's OFF reader uses).
@@ -15,15 +16,24 @@
 // --pairs: the source-target pairs of another TSV instead (e.g. a coarse mesh's pairs on
 // its subdivision, whose first vertices are the coarse ones: CGAL's refined_elephant is
 // elephant after two Loop rounds).
+// --points: pairs of points on the mesh, each row `source target sx sy sz tx ty tz` (the
+// ids are labels, e.g. surfel ids; BenchRealMeshGeodesics --surfelize writes such a file):
+// each point is located on its nearest face (AABB tree) and the exact distance between
+// the two face locations is printed as `source target distance` followed by the two
+// points as given, so that the reader can check they are the ones it meant.
 //
 // CGAL's Surface_mesh_shortest_path is GPL-3: this program is a separate benchmark tool,
 // never linked into SurfelKit's libraries or plugin (those stay BSD-3-Clause).
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 #include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,13 +49,94 @@ using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using Traits = CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>;
 using ShortestPath = CGAL::Surface_mesh_shortest_path<Traits>;
 using Vertex = Mesh::Vertex_index;
+using FacePrimitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+using FaceTreeTraits = CGAL::AABB_traits<Kernel, FacePrimitive>;
+using FaceTree = CGAL::AABB_tree<FaceTreeTraits>;
+
+namespace
+{
+// --points: exact distances between located point pairs, one sequence tree per source label.
+int pointPairs(const Mesh& mesh, const std::string& pointsFile)
+{
+  struct PointPair
+  {
+    unsigned Source, Target;
+    std::array<double, 3> A, B;
+  };
+  std::ifstream in(pointsFile);
+  if (!in)
+  {
+    std::fprintf(stderr, "error: cannot open %s\n", pointsFile.c_str());
+    return 1;
+  }
+  std::vector<PointPair> pairs;
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.empty() || line[0] == '#' || line.rfind("source", 0) == 0)
+    {
+      continue;
+    }
+    std::istringstream l(line);
+    PointPair p;
+    if (!(l >> p.Source >> p.Target >> p.A[0] >> p.A[1] >> p.A[2] >> p.B[0] >> p.B[1] >> p.B[2]))
+    {
+      std::fprintf(stderr, "error: %s: bad row '%s' (want source target sx sy sz tx ty tz)\n", pointsFile.c_str(),
+        line.c_str());
+      return 1;
+    }
+    pairs.push_back(p);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  FaceTree tree;
+  {
+    ShortestPath locator(mesh);
+    locator.build_aabb_tree(tree);
+  }
+  auto locate = [&](const std::array<double, 3>& p) {
+    return ShortestPath::locate(Kernel::Point_3(p[0], p[1], p[2]), tree, mesh, get(CGAL::vertex_point, mesh));
+  };
+  std::map<unsigned, std::vector<std::size_t>> bySource;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+  {
+    bySource[pairs[k].Source].push_back(k);
+  }
+  std::vector<double> distance(pairs.size(), -1.0);
+  for (const auto& [source, rows] : bySource)
+  {
+    ShortestPath shortest(mesh);
+    shortest.add_source_point(locate(pairs[rows.front()].A));
+    shortest.build_sequence_tree();
+    for (std::size_t k : rows)
+    {
+      const auto target = locate(pairs[k].B);
+      distance[k] = shortest.shortest_distance_to_source_points(target.first, target.second).first;
+    }
+  }
+  std::printf("source\ttarget\tdistance\tsx\tsy\tsz\ttx\tty\ttz\n");
+  int written = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+  {
+    const PointPair& p = pairs[k];
+    if (distance[k] > 0 && std::isfinite(distance[k]))
+    {
+      std::printf("%u\t%u\t%.17g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\n", p.Source, p.Target, distance[k], p.A[0], p.A[1],
+        p.A[2], p.B[0], p.B[1], p.B[2]);
+      ++written;
+    }
+  }
+  std::printf("# pairs\t%d\n# seconds\t%.3f\n", written,
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return 0;
+}
+} // namespace
 
 int main(int argc, char* argv[])
 {
   std::string file;
   int sources = 10, targets = 10;
   unsigned long long seed = 1;
-  std::string pairsFile;
+  std::string pairsFile, pointsFile;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -65,19 +156,23 @@ int main(int argc, char* argv[])
     {
       pairsFile = argv[++i];
     }
+    else if (a == "--points" && i + 1 < argc)
+    {
+      pointsFile = argv[++i];
+    }
     else if (file.empty() && a[0] != '-')
     {
       file = a;
     }
     else
     {
-      std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV | --points TSV]\n", argv[0]);
       return 2;
     }
   }
   if (file.empty())
   {
-    std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV | --points TSV]\n", argv[0]);
     return 2;
   }
 
@@ -96,6 +191,12 @@ int main(int argc, char* argv[])
     return 1;
   }
 
+  if (!pointsFile.empty())
+  {
+    std::printf("# mesh\t%s\n# vertices\t%zu\n# faces\t%zu\n", file.c_str(), std::size_t(mesh.number_of_vertices()),
+      std::size_t(mesh.number_of_faces()));
+    return pointPairs(mesh, pointsFile);
+  }
   const std::size_t n = mesh.number_of_vertices();
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<std::size_t> pick(0, n - 1);
