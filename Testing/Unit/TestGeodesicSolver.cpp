@@ -131,6 +131,31 @@ TEST(GeodesicSolver, CylinderDisksStayFlat)
   }
 }
 
+TEST(GeodesicSolver, LargeDiskBehindNearerSmallOnesIsFound)
+{
+  // One disk of radius 1 in z = 0 and a row of twelve small disks (radius 0.005, so the
+  // radii span 200x) standing 0.3 above it: from q = (0.5, 0, 0), on the large disk, the
+  // twelve small centres are all nearer than the large one's, but the large disk is at
+  // distance 0.
+  SurfelSet s;
+  auto add = [&](const Vec3& c, const Vec3& n, float r) {
+    s.points.insert(s.points.end(), { float(c.x()), float(c.y()), float(c.z()) });
+    s.normals.insert(s.normals.end(), { float(n.x()), float(n.y()), float(n.z()) });
+    s.radii.push_back(r);
+  };
+  add(Vec3::Zero(), Vec3::UnitZ(), 1.0f);
+  for (int k = 0; k < 12; ++k)
+  {
+    add(Vec3(0.4 + 0.02 * k, 0.0, 0.3), Vec3::UnitX(), 0.005f);
+  }
+  const DiskDistance model(s.view(), 0.01);
+  CandidateCache cache;
+  Vec3 g;
+  EXPECT_NEAR(model.squared(Vec3(0.5, 0.0, 0.0), &g, nullptr, cache), 0.0, 1e-12);
+  // Still found after a move within the refresh distance.
+  EXPECT_NEAR(model.squared(Vec3(0.505, 0.0, 0.0), &g, nullptr, cache), 0.0, 1e-12);
+}
+
 TEST(GeodesicSolver, NoisyPlanePathIsAveragedStraight)
 {
   // Offsets uniform in [-r, r] along the normal, normals jittered by 10 degrees. The

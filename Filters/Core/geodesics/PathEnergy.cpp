@@ -19,12 +19,16 @@ DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface
 {
   All.resize(s.count);
   Ready.assign(s.count, averaging || Curved ? 0 : 1);
+  double smallest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.count; ++i)
   {
     All[i].Centre = Vec3(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
     All[i].Normal = Vec3(s.normals[3 * i], s.normals[3 * i + 1], s.normals[3 * i + 2]).normalized();
     All[i].Radius = s.radii[i];
+    MaxRadius = std::max(MaxRadius, All[i].Radius);
+    smallest = std::min(smallest, All[i].Radius);
   }
+  WideRadii = MaxRadius > WideRadiusRatio * smallest;
 }
 
 const Disk& DiskDistance::disk(std::uint32_t i) const
@@ -142,9 +146,51 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
     std::uint32_t ids[CandidateCache::Size];
     float d2[CandidateCache::Size];
     cache.Count = Tree.knn(query, CandidateCache::Size, ids, d2);
+    double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < cache.Count; ++k)
     {
       cache.Disks[k] = disk(ids[k]);
+      if (WideRadii)
+      {
+        nearest = std::min(nearest, (q - closestOnDisk(cache.Disks[k], q)).norm());
+      }
+    }
+    if (WideRadii && cache.Count == CandidateCache::Size)
+    {
+      // Radii over orders of magnitude (a surfelized mesh: tiny disks along its edges,
+      // large ones inside its triangles): the nearest centres need not include the disk
+      // nearest to q, nor the one nearest after a move within the refresh distance. The
+      // candidates are the disks whose distance can be below the nearest found plus
+      // twice that distance, |q - c| - r <= nearest + 2 refresh, those with the smallest
+      // such bound kept (with equal radii: the nearest centres). Measured on CGAL's
+      // meshes surfelized to 100 K surfels, EG with the 8 nearest centres -> this:
+      // elephant 0.241 -> 0.106 %, bull 2.39 -> 0.77 %, armadillo 0.422 -> 0.254 %, at
+      // 2.5-9x the time per path.
+      const double reach = nearest + 2.0 * std::sqrt(Refresh2);
+      std::array<std::pair<double, std::uint32_t>, CandidateCache::Size> best;
+      std::size_t count = 0;
+      Tree.forEachWithin(query, float(reach + MaxRadius), [&](std::uint32_t id, float squaredDistance) {
+        const double bound = std::sqrt(double(squaredDistance)) - All[id].Radius;
+        if (bound > reach || (count == best.size() && bound >= best[count - 1].first))
+        {
+          return;
+        }
+        std::size_t k = count < best.size() ? count++ : count - 1;
+        for (; k > 0 && best[k - 1].first > bound; --k)
+        {
+          best[k] = best[k - 1];
+        }
+        best[k] = { bound, id };
+      });
+      for (std::size_t k = 0; k < count; ++k)
+      {
+        cache.Disks[k] = disk(best[k].second);
+      }
+      cache.Count = std::max<std::size_t>(count, 1);
+      if (count == 0)
+      {
+        cache.Disks[0] = disk(ids[0]);
+      }
     }
     cache.Anchor = q;
   }

@@ -54,7 +54,9 @@ public:
 // Distance to the nearest surfel disk (centre c, unit normal n, radius r): the closest
 // point of a disk is c + u min(1, r / |u|) with u the in-plane part of q - c, and the
 // gradient of the squared distance is 2 (q - closest). Candidates are the 8 nearest
-// centres, refreshed once q has moved farther than `refresh` from where they were found.
+// centres, or, when the radii span orders of magnitude, the 8 disks with the smallest
+// lower bound |q - c| - r on their distance among those that can be nearest; they are
+// refreshed once q has moved farther than `refresh` from where they were found.
 //
 // With `averaging` (noisy input, see SurfelDenoising.h), disk i is centred at the
 // projection of surfel i's centre onto that MLS surface, with the MLS normal there
@@ -93,6 +95,13 @@ private:
   mutable std::vector<Disk> All;
   mutable std::vector<std::uint8_t> Ready; // disk i averaged / given its curvature yet
   double Refresh2;
+  double MaxRadius = 0; // bounds the candidate search (see squared())
+  // Radii spanning more than this factor pick candidates by disk distance (see squared()).
+  // The test surfaces and CGAL's meshes' vertex surfels span at most 41x (sphere level
+  // 9: 12.7x), where the nearest centres serve and cost less; the surfelizer's output
+  // spans 260x (refined_elephant) to 5.6e6x (bull), its edge disks going down to e_max.
+  static constexpr double WideRadiusRatio = 100.0;
+  bool WideRadii = false;
 };
 
 // Distance to the MLS projection; the projection is the nearest surface point to first
