@@ -165,7 +165,10 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
       // such bound kept (with equal radii: the nearest centres). Measured on CGAL's
       // meshes surfelized to 100 K surfels, EG with the 8 nearest centres -> this:
       // elephant 0.241 -> 0.106 %, bull 2.39 -> 0.77 %, armadillo 0.422 -> 0.254 %, at
-      // 2.5-9x the time per path.
+      // 2.5-9x the time per path. It relies on the surfelizer bounding how far disks
+      // stick out over edges: surfelized with a 90-degree crease angle (edges up to 90
+      // degrees not preserved), the far disks that reach over them become candidates
+      // and paths cut concave edges: bull 0.676 -> 0.800 %, armadillo 0.538 -> 0.907 %.
       const double reach = nearest + 2.0 * std::sqrt(Refresh2);
       std::array<std::pair<double, std::uint32_t>, CandidateCache::Size> best;
       std::size_t count = 0;
