@@ -31,14 +31,17 @@
 //      by Newton steps in its tangent plane. det(x, a, b) is linear in the tangent
 //      offset of x, so each face is a half-plane there and the feasible set is the
 //      1-ring's kernel, a convex polygon: the largest step that keeps every face
-//      turned correctly is exact, and no face ever inverts. mu is set per vertex from
+//      turned correctly is exact, and no face inverts but by rounding. mu is set per vertex from
 //      its model and its edge lengths (see the .cpp) and falls over the rounds from
 //      BarrierStart to BarrierEnd. A crushed part opens by about one ring per sweep, so
 //      the vertices of triangles smaller than CrushedFraction of the mean get
 //      CrushedSweeps more sweeps per round.
 //   Every face also keeps det >= MinimumArea / 2 times its longest edge (or, if it is
 //   already below, does not shrink), so that rounding the result to float (the
-//   output) does not flip it either.
+//   output) does not flip the faces at or above that floor. Faces still under it at
+//   the end (crushed by the start and never reopened) can flip when rounded: that is
+//   where camel's 94 inverted triangles (0.49 %, below) come from: before the rounding,
+//   in double, 7 are, crushed faces whose det is too small for its sign to be sure.
 // The terms carry the eq. 3.3 weights of the Dense fits when the caller gives them
 // (ReferenceCell, VertexWeight). Measured (Dense n = 100, faces folded / eq. 3.3, load
 // 2.6-5; uniform terms in brackets): bunny00 0 % / 0.1840 (0 % / 0.1859), camel 0.49 % /

@@ -160,7 +160,7 @@ struct SphericalMappingResult
   double FoldedFractionBeforeRepair = 0; // folded surfels before it (= FoldedFraction without it)
   std::size_t PatchesReflected = 0;  // mirrored patches it turned back
   bool Bijective = false;            // the bijective mode ran
-  std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way in the float output (0 expected)
+  std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way in the float output (crushed faces can flip when rounded: camel 94 of 19,536)
   std::size_t BijectiveJointAttempts = 0; // bijective mode: guarded joint-move attempts, all rounds
   std::size_t BijectiveCrushedVisits = 0; // bijective mode: vertices given crushed sweeps, summed over the rounds
   // Wall-clock seconds per stage, in order ("graph", "distances", "step1", ...).
