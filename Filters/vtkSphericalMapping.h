@@ -120,8 +120,9 @@ public:
    * fold-free start (Tutte embedding lifted to the sphere) is fitted to the same distances
    * by Gauss-Newton targets and per-vertex barrier steps that never turn a triangle over
    * (surfelkit::bijectiveSphericalMap). Faces fold only where the start crushed them
-   * below float precision (camel 0.19 %, bunny00, armadillo, homer, blobby 0 %), at a
-   * higher error on limbed models (bunny00 0.186 against 0.180, homer 0.206 against 0.151). A point set without
+   * and rounding to float flips them (Dense n = 100: camel 0.50 %; bunny00, armadillo,
+   * homer, blobby 0 %), at a higher error on limbed models (bunny00 0.184 against 0.178,
+   * homer 0.195 against 0.150, camel 0.246 against 0.172). A point set without
    * polygons is refused with an error (the start and the guard need triangles).
    * FoldRepair is ignored when this is on.
    */
@@ -133,8 +134,9 @@ public:
   ///@{
   /**
    * Rounds of the bijective mode (default 30): each one Gauss-Newton target per vertex,
-   * then guarded sweeps. More rounds lower the error at proportional cost (homer: 0.206
-   * with 30, 0.198 with 60).
+   * then guarded sweeps, at a cost proportional to the rounds. More rounds help where
+   * the start crushed limbs (camel: 0.246 and 0.50 % of the faces folded with 30, 0.235
+   * and 0.10 % with 60) and not elsewhere (homer: 0.195 with 30, 0.196 with 60).
    */
   vtkSetClampMacro(BijectiveRounds, int, 1, 1000);
   vtkGetMacro(BijectiveRounds, int);

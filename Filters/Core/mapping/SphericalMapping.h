@@ -48,8 +48,9 @@
 // Bijective (Dense, meshes only; off by default): steps 3-6 are replaced by
 // bijectiveSphericalMap (mapping/BijectiveRefinement.h), which starts from a fold-free
 // Tutte embedding and fits the same distances without ever turning a triangle over, so
-// ears and limbs are not mirrored; the error is higher on limbed models (bunny00 0.186
-// against 0.180, homer 0.206 against 0.151, with 0 % folded faces against 20-43 %). A
+// ears and limbs are not mirrored; the error is higher on limbed models (Dense n = 100:
+// bunny00 0.184 against 0.178, homer 0.195 against 0.150, camel 0.246 against 0.172,
+// with 0-0.50 % folded faces against 19-50 %). A
 // point set is refused (the start and the guard need triangles); FoldRepair is skipped.
 //
 // Method SquareInterpolated is the baseline of Elad & Kimmel: step 1 on the n
