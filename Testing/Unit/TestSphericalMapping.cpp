@@ -699,3 +699,24 @@ TEST(SphericalMapping, BijectiveBunnyHasNoFoldedFace)
   EXPECT_EQ(r.InvertedTriangles, 0u);
   EXPECT_LT(r.RMSMappingError, 0.19); // measured 0.1856 (unconstrained 0.1799, FoldRepair 0.2262)
 }
+
+// The coarse-to-fine step 1 of Dense: with classical scaling of all 50 references,
+// bunny00 at seed 1 fell into a basin with a large part mirrored (RMS 0.2197, 45 % of
+// the faces folded, against 0.1780 / 19 % at n = 100).
+TEST(SphericalMapping, DenseBunnyWithFiftyReferencesAvoidsTheMirroredBasin)
+{
+  const char* root = std::getenv("SURFELKIT_CGAL_DATA");
+  if (!root)
+  {
+    GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
+  }
+  const SurfelSet mesh = readOff(std::string(root) + "/meshes/bunny00.off");
+  const SurfelSet surfels = surfelsFromMesh(mesh);
+  const MeshFaces faces = facesOf(mesh);
+  SphericalMappingOptions o;
+  o.Seed = 1;
+  o.ReferenceCount = 50;
+  const SphericalMappingResult r = sphericalMapping(surfels.view(), o, {}, &faces);
+  EXPECT_LT(r.RMSMappingError, 0.195); // measured 0.1868
+  EXPECT_LT(double(foldedFaces(faces, r.SphereCoordinates).Folded), 0.3 * double(faces.FaceCount)); // 22 %
+}

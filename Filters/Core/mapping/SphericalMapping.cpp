@@ -356,17 +356,26 @@ std::vector<SpherePoint> classicalScaling(const float* delta, std::size_t n, std
   return x;
 }
 
-// Step 1: the references on the sphere. Up to FirstLevel references start from
-// classical scaling; more (the square baseline with thousands of references) first place
-// those FirstLevel, then put each further one at the interpolation of its nearest placed
-// ones and fit it to them, and only then run the conjugate gradients over all, since
-// dense eigen-decompositions of thousands of rows cost minutes.
+// Step 1: the references on the sphere. The first of them in farthest point order (a
+// farthest point sampling of their own, spread over the whole surface) start from
+// classical scaling; each further one is put at the interpolation of its nearest placed
+// ones and fitted to them, and only then do the conjugate gradients run over all.
+// The square baseline places 400 first: dense eigen-decompositions of thousands of rows
+// cost minutes, and its thousands of references need no coarser start (bunny00 S5000:
+// .1798 with 400, .1819 with 10). Dense places 10 first, coarse to fine: classical
+// scaling of ~100 references of a limbed model can start in a basin where a large part
+// lies mirrored, which steps 2-6 keep; ten spread-out ones fix the layout first.
+// Measured on bunny00 (eq. 3.3 against 100 partners, seeds 1 / 2 / 3, 400 -> 10 first):
+// n = 50 .2197 -> .1868, .1998 -> .1987, .1881 -> .1783; n = 100 .1780 -> .1784,
+// .2103 -> .1963, .1871 -> .1815; n = 150 .2009 -> .1791, .2039 -> .1964, .1831 -> .1798
+// (faces folded at seed 1, n = 50: 45 % -> 22 %); camel, armadillo, homer, blobby and
+// the 3:2:1 ellipsoids at levels 5 and 6 change by 1e-4 or less at seed 1.
 std::vector<SpherePoint> placeReferences(
   const std::vector<float>& delta, std::size_t n, const SphericalMappingOptions& o, int& iterations)
 {
-  constexpr std::size_t FirstLevel = 400;
+  const std::size_t firstLevel = o.Method == SphericalMappingMethod::Dense ? 10 : 400;
   const double cgTolerance = o.ConjugateGradientTolerance;
-  const std::size_t first = std::min(n, FirstLevel);
+  const std::size_t first = std::min(n, firstLevel);
   std::vector<float> sub(first * first);
   for (std::size_t i = 0; i < first; ++i)
   {

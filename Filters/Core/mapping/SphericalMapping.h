@@ -10,7 +10,9 @@
 // SphericalMapping.cpp for why not the diameter elsewhere).
 //   Step 1: the references go onto the sphere minimising the square stress (eq. 3.1)
 //           on normalised arc lengths (Elad & Kimmel), started from spherical classical
-//           scaling and run by conjugate gradients.
+//           scaling and run by conjugate gradients; Dense starts coarse to fine (the
+//           first 10 references by classical scaling, the others interpolated, then
+//           all), which keeps limbs from starting mirrored (see SphericalMapping.cpp).
 //   Step 2: every other surfel starts at the Franke-Nielson (modified Shepard)
 //           interpolation of its geodesically nearest references.
 //   Step 3: the non-reference surfels minimise the rectangular stress (eq. 3.2).
