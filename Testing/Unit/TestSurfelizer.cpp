@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -187,6 +188,31 @@ Mesh corrugated(int teeth, int strips)
       const std::int64_t a = j * (columns + 1) + i;
       m.face({ a, a + 1, a + columns + 2 });
       m.face({ a, a + columns + 2, a + columns + 1 });
+    }
+  }
+  return m;
+}
+
+// A sheared n x n grid (columns lean by 0.8 of a cell), each parallelogram split along
+// its long diagonal: two obtuse (129 degree) triangles sharing their longest edge, as in
+// quad meshes triangulated by a tool.
+Mesh shearedSheet(int n)
+{
+  Mesh m;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      m.point((i + 0.8 * j) / n, double(j) / n, 0.0);
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const std::int64_t a = j * (n + 1) + i;
+      m.face({ a, a + 1, a + n + 2 });
+      m.face({ a, a + n + 2, a + n + 1 });
     }
   }
   return m;
@@ -527,6 +553,45 @@ TEST(Surfelizer, LowTargetOnAFeatureHeavyMeshRelaxesTheFeatureBudget)
   EXPECT_NEAR(double(fine.surfels.size()), double(options.TargetCount), 0.1 * options.TargetCount);
   EXPECT_EQ(fine.featureRelaxation, 1.0);
   EXPECT_EQ(fine.overEdgeError, options.OverEdgeError * prepared.diagonal);
+}
+
+// How many surfels share their centre with an earlier one (bit for bit).
+std::size_t repeatedCentres(const SurfelSet& s)
+{
+  std::set<std::array<float, 3>> seen;
+  std::size_t repeated = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+  {
+    repeated += !seen.insert({ s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2] }).second;
+  }
+  return repeated;
+}
+
+TEST(Surfelizer, NoTwoSurfelsShareACentre)
+{
+  // The eSIG rejects duplicate points. They came from disks on an edge that both of its
+  // triangles placed (small obtuse triangles of split quads, each covered by the midpoint
+  // disk of their common longest edge: the sheared sheet on a coarse lattice; corner runs
+  // on an edge left unpreserved) and from the two rows meeting on a corner's bisector
+  // where both edges are preserved (the cube's and the corrugated sheet's corners).
+  struct Case
+  {
+    const char* Name;
+    Mesh M;
+    double Spacing;
+  };
+  const Case cases[] = { { "cube", cube(), 0.02 }, { "sheared sheet", shearedSheet(20), 0.1 },
+    { "corrugated", corrugated(20, 10), 0.005 } };
+  for (const Case& c : cases)
+  {
+    SurfelizeOptions options;
+    options.LatticeSpacing = c.Spacing;
+    const SurfelizeResult result = surfelize(c.M.view(), options);
+    ASSERT_GT(result.surfels.size(), 0u) << c.Name;
+    EXPECT_EQ(repeatedCentres(result.surfels), 0u) << c.Name << ": " << result.surfels.size() << " surfels";
+    const SurfelQuality q = measureQuality(prepareMesh(c.M.view(), options.CreaseAngle), result.surfels, quickQuality());
+    EXPECT_EQ(q.coverage, 1.0) << c.Name;
+  }
 }
 
 TEST(Surfelizer, BeatsPerVertexSurfelsOnTheCube)

@@ -940,45 +940,61 @@ public:
     }
     const double doubleArea = P2[1].x() * P2[2].y();
     const double infinity = std::numeric_limits<double>::infinity();
+    // Near a corner the centres (t, depth) must stay inside the triangle (other edge not
+    // preserved: depth < t tan(angle), strictly, or the triangle across that edge may put
+    // a disk at the very same place, which the eSIG cannot take) or at their depth from
+    // the other edge too (preserved: depth <= t tan(angle / 2)); slope k of that bound.
+    const auto slope = [](double angle, bool otherPreserved) {
+      if (otherPreserved)
+      {
+        return std::tan(0.5 * angle);
+      }
+      return angle < 0.5 * M_PI ? (1.0 - InsideMargin) * std::tan(angle) : std::numeric_limits<double>::infinity();
+    };
+    double k0[3], k1[3], depth[3];
     for (int i = 0; i < 3; ++i)
     {
+      depth[i] = 0.0;
       if (!Preserved[i])
       {
         continue;
       }
-      // Near a corner the centres (t, depth) must stay inside the triangle (other edge
-      // not preserved: depth <= t tan(angle)) or at their depth from the other edge too
-      // (preserved: depth <= t tan(angle / 2)); slope k of that bound per end.
-      const auto slope = [](double angle, bool otherPreserved) {
-        if (otherPreserved)
-        {
-          return std::tan(0.5 * angle);
-        }
-        return angle < 0.5 * M_PI ? std::tan(angle) : std::numeric_limits<double>::infinity();
-      };
-      const double k0 = slope(Angle[i], Preserved[(i + 2) % 3]);
-      const double k1 = slope(Angle[(i + 1) % 3], Preserved[(i + 1) % 3]);
+      k0[i] = slope(Angle[i], Preserved[(i + 2) % 3]);
+      k1[i] = slope(Angle[(i + 1) % 3], Preserved[(i + 1) % 3]);
       // A row deeper than the triangle is high would leave no room beside the corners:
       // small triangles get rows of smaller disks, at 0.3 of their height at most.
-      double d = std::min(rWanted - e, 0.3 * doubleArea / Length[i]);
-      d = std::min(d, 0.999 * Length[i] / ((k0 < infinity ? 1.0 / k0 : 0.0) + (k1 < infinity ? 1.0 / k1 : 0.0) + 1e-300));
-      if (!(d > 0.0))
+      const double d = std::min(rWanted - e, 0.3 * doubleArea / Length[i]);
+      depth[i] = std::min(d,
+        0.999 * Length[i] / ((k0[i] < infinity ? 1.0 / k0[i] : 0.0) + (k1[i] < infinity ? 1.0 / k1[i] : 0.0) + 1e-300));
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      const double d = depth[i];
+      if (!Preserved[i] || !(d > 0.0))
       {
         continue;
       }
-      const double t0 = k0 < infinity ? d / k0 : 0.0, t1 = Length[i] - (k1 < infinity ? d / k1 : 0.0);
+      const double t0 = k0[i] < infinity ? d / k0[i] : 0.0, t1 = Length[i] - (k1[i] < infinity ? d / k1[i] : 0.0);
       // The constant part: spacing such that consecutive disks (radius d + e) still meet
       // at depth 0 and 2 d; the strip [t0, t1] x [0, 2 d] is covered.
       const double halfWidth = std::sqrt(2.0 * d * e + e * e);
       const int n = static_cast<int>(std::ceil((t1 - t0) / (2.0 * halfWidth))) + 1;
       const double step = n > 1 ? (t1 - t0) / (n - 1) : 0.0;
-      for (int k = 0; k < n; ++k)
+      // Where the next edge is preserved too, both rows meet on the corner's bisector: the
+      // next row's first disk is this row's last when their depths agree, and its run
+      // from the corner has the same slope, hence the same disks up to that row's start.
+      // Those are emitted once, by the next edge (claimed by both). Depths that differ by
+      // rounding alone (an isosceles triangle's two legs) still give one float position.
+      const int next = (i + 1) % 3;
+      const bool meets = Preserved[next] && depth[next] > 0.0;
+      const int last = meets && std::abs(depth[next] - d) <= 1e-9 * d ? n - 1 : n;
+      for (int k = 0; k < last; ++k)
       {
         rowSurfel(i, t0 + k * step, d);
       }
       claim(i, t0, t1, d);
-      cornerRun(i, k0, d, t0, false);
-      cornerRun(i, k1, d, Length[i] - t1, true);
+      cornerRun(i, k0[i], d, t0, false, 0.0);
+      cornerRun(i, k1[i], d, Length[i] - t1, true, meets ? depth[next] / k0[next] : 0.0);
     }
   }
 
@@ -1058,7 +1074,8 @@ private:
   // whose depth-0 half-widths add up to their distance cover [0, 2 * smaller depth]
   // between them; the first one covers the corner itself. mirrored: the corner at the
   // edge's far end.
-  void cornerRun(int edge, double k, double depth, double end, bool mirrored)
+  // shared: disks nearer the corner than this are another run's, claimed but not emitted.
+  void cornerRun(int edge, double k, double depth, double end, bool mirrored, double shared)
   {
     if (!(k < std::numeric_limits<double>::infinity()))
     {
@@ -1073,7 +1090,10 @@ private:
     while (t < end)
     {
       const double dep = k * t;
-      rowSurfel(edge, at(t), dep);
+      if (t >= shared)
+      {
+        rowSurfel(edge, at(t), dep);
+      }
       claimBetween(previous, t, previousDepth < 0.0 ? dep : std::min(dep, previousDepth));
       previous = t;
       previousDepth = dep;
@@ -1108,6 +1128,9 @@ private:
     bool Flat;  // within d_t of the disk's plane on every pixel of the triangle
   };
   static constexpr int MaxSplits = 6;
+  // Fraction of the room a disk centre keeps from a triangle edge it would otherwise sit
+  // on: centres strictly inside their triangle, so no two triangles emit one position.
+  static constexpr double InsideMargin = 1e-3;
   static constexpr int Wide = std::numeric_limits<int>::max() / 4; // no bound on a run
   static constexpr int MaxRows = 48;
 
@@ -1336,7 +1359,11 @@ private:
     }
     const double L = P2[1].x(), x2 = P2[2].x(), y2 = P2[2].y();
     const bool obtuse = (P2[0] - P2[2]).dot(P2[1] - P2[2]) <= 0.0;
-    const Vec2 centre = obtuse ? Vec2(0.5 * L, 0.0) : Vec2(0.5 * L, (x2 * x2 - L * x2 + y2 * y2) / (2.0 * y2));
+    // Obtuse: a hair inside rather than on the longest edge, where the triangle across it,
+    // obtuse too (a split quad), would put its disk at the same place (eSIG rejects such);
+    // the radius grows by about (InsideMargin y2)^2 / L.
+    const Vec2 centre =
+      obtuse ? Vec2(0.5 * L, InsideMargin * y2) : Vec2(0.5 * L, (x2 * x2 - L * x2 + y2 * y2) / (2.0 * y2));
     double radius = 0.0;
     for (int k = 0; k < 3; ++k)
     {
