@@ -21,7 +21,12 @@
 // scores Dijkstra and Energy on those pairs.
 //
 // The flags set GeodesicOptions::NoiseThreshold and CurvedDisks = false (to compare
-// with the defaults); the JSON reports the noise level the solver measured.
+// with the defaults), and --alpha, --beta, --penalty-rounds, --penalty-growth, --tolerance
+// and --max-iterations the options of those names; the JSON reports the noise level the
+// solver measured. --verbose
+// prints each pair's signed errors; --dump-paths FILE writes each pair's graph and Energy
+// polylines (`source target graph|energy x y z ...`, one set of surfels per run: the last
+// scored set's, with several meshes) to compare with ExactMeshGeodesics --paths.
 //
 // The ground truth comes from a separate program so that this benchmark links only
 // SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
@@ -138,6 +143,7 @@ struct Errors
 GeodesicOptions options; // the defaults unless a flag changes them
 bool meshOnly = false;   // --mesh-only: skip the estimated-normal surfels
 bool verbose = false;    // --verbose: one stderr line per pair
+std::string dumpPaths;   // --dump-paths FILE: each pair's graph and Energy polylines
 bool surfelizeMode = false;          // --surfelize: surfels from the surfelizer instead of the vertices
 std::size_t targetCount = 100000;    // --target-count
 std::string writePoints;             // --write-points: the first pass of --surfelize
@@ -255,6 +261,20 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   // others are also scored apart.
   Errors dijkstra, energy, dijkstraClean, energyClean;
   int failed = 0, shortcuts = 0;
+  std::FILE* dump = nullptr;
+  if (!dumpPaths.empty() && !(dump = std::fopen(dumpPaths.c_str(), "w")))
+  {
+    throw Error("cannot write " + dumpPaths);
+  }
+  // `source target graph|energy x y z x y z ...`, one line per path.
+  auto writePath = [&](const ExactPair& p, const char* kind, const std::vector<Vec3>& path) {
+    std::fprintf(dump, "%u\t%u\t%s", p.Source, p.Target, kind);
+    for (const Vec3& q : path)
+    {
+      std::fprintf(dump, "\t%.9g\t%.9g\t%.9g", q.x(), q.y(), q.z());
+    }
+    std::fprintf(dump, "\n");
+  };
   for (const ExactPair& p : pairs)
   {
     const auto t1 = std::chrono::steady_clock::now();
@@ -273,6 +293,11 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
           name.c_str(), p.Source, p.Target, p.Distance, 100 * (r.InitialLength - p.Distance) / p.Distance,
           100 * (r.Length - p.Distance) / p.Distance, r.Path.size(), 1e3 * t, largestGap(r.Path));
       }
+      if (dump)
+      {
+        writePath(p, "graph", r.InitialPath);
+        writePath(p, "energy", r.Path);
+      }
       if (r.InitialLength < 0.95 * p.Distance)
       {
         ++shortcuts;
@@ -289,6 +314,10 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
       std::fprintf(stderr, "  %s %u-%u: %s\n", name.c_str(), p.Source, p.Target, e.what());
       ++failed;
     }
+  }
+  if (dump)
+  {
+    std::fclose(dump);
   }
   std::ostringstream o;
   o << "\"" << name << "\": {\"setup_s\": " << setup << ", \"noise_level\": " << solver.noiseLevel()
@@ -334,6 +363,18 @@ int main(int argc, char* argv[])
     {
       options.PenaltyGrowth = std::atof(argv[++first]);
     }
+    else if (a == "--dump-paths" && first + 1 < argc)
+    {
+      dumpPaths = argv[++first];
+    }
+    else if (a == "--tolerance" && first + 1 < argc)
+    {
+      options.Tolerance = std::atof(argv[++first]);
+    }
+    else if (a == "--max-iterations" && first + 1 < argc)
+    {
+      options.MaxIterations = std::atoi(argv[++first]);
+    }
     else if (a == "--verbose")
     {
       verbose = true;
@@ -367,7 +408,8 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr,
       "usage: %s [--alpha A] [--beta B] [--noise-threshold X] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] "
-      "[--mesh-only] [--verbose] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n"
+      "[--tolerance T] [--max-iterations N] "
+      "[--mesh-only] [--verbose] [--dump-paths FILE] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n"
       "       %s --surfelize [--target-count N] [--crease-angle DEG] --write-points POINTS.tsv MESH.off EXACT.tsv\n"
       "       %s --surfelize [--target-count N] [--crease-angle DEG] [flags as above] MESH.off SURFEL_EXACT.tsv [...]\n",
       argv[0], argv[0], argv[0]);

@@ -20,7 +20,8 @@
 // ids are labels, e.g. surfel ids; BenchRealMeshGeodesics --surfelize writes such a file):
 // each point is located on its nearest face (AABB tree) and the exact distance between
 // the two face locations is printed as `source target distance` followed by the two
-// points as given, so that the reader can check they are the ones it meant.
+// points as given, so that the reader can check they are the ones it meant. --paths OUT
+// also writes each exact geodesic's polyline to OUT (for looking at where a path errs).
 //
 // CGAL's Surface_mesh_shortest_path is GPL-3: this program is a separate benchmark tool,
 // never linked into SurfelKit's libraries or plugin (those stay BSD-3-Clause).
@@ -56,7 +57,7 @@ using FaceTree = CGAL::AABB_tree<FaceTreeTraits>;
 namespace
 {
 // --points: exact distances between located point pairs, one sequence tree per source label.
-int pointPairs(const Mesh& mesh, const std::string& pointsFile)
+int pointPairs(const Mesh& mesh, const std::string& pointsFile, const std::string& pathsFile)
 {
   struct PointPair
   {
@@ -102,6 +103,7 @@ int pointPairs(const Mesh& mesh, const std::string& pointsFile)
     bySource[pairs[k].Source].push_back(k);
   }
   std::vector<double> distance(pairs.size(), -1.0);
+  std::vector<std::vector<Kernel::Point_3>> paths(pathsFile.empty() ? 0 : pairs.size());
   for (const auto& [source, rows] : bySource)
   {
     ShortestPath shortest(mesh);
@@ -111,7 +113,31 @@ int pointPairs(const Mesh& mesh, const std::string& pointsFile)
     {
       const auto target = locate(pairs[k].B);
       distance[k] = shortest.shortest_distance_to_source_points(target.first, target.second).first;
+      if (!pathsFile.empty())
+      {
+        shortest.shortest_path_points_to_source_points(target.first, target.second, std::back_inserter(paths[k]));
+      }
     }
+  }
+  if (!pathsFile.empty())
+  {
+    // One line per pair, `source target x y z x y z ...` from the target to the source.
+    std::FILE* out = std::fopen(pathsFile.c_str(), "w");
+    if (!out)
+    {
+      std::fprintf(stderr, "error: cannot write %s\n", pathsFile.c_str());
+      return 1;
+    }
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+    {
+      std::fprintf(out, "%u\t%u", pairs[k].Source, pairs[k].Target);
+      for (const Kernel::Point_3& q : paths[k])
+      {
+        std::fprintf(out, "\t%.9g\t%.9g\t%.9g", CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+      }
+      std::fprintf(out, "\n");
+    }
+    std::fclose(out);
   }
   std::printf("source\ttarget\tdistance\tsx\tsy\tsz\ttx\tty\ttz\n");
   int written = 0;
@@ -136,7 +162,7 @@ int main(int argc, char* argv[])
   std::string file;
   int sources = 10, targets = 10;
   unsigned long long seed = 1;
-  std::string pairsFile, pointsFile;
+  std::string pairsFile, pointsFile, pathsFile;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -160,19 +186,23 @@ int main(int argc, char* argv[])
     {
       pointsFile = argv[++i];
     }
+    else if (a == "--paths" && i + 1 < argc)
+    {
+      pathsFile = argv[++i];
+    }
     else if (file.empty() && a[0] != '-')
     {
       file = a;
     }
     else
     {
-      std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV | --points TSV]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV | --points TSV [--paths OUT]]\n", argv[0]);
       return 2;
     }
   }
   if (file.empty())
   {
-    std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV | --points TSV]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s MESH.off [--sources S] [--targets T] [--seed K] [--pairs TSV | --points TSV [--paths OUT]]\n", argv[0]);
     return 2;
   }
 
@@ -195,7 +225,7 @@ int main(int argc, char* argv[])
   {
     std::printf("# mesh\t%s\n# vertices\t%zu\n# faces\t%zu\n", file.c_str(), std::size_t(mesh.number_of_vertices()),
       std::size_t(mesh.number_of_faces()));
-    return pointPairs(mesh, pointsFile);
+    return pointPairs(mesh, pointsFile, pathsFile);
   }
   const std::size_t n = mesh.number_of_vertices();
   std::mt19937_64 rng(seed);
