@@ -28,6 +28,22 @@
 // polylines (`source target graph|energy x y z ...`, one set of surfels per run: the last
 // scored set's, with several meshes) to compare with ExactMeshGeodesics --paths.
 //
+// What limits Energy on the surfelized bull and armadillo, whose 30-degree creases are
+// most edges (measured with --verbose, --dump-paths and ExactMeshGeodesics --paths,
+// 100 pairs): not outliers in another homotopy class (armadillo: median Hausdorff
+// distance to CGAL's path 1.8 mean radii, no correlation with the error), but the
+// density of the path's points. A polyline through points on the surface cuts every
+// crease it crosses: CGAL's own paths resampled at the Energy paths' spacing are short by
+// 0.15 % on average (armadillo, spacing 0.3) and 0.11 %, up to 0.64 % (bull, 0.001), and
+// the minimiser cuts deeper. Refining further (without the multi-resolution guard) makes
+// the paths long instead, +0.7 to +2.2 % on three armadillo pairs (+1.2 to +1.6 % even
+// projected onto the mesh), although CGAL's path lies on the disks (99 % of its samples
+// within 4e-6 of a flat disk): the dense path settles on the disks reaching over the
+// unpreserved edges, a local minimum. So the round at which the guard stops sets each
+// pair's error (camel, one vertex pair: -0.02 % at 163 points, -2.44 % at 37 after a
+// small change of the surfels); the curved disks add a bias (armadillo mean signed
+// -0.08 %, flat +0.01 %, RMS 0.254 / 0.249; bull RMS 0.833 -> 0.740 flat).
+//
 // The ground truth comes from a separate program so that this benchmark links only
 // SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
 // (vertex ids in file order).
@@ -149,8 +165,9 @@ std::size_t targetCount = 100000;    // --target-count
 std::string writePoints;             // --write-points: the first pass of --surfelize
 double creaseAngle = SurfelizeOptions().CreaseAngle; // --crease-angle (degrees)
 
-// The surfelizer can put two surfels at exactly one place (measured on CGAL's elephant),
-// which the eSIG rejects: each place keeps its first surfel. Returns how many went and
+// The eSIG rejects two surfels at exactly one place; the surfelizer no longer makes them
+// on CGAL's meshes but for 2 on elephant (rounding at a corner of one triangle, same
+// normal), so each place keeps its first surfel. Returns how many went and
 // the largest angle (degrees) between the normals of a dropped surfel and the kept one.
 std::pair<std::size_t, double> dropDuplicateCentres(SurfelSet& s)
 {
