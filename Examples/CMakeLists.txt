@@ -8,7 +8,7 @@ if (SURFELKIT_BUILD_TESTING)
   foreach (example IN LISTS surfelkit_python_examples)
     get_filename_component(example_name "${example}" NAME_WE)
     add_test(NAME "Example.${example_name}"
-      COMMAND "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering "${example}"
+      COMMAND "${SURFELKIT_X_LAUNCHER}" "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering "${example}"
               --plugin "$<TARGET_FILE:SurfelKit>" --output "${CMAKE_BINARY_DIR}/Testing/Temporary/${example_name}.png")
     set_tests_properties("Example.${example_name}" PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_display)
   endforeach ()
@@ -41,7 +41,7 @@ if (SURFELKIT_BUILD_TESTING)
     "0 0 0 255 0 0\n1 0 0 0 255 0\n1 1 0 0 0 255\n0 1 0 255 255 0\n0.5 0.5 1 255 255 255\n"
     "4 0 3 2 1\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n")
   add_test(NAME Example.surfelize_folder
-    COMMAND "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering
+    COMMAND "${SURFELKIT_X_LAUNCHER}" "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/Python/surfelize_folder.py" "${folder}/in" "${folder}/out"
             --plugin "$<TARGET_FILE:SurfelKit>" --spacing 0.01)
   set_tests_properties(Example.surfelize_folder PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_display)

@@ -4,6 +4,9 @@ set(SURFELKIT_TEST_OUTPUT "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${SURFELKIT_TEST_OUTPUT}")
 set(SURFELKIT_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
 set(SURFELKIT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+# The launcher of every test that opens an X display (see the script for why); cached so
+# that the examples' tests see it too.
+set(SURFELKIT_X_LAUNCHER "${CMAKE_CURRENT_SOURCE_DIR}/run-retrying-x.sh" CACHE INTERNAL "")
 
 # Unit tests on Core: one GoogleTest binary, each TEST a ctest entry.
 find_package(GTest REQUIRED)
@@ -27,7 +30,7 @@ foreach (test_source IN LISTS surfelkit_cxx_tests)
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
   vtk_module_autoinit(TARGETS ${test_name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
   add_test(NAME "Cxx.${test_name}"
-    COMMAND ${test_name} -T "${SURFELKIT_TEST_OUTPUT}" -V "${SURFELKIT_BASELINE_DIR}/${test_name}.png"
+    COMMAND "${SURFELKIT_X_LAUNCHER}" $<TARGET_FILE:${test_name}> -T "${SURFELKIT_TEST_OUTPUT}" -V "${SURFELKIT_BASELINE_DIR}/${test_name}.png"
             -D "${SURFELKIT_DATA_DIR}")
   set_tests_properties("Cxx.${test_name}" PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()
@@ -49,11 +52,12 @@ foreach (test_script IN LISTS surfelkit_python_tests)
     # Each runner writes its scratch files apart, so both may run at once.
     file(MAKE_DIRECTORY "${SURFELKIT_TEST_OUTPUT}/${runner}")
     add_test(NAME "Python.${runner}.${test_name}"
-      COMMAND "${runner_program}" --force-offscreen-rendering "${test_script}")
+      COMMAND "${SURFELKIT_X_LAUNCHER}" "${runner_program}" --force-offscreen-rendering "${test_script}")
     set_tests_properties("Python.${runner}.${test_name}" PROPERTIES
       ENVIRONMENT "SURFELKIT_PLUGIN=$<TARGET_FILE:SurfelKit>;SURFELKIT_TEST_OUTPUT=${SURFELKIT_TEST_OUTPUT}/${runner};SURFELKIT_BASELINE_DIR=${SURFELKIT_BASELINE_DIR};SURFELKIT_DATA_DIR=${SURFELKIT_DATA_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python"
       TIMEOUT 300
-      # Two OpenGL clients opening windows on one Xvfb at once can fail to connect.
+      # Two OpenGL clients opening windows on one Xvfb at once can fail to connect
+      # (and one alone now and then does: the launcher).
       RESOURCE_LOCK x_display)
   endforeach ()
 endforeach ()
