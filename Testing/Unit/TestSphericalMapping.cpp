@@ -678,45 +678,53 @@ TEST(SphericalMapping, BijectiveRefusesPointSetsAndTheBaseline)
   EXPECT_THROW(sphericalMapping(ellipsoid.view(), o, {}, &faces), Error);
 }
 
-// Real data (SURFELKIT_CGAL_DATA=<libcgal-demo>/data, skipped without): bunny00, whose ears
-// the unconstrained map mirrors (20.5 % of the faces, RMS 0.180), maps without a fold.
-TEST(SphericalMapping, BijectiveBunnyHasNoFoldedFace)
+// Real data: bunny00 from SURFELKIT_CGAL_DATA=<libcgal-demo>/data (skipped without),
+// surfels at its vertices.
+class SphericalMappingOnBunny : public ::testing::Test
 {
-  const char* root = std::getenv("SURFELKIT_CGAL_DATA");
-  if (!root)
+protected:
+  void SetUp() override
   {
-    GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
+    const char* root = std::getenv("SURFELKIT_CGAL_DATA");
+    if (!root)
+    {
+      GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
+    }
+    Mesh = readOff(std::string(root) + "/meshes/bunny00.off");
+    Surfels = surfelsFromMesh(Mesh);
+    ASSERT_EQ(Surfels.size(), Mesh.size());
+    Options.Seed = 1;
   }
-  const SurfelSet mesh = readOff(std::string(root) + "/meshes/bunny00.off");
-  const SurfelSet surfels = surfelsFromMesh(mesh);
-  ASSERT_EQ(surfels.size(), mesh.size());
-  const MeshFaces faces = facesOf(mesh);
-  SphericalMappingOptions o;
-  o.Seed = 1;
-  o.Bijective = true;
-  const SphericalMappingResult r = sphericalMapping(surfels.view(), o, {}, &faces);
-  EXPECT_EQ(foldedFaces(faces, r.SphereCoordinates).Folded, 0u);
+  SphericalMappingResult map() const
+  {
+    const MeshFaces faces = facesOf(Mesh);
+    return sphericalMapping(Surfels.view(), Options, {}, &faces);
+  }
+  std::size_t folded(const SphericalMappingResult& r) const
+  {
+    return foldedFaces(facesOf(Mesh), r.SphereCoordinates).Folded;
+  }
+  SurfelSet Mesh, Surfels;
+  SphericalMappingOptions Options;
+};
+
+// The unconstrained map mirrors the ears (20.5 % of the faces, RMS 0.180); this does not.
+TEST_F(SphericalMappingOnBunny, BijectiveHasNoFoldedFace)
+{
+  Options.Bijective = true;
+  const SphericalMappingResult r = map();
+  EXPECT_EQ(folded(r), 0u);
   EXPECT_EQ(r.InvertedTriangles, 0u);
-  EXPECT_LT(r.RMSMappingError, 0.19); // measured 0.1856 (unconstrained 0.1799, FoldRepair 0.2262)
+  EXPECT_LT(r.RMSMappingError, 0.19); // measured 0.1838 (unconstrained 0.1784)
 }
 
 // The coarse-to-fine step 1 of Dense: with classical scaling of all 50 references,
 // bunny00 at seed 1 fell into a basin with a large part mirrored (RMS 0.2197, 45 % of
 // the faces folded, against 0.1780 / 19 % at n = 100).
-TEST(SphericalMapping, DenseBunnyWithFiftyReferencesAvoidsTheMirroredBasin)
+TEST_F(SphericalMappingOnBunny, DenseWithFiftyReferencesAvoidsTheMirroredBasin)
 {
-  const char* root = std::getenv("SURFELKIT_CGAL_DATA");
-  if (!root)
-  {
-    GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
-  }
-  const SurfelSet mesh = readOff(std::string(root) + "/meshes/bunny00.off");
-  const SurfelSet surfels = surfelsFromMesh(mesh);
-  const MeshFaces faces = facesOf(mesh);
-  SphericalMappingOptions o;
-  o.Seed = 1;
-  o.ReferenceCount = 50;
-  const SphericalMappingResult r = sphericalMapping(surfels.view(), o, {}, &faces);
+  Options.ReferenceCount = 50;
+  const SphericalMappingResult r = map();
   EXPECT_LT(r.RMSMappingError, 0.195); // measured 0.1868
-  EXPECT_LT(double(foldedFaces(faces, r.SphereCoordinates).Folded), 0.3 * double(faces.FaceCount)); // 22 %
+  EXPECT_LT(double(folded(r)), 0.3 * double(Mesh.faceCount())); // 22 %
 }
