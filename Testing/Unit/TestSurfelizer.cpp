@@ -167,21 +167,21 @@ Mesh torus(int around, int tube, std::uint64_t seed)
   return m;
 }
 
-// A corrugated sheet over [0, 1]^2: teeth ridges along y, facets at 45 degrees (every
-// ridge and valley a 90-degree crease), each facet split into strips x 2 triangles, so
-// that the creases are many short edges of small triangles: feature-heavy.
-Mesh corrugated(int teeth, int strips)
+// A (columns + 1) x (rows + 1) grid of points position(i, j), each cell split along
+// the diagonal from (i, j) to (i + 1, j + 1).
+template <class Position>
+Mesh grid(int columns, int rows, const Position& position)
 {
   Mesh m;
-  const int columns = 2 * teeth;
-  for (int j = 0; j <= strips; ++j)
+  for (int j = 0; j <= rows; ++j)
   {
     for (int i = 0; i <= columns; ++i)
     {
-      m.point(double(i) / columns, double(j) / strips, (i % 2) * 0.5 / columns);
+      const Vector3d p = position(i, j);
+      m.point(p.x(), p.y(), p.z());
     }
   }
-  for (int j = 0; j < strips; ++j)
+  for (int j = 0; j < rows; ++j)
   {
     for (int i = 0; i < columns; ++i)
     {
@@ -193,29 +193,23 @@ Mesh corrugated(int teeth, int strips)
   return m;
 }
 
+// A corrugated sheet over [0, 1]^2: teeth ridges along y, facets at 45 degrees (every
+// ridge and valley a 90-degree crease), each facet split into strips x 2 triangles, so
+// that the creases are many short edges of small triangles: feature-heavy.
+Mesh corrugated(int teeth, int strips)
+{
+  const int columns = 2 * teeth;
+  return grid(columns, strips, [&](int i, int j) {
+    return Vector3d(double(i) / columns, double(j) / strips, (i % 2) * 0.5 / columns);
+  });
+}
+
 // A sheared n x n grid (columns lean by 0.8 of a cell), each parallelogram split along
 // its long diagonal: two obtuse (129 degree) triangles sharing their longest edge, as in
 // quad meshes triangulated by a tool.
 Mesh shearedSheet(int n)
 {
-  Mesh m;
-  for (int j = 0; j <= n; ++j)
-  {
-    for (int i = 0; i <= n; ++i)
-    {
-      m.point((i + 0.8 * j) / n, double(j) / n, 0.0);
-    }
-  }
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const std::int64_t a = j * (n + 1) + i;
-      m.face({ a, a + 1, a + n + 2 });
-      m.face({ a, a + n + 2, a + n + 1 });
-    }
-  }
-  return m;
+  return grid(n, n, [&](int i, int j) { return Vector3d((i + 0.8 * j) / n, double(j) / n, 0.0); });
 }
 
 Vector3d at(const std::vector<float>& a, std::size_t i)
