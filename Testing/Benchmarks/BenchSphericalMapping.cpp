@@ -4,7 +4,7 @@
 //   BenchSphericalMapping [--meshes DIR] [--models a,b,...] [--runs METHOD:n,...] [--iterations K] [--validation K]
 //                         [--partners K] [--partner-rounds R] [--fold-repair on|off]
 //                         [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off]
-//                         [--error-samples K] [--seed S] [--bijective on|off] [--bijective-rounds R]
+//                         [--error-samples K] [--seed S] [--split-triangles K] [--bijective on|off] [--bijective-rounds R]
 //                         [--quick] [--large] [--huge]
 //
 // Models: the closed meshes of DIR (libcgal-demo's data/meshes) turned into surfels at
@@ -28,7 +28,9 @@
 // and --partner-rounds PartnerCount and PartnerRounds (step 6; 0: none, for before/after),
 // --cell-weights and --error-weights CellWeights and ErrorWeights (steps 3-6), --error-samples
 // ErrorSampleCount (|S_r| of eq. 3.3, 100; more partners lower its sampling noise, and change
-// the scale D, which is taken from their fields), --seed the Seed (1). --bijective on runs
+// the scale D, which is taken from their fields), --seed the Seed (1). --split-triangles K
+// splits every mesh triangle into four K times before the surfels are taken at the
+// vertices (splitTriangles; the model is named MESH_splitK): the thesis' model sizes. --bijective on runs
 // the Bijective mode on every model with faces (the meshes, and the generated ellipsoids,
 // which then get their triangulation; --bijective-rounds sets BijectiveRounds). --quick:
 // one small ellipsoid, two runs. Prints one JSON object; progress to stderr.
@@ -40,11 +42,13 @@
 #include "surfaces/AnalyticSurfaces.h"
 #include "surfaces/MeshSurfels.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -86,6 +90,62 @@ double peakMemoryMiB()
     }
   }
   return -1;
+}
+
+// The mesh with every triangle split into four at its edge midpoints, `times` times:
+// the surface is unchanged (the new vertices lie on the old faces), the vertex count
+// grows about 4x per split and the orientation of the faces is kept. It brings the real
+// meshes to the thesis' model sizes (Igea: 134,345 surfels), where SquareInterpolated
+// n = 5000 covers a few per cent of the surfels instead of all of them (homer, blobby
+// and the level-5 ellipsoid have fewer than 5000 vertices). Polygons other than
+// triangles are refused.
+SurfelSet splitTriangles(SurfelSet mesh, int times)
+{
+  if (times > 0)
+  {
+    mesh.normals.clear(); // per old vertex; surfelsFromMesh takes the normals from the faces
+    mesh.radii.clear();
+    mesh.colors.clear();
+  }
+  for (int t = 0; t < times; ++t)
+  {
+    const std::size_t faces = mesh.faceCount();
+    std::unordered_map<std::uint64_t, std::int64_t> midpoint;
+    auto middle = [&](std::int64_t a, std::int64_t b) {
+      const std::uint64_t key = std::uint64_t(std::min(a, b)) << 32 | std::uint64_t(std::max(a, b));
+      const auto found = midpoint.find(key);
+      if (found != midpoint.end())
+      {
+        return found->second;
+      }
+      const std::int64_t id = std::int64_t(mesh.size());
+      for (int c = 0; c < 3; ++c)
+      {
+        mesh.points.push_back(0.5f * (mesh.points[3 * a + c] + mesh.points[3 * b + c]));
+      }
+      midpoint.emplace(key, id);
+      return id;
+    };
+    std::vector<std::int64_t> offsets{ 0 }, indices;
+    for (std::size_t f = 0; f < faces; ++f)
+    {
+      if (mesh.faceOffsets[f + 1] - mesh.faceOffsets[f] != 3)
+      {
+        throw Error("splitTriangles: face " + std::to_string(f) + " is not a triangle.");
+      }
+      const std::int64_t* v = &mesh.faceIndices[mesh.faceOffsets[f]];
+      const std::int64_t m[3] = { middle(v[0], v[1]), middle(v[1], v[2]), middle(v[2], v[0]) };
+      const std::int64_t split[12] = { v[0], m[0], m[2], m[0], v[1], m[1], m[2], m[1], v[2], m[0], m[1], m[2] };
+      indices.insert(indices.end(), split, split + 12);
+      for (int k = 1; k <= 4; ++k)
+      {
+        offsets.push_back(offsets.back() + 3);
+      }
+    }
+    mesh.faceOffsets.swap(offsets);
+    mesh.faceIndices.swap(indices);
+  }
+  return mesh;
 }
 
 // The 3:2:1 ellipsoid (semi-axes a, b, c) as a closed mesh of 4 k^2 + 2 vertices: the
@@ -216,6 +276,7 @@ int PartnerRounds = SphericalMappingOptions().PartnerRounds; // --partner-rounds
 bool CellWeights = SphericalMappingOptions().CellWeights;     // --cell-weights
 int ErrorSamples = SphericalMappingOptions().ErrorSampleCount; // --error-samples
 std::uint64_t Seed = 1; // --seed
+int SplitTimes = 0;     // --split-triangles
 bool ErrorWeights = SphericalMappingOptions().ErrorWeights;   // --error-weights
 bool FoldRepair = SphericalMappingOptions().FoldRepair; // --fold-repair on|off
 int FoldRepairRounds = SphericalMappingOptions().FoldRepairRounds; // --fold-repair-rounds
@@ -383,6 +444,10 @@ int main(int argc, char* argv[])
     {
       Seed = std::stoull(argv[++i]);
     }
+    else if (a == "--split-triangles" && i + 1 < argc)
+    {
+      SplitTimes = std::stoi(argv[++i]);
+    }
     else if (a == "--cell-weights" && i + 1 < argc)
     {
       CellWeights = std::string(argv[++i]) == "on";
@@ -427,7 +492,7 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off] [--error-samples K] [--seed S] [--bijective on|off] [--bijective-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off] [--error-samples K] [--seed S] [--split-triangles K] [--bijective on|off] [--bijective-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
       return 2;
     }
   }
@@ -464,6 +529,11 @@ int main(int argc, char* argv[])
         try
         {
           Model m{ name, {}, readOff(path) };
+          if (SplitTimes > 0)
+          {
+            m.Name += "_split" + std::to_string(SplitTimes);
+            m.Mesh = splitTriangles(std::move(m.Mesh), SplitTimes);
+          }
           MeshFaces faces{ m.Mesh.faceOffsets.data(), m.Mesh.faceIndices.data(), m.Mesh.faceCount() };
           const MeshTopology t = meshTopology(m.Mesh.size(), faces);
           // The face check of the fold measure needs consistently oriented faces.
