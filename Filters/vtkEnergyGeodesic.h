@@ -224,7 +224,11 @@ public:
   /**
    * SurfaceModel Surfels: bend each disk into a spherical cap of the smaller principal
    * curvature its neighbours' normals show (0 at saddles and on cylinders), so that
-   * paths do not ride outside convex surfaces on flat tangent disks (default on).
+   * paths do not ride outside convex surfaces on flat tangent disks (default on). Turn
+   * it off for surfels made from a triangle mesh (SurfelizeMesh): their disks lie in
+   * the flat faces, and caps bent by the normals across a crease dip under it (CGAL's
+   * bull and camel at the surfelizer's default spacing, RMS error against the exact
+   * polyhedral geodesics curved / flat: bull 0.305 / 0.238 %, camel 0.312 / 0.217 %).
    */
   vtkSetMacro(CurvedDisks, bool);
   vtkGetMacro(CurvedDisks, bool);

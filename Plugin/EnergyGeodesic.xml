@@ -120,7 +120,7 @@
       <IntVectorProperty name="CurvedDisks" command="SetCurvedDisks" number_of_elements="1" default_values="1"
         panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>SurfaceModel Surfels: bend each disk into a spherical cap of the smaller principal curvature that its neighbours' normals show (flat at saddles and along cylinders). Flat tangent disks lie outside a convex surface, so paths riding on them come out long on coarse curved samplings.</Documentation>
+        <Documentation>SurfaceModel Surfels: bend each disk into a spherical cap of the smaller principal curvature that its neighbours' normals show (flat at saddles and along cylinders). Flat tangent disks lie outside a convex surface, so paths riding on them come out long on coarse curved samplings. Turn it off for surfels made from a triangle mesh (SurfelizeMesh): their disks lie in the flat faces, and caps bent across a crease dip under it.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PenaltyRounds" command="SetPenaltyRounds" number_of_elements="1" default_values="2"
         panel_visibility="advanced">

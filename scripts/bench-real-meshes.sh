@@ -3,7 +3,9 @@
 # built when libcgal-dev is present) against the eSIG path and the energy-minimising
 # geodesic (BenchRealMeshGeodesics), on CGAL's sample meshes. Prints one JSON object.
 #   scripts/bench-real-meshes.sh [mesh-name ...]    (default: bunny00 refined_elephant armadillo)
-#   scripts/bench-real-meshes.sh --surfelize [--target-count N] [--crease-angle DEG] [mesh-name ...]
+#   scripts/bench-real-meshes.sh --surfelize [--target-count N] [--crease-angle DEG] [--flat-disks] [mesh-name ...]
+# (--target-count 0: the surfelizer's default spacing, whatever the count; --flat-disks:
+# Energy with CurvedDisks off, the setting for surfels made from a mesh)
 # Without --surfelize the surfels are the mesh vertices. With it they come from the
 # feature-preserving surfelizer (N surfels, 100,000 by default; crease angle the
 # surfelizer's default unless given), the endpoints are the
@@ -16,11 +18,13 @@ surfelize=0
 tag=
 count=100000
 surfelizer=()
+scoring=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --surfelize) surfelize=1; shift ;;
     --target-count) count=$2; shift 2 ;;
     --crease-angle) surfelizer=(--crease-angle "$2"); tag=".c$2"; shift 2 ;;
+    --flat-disks) scoring=(--flat-disks); shift ;;
     *) break ;;
   esac
 done
@@ -47,7 +51,7 @@ for name in "${meshes[@]}"; do
   fi
 done
 if [ $surfelize = 1 ]; then
-  "$build/bin/BenchRealMeshGeodesics" --surfelize --target-count "$count" "${surfelizer[@]}" "${args[@]}"
+  "$build/bin/BenchRealMeshGeodesics" --surfelize --target-count "$count" "${surfelizer[@]}" "${scoring[@]}" "${args[@]}"
 else
-  "$build/bin/BenchRealMeshGeodesics" "${args[@]}"
+  "$build/bin/BenchRealMeshGeodesics" "${scoring[@]}" "${args[@]}"
 fi

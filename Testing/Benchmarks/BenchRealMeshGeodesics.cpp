@@ -12,9 +12,12 @@
 //   ExactMeshGeodesics MESH.off --points P.tsv > S.tsv
 //   BenchRealMeshGeodesics --surfelize [--target-count N] MESH.off S.tsv [...]
 // The first pass surfelizes the mesh (Surfelizer defaults but --crease-angle, lattice
-// spacing searched for N surfels, 100,000 by default: at 30,000 the feature rows alone
-// exceed the count on CGAL's bull and armadillo, whose 30-degree creases are most edges,
-// and the lattice all but vanishes) and replaces each vertex pair of MESH.tsv by the
+// spacing searched for N surfels, 100,000 by default; --target-count 0 keeps the
+// surfelizer's default spacing, 2e-3 of the diagonal, whatever the count: at 30,000 the
+// feature rows alone exceed the count on CGAL's bull and armadillo, whose 30-degree
+// creases are most edges, and the lattice all but vanishes; at 100,000 bull's count is
+// still under what its rows need, so the surfelizer widens e_max and r_max 2.5x, and its
+// lattice spacing is 0.035 of the diagonal) and replaces each vertex pair of MESH.tsv by the
 // surfels nearest to its two vertices; CGAL then measures the exact distance between
 // those surfel centres located on the mesh; the second pass surfelizes again (the
 // surfelizer is deterministic; the centres in S.tsv are checked against the surfels) and
@@ -43,6 +46,19 @@
 // pair's error (camel, one vertex pair: -0.02 % at 163 points, -2.44 % at 37 after a
 // small change of the surfels); the curved disks add a bias (armadillo mean signed
 // -0.08 %, flat +0.01 %, RMS 0.254 / 0.249; bull RMS 0.833 -> 0.740 flat).
+//
+// Those figures are at 100,000 surfels, where bull's surfelization is degraded (its
+// rows need more, so e_max and r_max grow 2.5x and the lattice spacing is 17x the
+// default; one of its -2.9 % pairs rides 2.7 mean radii off the mesh on those disks).
+// At the surfelizer's default spacing (--target-count 0) and with flat disks
+// (--flat-disks, the setting for surfels made from a mesh), RMS EG % Dijkstra / Energy
+// (ratio), 100 pairs, crease 30: elephant (225,530 surfels) 1.480 / 0.0634 (23.3x),
+// bunny00 (89,670) 0.912 / 0.0724 (12.6x), armadillo (359,401) 0.884 / 0.141 (6.3x),
+// camel (233,110) 1.131 / 0.217 (5.2x), bull (312,311) 1.165 / 0.238 (4.9x); curved
+// disks: 22.4x, 11.1x, 5.5x, 3.6x, 3.8x. Bull's worst pair (-1.85 %, 60 % of its mean
+// square) leaves the mesh near its end (up to 0.66 mean radii off it) and stays 1.5 %
+// short even projected onto the mesh: it crosses between parts the disks bridge. Its
+// second worst (-0.74 %) is chords alone: projected onto the mesh it is +0.01 %.
 //
 // The ground truth comes from a separate program so that this benchmark links only
 // SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
@@ -406,7 +422,7 @@ int main(int argc, char* argv[])
     }
     else if (a == "--target-count" && first + 1 < argc)
     {
-      targetCount = std::size_t(std::max(1L, std::atol(argv[++first])));
+      targetCount = std::size_t(std::max(0L, std::atol(argv[++first])));
     }
     else if (a == "--crease-angle" && first + 1 < argc)
     {
@@ -452,7 +468,7 @@ int main(int argc, char* argv[])
       if (surfelizeMode)
       {
         SurfelizeOptions so;
-        so.UseTargetCount = true;
+        so.UseTargetCount = targetCount > 0; // 0: the surfelizer's default spacing
         so.TargetCount = targetCount;
         so.CreaseAngle = creaseAngle;
         surfelized = surfelize(meshView(mesh), so);

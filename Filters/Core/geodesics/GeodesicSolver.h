@@ -58,6 +58,8 @@ struct GeodesicOptions
   double DenoiseBandwidth = 0; // MLS bandwidth factor of the noise-averaged disks; 0: from the noise level
   // Surfels model: each disk is a spherical cap of the curvature its neighbours' normals
   // show (see DiskDistance), so paths do not ride outside curved surfaces on flat disks.
+  // Off suits surfels made from a triangle mesh (the surfelizer's disks lie in its flat
+  // faces; caps bent across a crease dip under it): see BenchRealMeshGeodesics.cpp.
   bool CurvedDisks = true;
   // Penalty continuation: after the multi-resolution scheme, Alpha and Beta are multiplied
   // by PenaltyGrowth this many times, the path re-minimised from where it is each time,
