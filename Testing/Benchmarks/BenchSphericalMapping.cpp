@@ -34,6 +34,19 @@
 // the Bijective mode on every model with faces (the meshes, and the generated ellipsoids,
 // which then get their triangulation; --bijective-rounds sets BijectiveRounds). --quick:
 // one small ellipsoid, two runs. Prints one JSON object; progress to stderr.
+//
+// Model size decides the Dense / SquareInterpolated comparison. The meshes' vertex sets
+// have 2,027-37,706 surfels, so SquareInterpolated n = 5000 is the square stress over
+// half of camel's and all of homer's, blobby's and the level-5 ellipsoid's surfels (there
+// is nothing left to interpolate): the two tie within +-0.0023 (camel: the square stress
+// over all 9,770 surfels gives 0.1692, n = 5000 0.1703, Dense n = 100 0.1725). At the
+// thesis' sizes (Igea 134,345), seed 1, eq. 3.3 against 100 partners, Dense n = 100 /
+// SquareInterpolated n = 5000: bunny00 --split-triangles 1 (150,818 surfels) 0.1778 /
+// 0.1849, camel 2 (156,290) 0.2074 / 0.2220, armadillo 1 (104,002) 0.1991 / 0.2003, homer
+// 2 (78,850) 0.1586 / 0.1591, blobby 3 (129,602) 0.1335 / 0.1348, the level-7 ellipsoid
+// (65,538) 0.1255 / 0.1256, the --large ellipsoid (134,345) 0.11405 / 0.11398. Against
+// 1000 partners (--error-samples 1000): the --large ellipsoid 0.11614 / 0.11646, level 7
+// 0.12312 / 0.12324, homer 0.15787 / 0.15814, armadillo 0.19682 / 0.19757.
 #include "common/Error.h"
 #include "graph/SurfelGraph.h"
 #include "io/OffIO.h"
