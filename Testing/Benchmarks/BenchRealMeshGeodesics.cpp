@@ -59,6 +59,10 @@
 // square) leaves the mesh near its end (up to 0.66 mean radii off it) and stays 1.5 %
 // short even projected onto the mesh: it crosses between parts the disks bridge. Its
 // second worst (-0.74 %) is chords alone: projected onto the mesh it is +0.01 %.
+// With --crease-angle 20 (more edges preserved, so fewer disks reach over an edge by
+// more than e_max), same pairs, flat disks: elephant (233,676) 1.462 / 0.0690 (21.2x),
+// bunny00 (93,355) 0.935 / 0.0778 (12.0x), armadillo (474,566) 0.967 / 0.0856 (11.3x),
+// camel (258,852) 1.237 / 0.225 (5.5x), bull (349,852) 1.172 / 0.216 (5.4x).
 //
 // The ground truth comes from a separate program so that this benchmark links only
 // SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
