@@ -62,7 +62,10 @@
 // With --crease-angle 20 (more edges preserved, so fewer disks reach over an edge by
 // more than e_max), same pairs, flat disks: elephant (233,676) 1.462 / 0.0690 (21.2x),
 // bunny00 (93,355) 0.935 / 0.0778 (12.0x), armadillo (474,566) 0.967 / 0.0856 (11.3x),
-// camel (258,852) 1.237 / 0.225 (5.5x), bull (349,852) 1.172 / 0.216 (5.4x).
+// camel (258,852) 1.237 / 0.225 (5.5x), bull (349,852) 1.172 / 0.216 (5.4x). That
+// setting was picked on these pairs; on 100 others (ExactMeshGeodesics --seed 2) bull
+// holds (1.254 / 0.239, 5.2x) but camel does not: one graph path 30 % short (the eSIG
+// crosses a gap) and, among the other 99, an Energy path 15 % off give 1.218 / 1.533.
 //
 // The ground truth comes from a separate program so that this benchmark links only
 // SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
