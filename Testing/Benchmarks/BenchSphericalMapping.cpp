@@ -61,8 +61,8 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unordered_map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 using namespace surfelkit;
