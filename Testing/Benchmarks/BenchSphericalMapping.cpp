@@ -30,7 +30,8 @@
 // ErrorSampleCount (|S_r| of eq. 3.3, 100; more partners lower its sampling noise, and change
 // the scale D, which is taken from their fields), --seed the Seed (1). --split-triangles K
 // splits every mesh triangle into four K times before the surfels are taken at the
-// vertices (splitTriangles; the model is named MESH_splitK): the thesis' model sizes. --bijective on runs
+// vertices (splitTriangles; the model is named MESH_splitK; the generated ellipsoids are
+// not split): the thesis' model sizes. --bijective on runs
 // the Bijective mode on every model with faces (the meshes, and the generated ellipsoids,
 // which then get their triangulation; --bijective-rounds sets BijectiveRounds). --quick:
 // one small ellipsoid, two runs. Prints one JSON object; progress to stderr.
@@ -106,12 +107,9 @@ double peakMemoryMiB()
 }
 
 // The mesh with every triangle split into four at its edge midpoints, `times` times:
-// the surface is unchanged (the new vertices lie on the old faces), the vertex count
-// grows about 4x per split and the orientation of the faces is kept. It brings the real
-// meshes to the thesis' model sizes (Igea: 134,345 surfels), where SquareInterpolated
-// n = 5000 covers a few per cent of the surfels instead of all of them (homer, blobby
-// and the level-5 ellipsoid have fewer than 5000 vertices). Polygons other than
-// triangles are refused.
+// the surface and the faces' orientation are kept, the vertex count grows about 4x per
+// split (--split-triangles; see the top for why). Polygons other than triangles are
+// refused.
 SurfelSet splitTriangles(SurfelSet mesh, int times)
 {
   if (times > 0)
