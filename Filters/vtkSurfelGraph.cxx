@@ -31,6 +31,7 @@ int vtkSurfelGraph::RequestData(vtkInformation*, vtkInformationVector** inputVec
   options.UseSurfelRadius = this->UseSurfelRadius;
   options.UseNormals = this->UseNormals;
   options.MaxNormalAngle = this->MaxNormalAngle;
+  options.MaxChordTilt = this->MaxChordTilt;
   options.PruneLongEdges = this->PruneLongEdges;
   options.IQRFactor = this->IQRFactor;
 
@@ -94,6 +95,7 @@ void vtkSurfelGraph::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseSurfelRadius: " << this->UseSurfelRadius << "\n";
   os << indent << "UseNormals: " << this->UseNormals << "\n";
   os << indent << "MaxNormalAngle: " << this->MaxNormalAngle << "\n";
+  os << indent << "MaxChordTilt: " << this->MaxChordTilt << "\n";
   os << indent << "PruneLongEdges: " << this->PruneLongEdges << "\n";
   os << indent << "IQRFactor: " << this->IQRFactor << "\n";
 }

@@ -70,6 +70,18 @@ public:
 
   ///@{
   /**
+   * Margin in degrees of the chord tilt test (default 45; 90 turns it off): with
+   * UseNormals, an edge is dropped when its chord leaves the two surfels' mean tangent
+   * plane by more than half their normal angle plus this. A crease tilts a chord by at
+   * most half the normal angle; steeper chords join sheets stacked along their normals
+   * (a flap over the surface, lips), which the normal test lets through.
+   */
+  vtkSetClampMacro(MaxChordTilt, double, 0.0, 90.0);
+  vtkGetMacro(MaxChordTilt, double);
+  ///@}
+
+  ///@{
+  /**
    * Per-surfel statistical pruning of long edges (default on).
    */
   vtkSetMacro(PruneLongEdges, bool);
@@ -94,6 +106,7 @@ protected:
   bool UseSurfelRadius = true;
   bool UseNormals = true;
   double MaxNormalAngle = 100.0;
+  double MaxChordTilt = 45.0;
   bool PruneLongEdges = true;
   double IQRFactor = 1.0;
 

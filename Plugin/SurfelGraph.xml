@@ -40,6 +40,12 @@
         <Documentation>theta_t in degrees: slightly more than a right angle (default 100).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="UseNormals" value="1" /></Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxChordTilt" command="SetMaxChordTilt" number_of_elements="1" default_values="45"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="90" />
+        <Documentation>Margin in degrees of the chord tilt test (90 turns it off): an edge is dropped when its chord leaves the two surfels' mean tangent plane by more than half their normal angle plus this margin. A crease tilts a chord by at most half the normal angle; steeper chords join sheets stacked along their normals (a flap lying on the surface, lips), which the normal test lets through.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="UseNormals" value="1" /></Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="PruneLongEdges" command="SetPruneLongEdges" number_of_elements="1" default_values="1"
         panel_visibility="advanced">
         <BooleanDomain name="bool" />

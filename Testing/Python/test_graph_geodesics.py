@@ -33,6 +33,8 @@ pruned = edge_count(rough)
 assert edge_count(rough, PruneLongEdges=0) > pruned
 assert edge_count(rough, IQRFactor=0.0) < pruned < edge_count(rough, IQRFactor=3.0)
 assert edge_count(MaxNormalAngle=5.0) < edges
+# Noise tilts chords out of the tangent planes: the tilt test drops the steepest.
+assert edge_count(rough, MaxChordTilt=0.0) < pruned < edge_count(rough, MaxChordTilt=90.0)
 assert edge_count(MaxNormalAngle=5.0, UseNormals=0) == edges
 assert edge_count(UseSurfelRadius=0) < edges  # radii reach past the 4th neighbour here
 

@@ -102,7 +102,18 @@ std::set<Edge> referenceEdges(const SurfelSet& s, const SurfelGraphOptions& o)
         nj += double(s.normals[3 * j + c]) * s.normals[3 * j + c];
       }
       dot /= std::sqrt(ni * nj);
-      if (d <= r[i] + r[j] && (!o.UseNormals || dot >= std::cos(o.MaxNormalAngle * M_PI / 180)))
+      // The chord's angle to the plane normal to n_i / |n_i| + n_j / |n_j|.
+      double along = 0, mean = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double m = s.normals[3 * i + c] / std::sqrt(ni) + s.normals[3 * j + c] / std::sqrt(nj);
+        along += m * (double(s.points[3 * j + c]) - s.points[3 * i + c]);
+        mean += m * m;
+      }
+      const double tilt = std::asin(std::min(1.0, std::abs(along) / (std::sqrt(mean) * d)));
+      const double tiltLimit = 0.5 * std::acos(std::clamp(dot, -1.0, 1.0)) + o.MaxChordTilt * M_PI / 180;
+      const bool tilted = o.MaxChordTilt < 90 && tiltLimit < M_PI / 2 && tilt > tiltLimit;
+      if (d <= r[i] + r[j] && (!o.UseNormals || (dot >= std::cos(o.MaxNormalAngle * M_PI / 180) && !tilted)))
       {
         adj[i].push_back({ j, d });
         adj[j].push_back({ i, d });
@@ -201,6 +212,77 @@ TEST(SurfelGraph, OpposedNormalsArePrePruned)
   EXPECT_EQ(g.componentCount(), 1u);
 }
 
+TEST(SurfelGraph, ChordsOutOfTheTangentPlaneAreDropped)
+{
+  // A flap 1.5 above a plane, both facing up (the normal test lets every chord between
+  // them through): the chords are steeper than any crease could make them (35 degrees
+  // and more against normals 0 degrees apart).
+  SurfelSet s;
+  for (int i = 0; i < 8; ++i)
+  {
+    for (int j = 0; j < 8; ++j)
+    {
+      s.points.insert(s.points.end(), { float(i), float(j), 0.f });
+      if (i < 3)
+      {
+        s.points.insert(s.points.end(), { i + 0.5f, float(j), 1.5f });
+      }
+    }
+  }
+  s.normals.resize(s.points.size(), 0.f);
+  for (std::size_t k = 0; k < s.size(); ++k)
+  {
+    s.normals[3 * k + 2] = 1.f;
+    s.radii.push_back(0.8f);
+  }
+  SurfelGraphOptions o;
+  o.PruneLongEdges = false;
+  o.MaxChordTilt = 30;
+  EXPECT_EQ(SurfelGraph::build(s.view(), o).componentCount(), 2u);
+  o.MaxChordTilt = 90;
+  EXPECT_EQ(SurfelGraph::build(s.view(), o).componentCount(), 1u);
+}
+
+TEST(SurfelGraph, ChordsAcrossACreaseAreKept)
+{
+  // A plane folded by 90 degrees (convex) and by 95 degrees (concave): the chords across
+  // the fold tilt by up to half the normal angle (an end on the fold line) and all stay.
+  for (const double turn : { 90.0, -95.0 })
+  {
+    const double a = turn * M_PI / 180;
+    SurfelSet s;
+    for (int i = 0; i < 6; ++i)
+    {
+      for (int j = 0; j < 6; ++j)
+      {
+        s.points.insert(s.points.end(), { -float(i), float(j), 0.f });
+        s.normals.insert(s.normals.end(), { 0.f, 0.f, 1.f });
+        // the other side: i along the direction turned down by the angle
+        s.points.insert(s.points.end(), { float(i * std::cos(a)), float(j), float(-i * std::sin(a)) });
+        s.normals.insert(s.normals.end(), { float(std::sin(a)), 0.f, float(std::cos(a)) });
+        s.radii.insert(s.radii.end(), { 0.7f, 0.7f });
+      }
+    }
+    // the fold line is sampled twice (i = 0 on both sides): keep one copy
+    SurfelSet once;
+    for (std::size_t k = 0; k < s.size(); ++k)
+    {
+      if (k % 2 == 1 && k < 12)
+      {
+        continue;
+      }
+      once.points.insert(once.points.end(), &s.points[3 * k], &s.points[3 * k + 3]);
+      once.normals.insert(once.normals.end(), &s.normals[3 * k], &s.normals[3 * k + 3]);
+      once.radii.push_back(s.radii[k]);
+    }
+    SurfelGraphOptions o;
+    o.PruneLongEdges = false;
+    const std::set<Edge> tested = edgesOf(SurfelGraph::build(once.view(), o));
+    o.MaxChordTilt = 90;
+    EXPECT_EQ(difference(tested, edgesOf(SurfelGraph::build(once.view(), o))), "") << "turn " << turn;
+  }
+}
+
 TEST(SurfelGraph, StatisticalPruningDropsTheLongEdge)
 {
   // A 5x5 grid plus one far point whose big sphere reaches the grid: every grid vertex
@@ -246,6 +328,7 @@ TEST(SurfelGraph, MatchesBruteForceOnRandomSurfels)
     o.NeighborCount = 1 + trial;
     o.IQRFactor = 0.5 + 0.5 * trial;
     o.UseSurfelRadius = trial != 3;
+    o.MaxChordTilt = trial == 4 ? 90 : 15 * trial;
     EXPECT_EQ(difference(edgesOf(SurfelGraph::build(s.view(), o)), referenceEdges(s, o)), "") << "trial " << trial;
   }
 }

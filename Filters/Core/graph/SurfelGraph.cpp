@@ -95,6 +95,10 @@ SurfelGraph SurfelGraph::build(
   {
     requireRadii(s, Who, "run 'Estimate Surfels' first, or turn UseSurfelRadius off");
   }
+  if (!(opt.MaxChordTilt >= 0.0))
+  {
+    throw Error(std::string(Who) + ": MaxChordTilt must be at least 0 degrees (90 turns the tilt test off).");
+  }
   if (opt.NeighborCount < 1)
   {
     throw Error(std::string(Who) + ": NeighborCount must be at least 1.");
@@ -177,6 +181,30 @@ SurfelGraph SurfelGraph::build(
   // once, by its endpoint with the larger sphere (ties: smaller id), whose search radius
   // 2 r_i >= r_i + r_j is sure to reach the other.
   const double cosMax = std::cos(opt.MaxNormalAngle * M_PI / 180.0);
+  const bool checkTilt = opt.MaxChordTilt < 90.0;
+  const double sinMargin = std::sin(opt.MaxChordTilt * M_PI / 180.0);
+  const double cosMargin = std::cos(opt.MaxChordTilt * M_PI / 180.0);
+  // The chord p -> q against the mean tangent plane of unit normals a and c: the sine of
+  // its tilt is |(a + c) . (q - p)| / (|a + c| |q - p|), compared with the sine of half
+  // the normal angle plus the margin (by the half-angle formulas, without a trig call per
+  // candidate).
+  auto tooTilted = [&](const float* a, const float* c, double cosNormals, const float* p, const float* q) {
+    const double sinHalf = std::sqrt(std::max(0.0, 0.5 * (1.0 - cosNormals)));
+    const double cosHalf = std::sqrt(std::max(0.0, 0.5 * (1.0 + cosNormals)));
+    if (cosHalf <= sinMargin)
+    {
+      return false; // the limit reaches 90 degrees
+    }
+    double along = 0, chord2 = 0;
+    for (int d = 0; d < 3; ++d)
+    {
+      const double step = double(q[d]) - p[d];
+      along += (double(a[d]) + c[d]) * step;
+      chord2 += step * step;
+    }
+    const double sinLimit = sinHalf * cosMargin + cosHalf * sinMargin;
+    return along * along > sinLimit * sinLimit * 4.0 * cosHalf * cosHalf * chord2;
+  };
   std::vector<std::vector<Candidate>> perThread(workerCount(n));
   parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned t) {
     auto& out = perThread[t];
@@ -200,7 +228,8 @@ SurfelGraph SurfelGraph::build(
         {
           const float* a = &normals[3 * i];
           const float* c = &normals[3 * std::size_t(j)];
-          if (a[0] * c[0] + a[1] * c[1] + a[2] * c[2] < cosMax)
+          const double cosNormals = a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
+          if (cosNormals < cosMax || (checkTilt && tooTilted(a, c, cosNormals, pi, &g.Points[3 * std::size_t(j)])))
           {
             return;
           }

@@ -8,6 +8,17 @@
 // then drops its edges longer than Q3 + f * IQR of its own edge lengths, which removes
 // the long edges a k-SIG grows across gaps.
 //
+// Not in the thesis: an edge is also dropped when its chord tilts out of the two
+// surfels' mean tangent plane by more than half their normal angle plus a margin.
+// On a smooth surface the chord lies in that plane to second order, and across one
+// crease it tilts by at most half the normal angle; a steeper chord joins two sheets
+// stacked along their normals (a flap over the surface, an eyelid, lips), which the
+// normal test lets through because the sheets face the same way. The margin, 45 degrees,
+// leaves noise its zigzag chords: with 30, the graph paths of the 100 % noise rows of
+// thesis Table 2.6 came out 0.14-0.25 points of EG longer than with no tilt test; with
+// 45 they are within 0.07 of it. The edge that took the surfelized camel's graph paths
+// across a fold tilts 63 degrees at normals 29 degrees apart and goes with either.
+//
 // Storage is compressed sparse rows over the vertices reordered along a Morton curve:
 // neighbouring surfels sit close in memory, which makes the kd-tree queries and the
 // shortest-path searches 2-3x faster than in input order. Edge lengths are not stored:
@@ -31,6 +42,7 @@ struct SurfelGraphOptions
   double MaxNormalAngle = 100.0; // theta_t in degrees, "slightly more than a right angle"
   bool PruneLongEdges = true;    // per-vertex Q3 + f * IQR pruning
   double IQRFactor = 1.0;        // f (thesis: 1)
+  double MaxChordTilt = 45.0;    // the margin in degrees of the tilt test; 90 turns it off
 };
 
 class SurfelGraph
