@@ -183,6 +183,8 @@ int vtkEnergyGeodesic::RequestData(
     iterations->SetName("Iterations");
     vtkNew<vtkUnsignedCharArray> converged;
     converged->SetName("Converged");
+    vtkNew<vtkUnsignedCharArray> leftSurface;
+    leftSurface->SetName("LeftSurface");
     vtkNew<vtkIdTypeArray> startIds, endIds;
     startIds->SetName("StartId");
     endIds->SetName("EndId");
@@ -202,6 +204,7 @@ int vtkEnergyGeodesic::RequestData(
       initialLength->InsertNextValue(result.InitialLength);
       iterations->InsertNextValue(result.Iterations);
       converged->InsertNextValue(result.Converged ? 1 : 0);
+      leftSurface->InsertNextValue(result.LeftSurface ? 1 : 0);
       startIds->InsertNextValue(start);
       endIds->InsertNextValue(end);
       this->UpdateProgress(setupShare + (1.0 - setupShare) * double(k + 1) / double(pairs.size()));
@@ -212,6 +215,7 @@ int vtkEnergyGeodesic::RequestData(
     output->GetCellData()->AddArray(initialLength);
     output->GetCellData()->AddArray(iterations);
     output->GetCellData()->AddArray(converged);
+    output->GetCellData()->AddArray(leftSurface);
     output->GetCellData()->AddArray(startIds);
     output->GetCellData()->AddArray(endIds);
     initial.fill(initialOutput);

@@ -20,7 +20,10 @@
  *
  * Output port 0: one polyline per pair (in order), with the field arrays `Length` and
  * `InitialLength` (one tuple per pair) and the cell arrays `Length`, `InitialLength`,
- * `Iterations`, `Converged`, `StartId` and `EndId`.
+ * `Iterations`, `Converged`, `LeftSurface`, `StartId` and `EndId`. `LeftSurface` is 1
+ * where the minimised path crossed a gap between two sheets whose disks overlap (lips,
+ * a flap lying on the surface) and was replaced by the eSIG path
+ * (Surfels model only).
  * Output port 1: the eSIG initial paths as polylines, with `Length` as field and cell
  * array.
  *

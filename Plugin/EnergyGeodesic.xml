@@ -13,8 +13,11 @@
         from the surface. Method Hofer-Pottmann runs that baseline on the MLS surface
         instead. The first output holds one polyline per pair with the field arrays
         Length and InitialLength (one tuple per pair, in order) and the cell arrays
-        Length, InitialLength, Iterations, Converged, StartId and EndId; the second
-        output holds the eSIG initial paths with Length, so both can be shown together.
+        Length, InitialLength, Iterations, Converged, LeftSurface, StartId and EndId
+        (LeftSurface is 1 where the minimised path crossed a gap between two sheets whose
+        disks overlap and was replaced by the eSIG path; Surfels model
+        only); the second output holds the eSIG initial paths with Length, so both can be
+        shown together.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -167,6 +167,7 @@ struct Score
 {
   std::vector<double> EG, EP, Seconds, Vertices, Iterations; // EG signed: (g* - g) / g
   int Converged = 0;
+  int LeftSurface = 0; // paths the solver replaced by the graph path (GeodesicResult::LeftSurface)
   int Failed = 0;
   double SetupSeconds = 0;
   double NoiseLevel = 0; // measured by the solver (Energy on surfels)
@@ -220,7 +221,7 @@ struct Score
     if (iterative)
     {
       o << ", \"mean_iterations\": " << mean(Iterations) << ", \"converged\": " << Converged
-        << ", \"setup_s\": " << SetupSeconds;
+        << ", \"left_surface\": " << LeftSurface << ", \"setup_s\": " << SetupSeconds;
       if (NoiseLevel > 0)
       {
         o << ", \"noise_level\": " << NoiseLevel << ", \"noise_averaged\": " << (NoiseAveraged ? "true" : "false");
@@ -357,6 +358,7 @@ std::string runRow(const Row& row)
       m.Result.add((r.Length - g) / g,
         std::max(rmsToPolyline(r.Path, exact[k].path), rmsToPolyline(exact[k].path, r.Path)) / g, t, r.Path.size(),
         r.Iterations, r.Converged);
+      m.Result.LeftSurface += r.LeftSurface;
       if (verbose)
       {
         std::fprintf(stderr, "  %s pair %zu (%u, %u): g %.6g, EG %.4g %%, EP %.4g %%, initial EG %.4g %%, %zu vertices\n",

@@ -300,7 +300,7 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   // leg). Such pairs measure the graph's topology, not the path optimisation, so the
   // others are also scored apart.
   Errors dijkstra, energy, dijkstraClean, energyClean;
-  int failed = 0, shortcuts = 0;
+  int failed = 0, shortcuts = 0, leftSurface = 0;
   std::FILE* dump = nullptr;
   if (!dumpPaths.empty() && !(dump = std::fopen(dumpPaths.c_str(), "w")))
   {
@@ -326,12 +326,14 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
       // (BenchGraphGeodesics times the search alone).
       dijkstra.add(r.InitialLength, p.Distance, 0.0);
       energy.add(r.Length, p.Distance, t);
+      leftSurface += r.LeftSurface;
       if (verbose)
       {
         std::fprintf(stderr,
-          "    %s %u-%u exact %.6g graph %+.3f %% energy %+.3f %% (%zu points, %.1f ms, largest gap %.3g radii)\n",
+          "    %s %u-%u exact %.6g graph %+.3f %% energy %+.3f %% (%zu points, %.1f ms, largest gap %.3g radii%s)\n",
           name.c_str(), p.Source, p.Target, p.Distance, 100 * (r.InitialLength - p.Distance) / p.Distance,
-          100 * (r.Length - p.Distance) / p.Distance, r.Path.size(), 1e3 * t, largestGap(r.Path));
+          100 * (r.Length - p.Distance) / p.Distance, r.Path.size(), 1e3 * t, largestGap(r.Path),
+          r.LeftSurface ? ", left the surface" : "");
       }
       if (dump)
       {
@@ -365,7 +367,7 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
     << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
     << ", \"dijkstra_over_energy_EG\": "
     << (energy.Sum2 > 0 ? std::sqrt(dijkstra.Sum2 / energy.Sum2) : std::numeric_limits<double>::infinity())
-    << ", \"shortcut_pairs\": " << shortcuts << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
+    << ", \"left_surface_pairs\": " << leftSurface << ", \"shortcut_pairs\": " << shortcuts << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
     << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}}";
   std::fprintf(stderr, "  %s (noise level %.3g): Dijkstra EG %.3f %%, Energy EG %.3f %%\n", name.c_str(), solver.noiseLevel(),
     100 * std::sqrt(dijkstra.Sum2 / std::max(1, dijkstra.Count)), 100 * std::sqrt(energy.Sum2 / std::max(1, energy.Count)));

@@ -65,6 +65,7 @@ for model in ("Surfels", "MLS"):
         assert abs(field(initial, "Length") - initial_length) < 1e-9, label
         assert path.GetCellData().GetArray("Length").GetValue(0) == length, label
         assert path.GetCellData().GetArray("Iterations").GetValue(0) > 0, label
+        assert path.GetCellData().GetArray("LeftSurface").GetValue(0) == 0, label  # a sphere has no gaps
         print(label)
 
 # MlsFit Plane: the weighted-average plane shrinks the unit sphere by about h^2 / 2, so

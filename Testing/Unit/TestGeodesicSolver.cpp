@@ -355,3 +355,60 @@ TEST(GeodesicSolver, DisconnectedEndsAndBadIdsAreRefused)
   bare.normals.clear();
   EXPECT_THROW(GeodesicSolver(bare.view()), Error);
 }
+
+TEST(GeodesicSolver, PathThatLeavesTheSurfaceAcrossASlitIsReplaced)
+{
+  // A plane with a slit 0.5 wide and 5 deep (profile in x-z, extruded along y, spacing
+  // 0.25; disk radius 0.18, 0.4 on the walls, mean 0.31). The eSIG goes down and up the
+  // slit; the minimised path slides up the walls and crosses the mouth, where it stays
+  // within 0.25 of the walls' disks (which stick out above the mouth) but passes between
+  // walls that face each other. The geodesic between the two ends runs down the slit: 2.75 + 5 + 0.5 + 5 + 2.75.
+  const double exact = 16;
+  SurfelSet s;
+  auto add = [&](double x, double z, double nx, double nz) {
+    for (int j = -6; j <= 6; ++j)
+    {
+      s.points.insert(s.points.end(), { float(x), float(0.25 * j), float(z) });
+      s.normals.insert(s.normals.end(), { float(nx), 0.f, float(nz) });
+      s.radii.push_back(nx != 0 ? 0.4f : 0.18f);
+    }
+  };
+  for (int i = 0; i < 12; ++i)
+  {
+    add(-0.25 - 0.25 * i, 0, 0, 1); // left plane
+    add(0.75 + 0.25 * i, 0, 0, 1);  // right plane
+  }
+  for (int k = 0; k < 20; ++k)
+  {
+    add(0, -0.125 - 0.25 * k, 1, 0);    // left wall, facing right
+    add(0.5, -0.125 - 0.25 * k, -1, 0); // right wall, facing left
+  }
+  add(0.125, -5, 0, 1); // floor
+  add(0.375, -5, 0, 1);
+  auto idOf = [&](float x) {
+    for (std::size_t k = 0; k < s.size(); ++k)
+    {
+      if (s.points[3 * k] == x && s.points[3 * k + 1] == 0.f && s.points[3 * k + 2] == 0.f)
+      {
+        return std::uint32_t(k);
+      }
+    }
+    return std::uint32_t(-1);
+  };
+  // The defaults: the slit's corners read as noise, so the path runs on averaged disks.
+  // (With NoiseThreshold -1 the first minimisation hops over the mouth in one segment,
+  // from the left plane's rim onto the right wall, its midpoint 0.14 from the left wall's
+  // disk: that the test does not tell from a chord over a concave crease, and the path
+  // comes out 6 long.)
+  GeodesicSolver solver(s.view());
+  const GeodesicResult r = solver.solve(idOf(-2.75f), idOf(3.25f));
+  EXPECT_TRUE(r.LeftSurface);
+  // The graph path, down the slit; its chords cut the four corners (across the mouth: 6.6)
+  EXPECT_LE(r.Length, r.InitialLength * (1 + 1e-9));
+  EXPECT_GT(r.Length, 0.9 * exact);
+  for (const Vec3& v : r.Path)
+  {
+    // never in the open space of the slit: on a wall (x = 0 or 0.5) or near the floor
+    EXPECT_FALSE(v.x() > 0.05 && v.x() < 0.45 && v.z() > -4.5) << v.transpose();
+  }
+}

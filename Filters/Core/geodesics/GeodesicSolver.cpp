@@ -274,6 +274,47 @@ bool refine(std::vector<Vec3>& path, double window, double thresholdRadians, dou
   predictedGain = length > 0 ? bias / length : 0;
   return added;
 }
+
+// Whether a minimised path leaves the surface the surfels sample, across a gap between
+// two sheets (lips, a flap lying on the surface, a limb against the body):
+// - a segment jumps the gap: its midpoint lies farther than `gap` from every disk;
+// - the path slides across on disks of both sheets where they overlap, which the
+//   distance terms cannot see (camel, surfelized: one pair 44 % short, 0.55 mean radii
+//   off the disks at most). The disks nearest to two consecutive points show it: each
+//   lies in front of the other and their normals are more than FacingAngle apart, so
+//   the path passes between two sheets that face each other.
+// Measured on the surfelized camel and bull (crease angle 20, 200 pairs): the crossing
+// paths reach 143-168 degrees there, those that stay on the surface at most 130
+// (transitions over concave creases).
+constexpr double FacingAngle = 135.0;
+
+bool leavesSurface(const std::vector<Vec3>& path, const DiskDistance& disks, double gap)
+{
+  const double cosFacing = std::cos(FacingAngle * M_PI / 180.0);
+  CandidateCache cache, midCache;
+  std::uint32_t previous = 0;
+  for (std::size_t i = 0; i < path.size(); ++i)
+  {
+    disks.squared(path[i], nullptr, nullptr, cache);
+    const std::uint32_t id = cache.Nearest;
+    if (i > 0 && id != previous)
+    {
+      const Disk& a = disks.disk(previous);
+      const Disk& b = disks.disk(id);
+      const Vec3 chord = b.Centre - a.Centre;
+      if (a.Normal.dot(b.Normal) < cosFacing && a.Normal.dot(chord) > 0 && b.Normal.dot(chord) < 0)
+      {
+        return true;
+      }
+    }
+    if (i > 0 && disks.squared(0.5 * (path[i - 1] + path[i]), nullptr, nullptr, midCache) > gap * gap)
+    {
+      return true;
+    }
+    previous = id;
+  }
+  return false;
+}
 } // namespace
 
 struct GeodesicSolver::Impl
@@ -398,6 +439,8 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
     return result;
   }
 
+  const std::vector<Vec3> graphPath = path;
+
   // Control points from the thesis' rules on the graph path, then minimise.
   {
     PathEnergy probe(*P->Distance, o.Alpha, o.Beta, path.size());
@@ -454,6 +497,15 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
     path.swap(stiffer);
     result.Iterations += m.Iterations;
     result.Converged = m.Converged;
+  }
+  // A path that left the surface across a gap gives way to the graph path, which the eSIG
+  // keeps on the surface. (Not to an earlier stage: those took the same way across, where
+  // the test may not see it; on the slit of the unit test the first stage hops over it
+  // from rim to rim.)
+  if (P->Disks && leavesSurface(path, *P->Disks, P->MeanRadius))
+  {
+    result.LeftSurface = true;
+    path = graphPath;
   }
   result.Path = std::move(path);
   result.Length = polylineLength(result.Path);

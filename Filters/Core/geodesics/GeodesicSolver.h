@@ -6,8 +6,10 @@
 // (m_i the segment midpoints, d the distance to the surface model: the nearest surfel
 // disk, or the MLS surface), by Polak-Ribiere conjugate gradients with a Brent line
 // search. Control points are added at midpoints where the path turns sharply or a
-// midpoint lies far from the surface. The Hofer-Pottmann method on the MLS surface is
-// the baseline, from the same initial path.
+// midpoint lies far from the surface. On the Surfels model a minimised path that left
+// the surface across a gap (GeodesicResult::LeftSurface) gives way to the graph path.
+// The Hofer-Pottmann method on the MLS surface is the baseline, from the same initial
+// path.
 #include "common/SurfelSet.h"
 #include "geodesics/MlsSurface.h"
 
@@ -80,6 +82,9 @@ struct GeodesicResult
   double InitialLength = 0;
   int Iterations = 0;
   bool Converged = false;
+  // Surfels model: the minimised path left the surface across a gap between two sheets
+  // (see leavesSurface in GeodesicSolver.cpp), and Path is the graph path.
+  bool LeftSurface = false;
 };
 
 class GeodesicSolver

@@ -150,6 +150,7 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
     for (std::size_t k = 0; k < cache.Count; ++k)
     {
       cache.Disks[k] = disk(ids[k]);
+      cache.Ids[k] = ids[k];
       if (WideRadii)
       {
         nearest = std::min(nearest, (q - closestOnDisk(cache.Disks[k], q)).norm());
@@ -188,11 +189,13 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
       for (std::size_t k = 0; k < count; ++k)
       {
         cache.Disks[k] = disk(best[k].second);
+        cache.Ids[k] = best[k].second;
       }
       cache.Count = std::max<std::size_t>(count, 1);
       if (count == 0)
       {
         cache.Disks[0] = disk(ids[0]);
+        cache.Ids[0] = ids[0];
       }
     }
     cache.Anchor = q;
@@ -219,6 +222,7 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
   {
     *normal = cache.Count ? cache.Disks[bestK].Normal : Vec3(Vec3::UnitZ());
   }
+  cache.Nearest = cache.Count ? cache.Ids[bestK] : 0;
   return cache.Count ? best : 0.0;
 }
 

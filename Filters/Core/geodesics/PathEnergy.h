@@ -39,7 +39,9 @@ struct CandidateCache
   static constexpr std::size_t Size = 8;
   Eigen::Vector3d Anchor = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   std::array<Disk, Size> Disks;
+  std::array<std::uint32_t, Size> Ids;
   std::size_t Count = 0;
+  std::uint32_t Nearest = 0; // DiskDistance: the id of the disk the last query found nearest
 };
 
 // Squared distance to a surface model, its gradient and the surface normal nearby.
