@@ -22,8 +22,8 @@
  * `InitialLength` (one tuple per pair) and the cell arrays `Length`, `InitialLength`,
  * `Iterations`, `Converged`, `LeftSurface`, `StartId` and `EndId`. `LeftSurface` is 1
  * where the minimised path crossed a gap between two sheets whose disks overlap (lips,
- * a flap lying on the surface) and was replaced by the eSIG path
- * (Surfels model only).
+ * a flap lying on the surface) and was minimised again in pieces between eSIG path
+ * vertices (Surfels model only).
  * Output port 1: the eSIG initial paths as polylines, with `Length` as field and cell
  * array.
  *

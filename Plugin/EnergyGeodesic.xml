@@ -15,7 +15,7 @@
         Length and InitialLength (one tuple per pair, in order) and the cell arrays
         Length, InitialLength, Iterations, Converged, LeftSurface, StartId and EndId
         (LeftSurface is 1 where the minimised path crossed a gap between two sheets whose
-        disks overlap and was replaced by the eSIG path; Surfels model
+        disks overlap and was minimised again in pieces between eSIG path vertices; Surfels model
         only); the second output holds the eSIG initial paths with Length, so both can be
         shown together.
       </Documentation>

@@ -167,7 +167,7 @@ struct Score
 {
   std::vector<double> EG, EP, Seconds, Vertices, Iterations; // EG signed: (g* - g) / g
   int Converged = 0;
-  int LeftSurface = 0; // paths the solver replaced by the graph path (GeodesicResult::LeftSurface)
+  int LeftSurface = 0; // paths the solver minimised again in pieces (GeodesicResult::LeftSurface)
   int Failed = 0;
   double SetupSeconds = 0;
   double NoiseLevel = 0; // measured by the solver (Energy on surfels)

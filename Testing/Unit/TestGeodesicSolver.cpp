@@ -403,9 +403,10 @@ TEST(GeodesicSolver, PathThatLeavesTheSurfaceAcrossASlitIsReplaced)
   GeodesicSolver solver(s.view());
   const GeodesicResult r = solver.solve(idOf(-2.75f), idOf(3.25f));
   EXPECT_TRUE(r.LeftSurface);
-  // The graph path, down the slit; its chords cut the four corners (across the mouth: 6.6)
-  EXPECT_LE(r.Length, r.InitialLength * (1 + 1e-9));
+  // Down the slit, in pieces between graph vertices (across the mouth: 6.9); the graph
+  // path's chords cut the four corners, 15.17
   EXPECT_GT(r.Length, 0.9 * exact);
+  EXPECT_LT(r.Length, 1.01 * r.InitialLength);
   for (const Vec3& v : r.Path)
   {
     // never in the open space of the slit: on a wall (x = 0 or 0.5) or near the floor

@@ -329,7 +329,112 @@ struct GeodesicSolver::Impl
   double MeanRadius = 0;
   double NoiseLevel = 0;
   const DiskDistance* Disks = nullptr;   // Distance, when the model is Surfels
+
+  struct Minimised
+  {
+    std::vector<Vec3> Path;
+    int Iterations = 0;
+    bool Converged = false;
+  };
+  // The thesis' scheme on a graph path with fixed ends: control points, minimisation,
+  // multi-resolution rounds, penalty continuation.
+  Minimised minimiseFrom(std::vector<Vec3> path) const;
+  // The fallback for a path that left the surface: the graph path cut at its middle
+  // vertex, each half minimised on its own and cut again while it still leaves, down to
+  // single eSIG edges. The cuts pin the path to graph vertices, which lie on the surface.
+  Minimised minimisePieces(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
 };
+
+GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<Vec3> path) const
+{
+  const GeodesicOptions& o = Options;
+  const double graphLength = polylineLength(path);
+  Minimised result;
+  // Control points from the thesis' rules on the graph path, then minimise.
+  {
+    PathEnergy probe(*Distance, o.Alpha, o.Beta, path.size());
+    upsample(path, probe, o.CurvatureThreshold, o.DistanceThreshold);
+  }
+  {
+    PathEnergy energy(*Distance, o.Alpha, o.Beta, path.size());
+    const MinimiseResult m = minimise(energy, path, o.Alpha, o.Tolerance, o.MaxIterations);
+    result.Iterations = m.Iterations;
+    result.Converged = m.Converged;
+  }
+  // Multi-resolution: split where the surface curves, minimise again, and keep the
+  // finer path only while its length grows no more than removing the bias explains.
+  for (int round = 0; o.MultiResolution && round < o.MaxRefinements; ++round)
+  {
+    std::vector<Vec3> finer = path;
+    double predicted = 0;
+    if (!refine(finer, 2.0 * MeanRadius, o.CurvatureThreshold * M_PI / 180.0, o.Alpha, predicted))
+    {
+      break;
+    }
+    PathEnergy energy(*Distance, o.Alpha, o.Beta, finer.size());
+    const MinimiseResult m = minimise(energy, finer, o.Alpha, o.Tolerance, o.MaxIterations);
+    const double before = polylineLength(path), after = polylineLength(finer);
+    const double gain = (after - before) / before;
+    if (gain > 2.0 * predicted + 10.0 * o.Tolerance)
+    {
+      break; // the finer path follows surfel noise: keep the coarser one
+    }
+    result.Iterations += m.Iterations;
+    result.Converged = m.Converged;
+    path.swap(finer);
+    if (std::abs(gain) <= o.Tolerance)
+    {
+      break;
+    }
+  }
+  double alpha = o.Alpha, beta = o.Beta;
+  for (int round = 0; round < o.PenaltyRounds; ++round)
+  {
+    alpha *= o.PenaltyGrowth;
+    beta *= o.PenaltyGrowth;
+    std::vector<Vec3> stiffer = path;
+    PathEnergy energy(*Distance, alpha, beta, stiffer.size());
+    const MinimiseResult m = minimise(energy, stiffer, alpha, o.Tolerance, o.MaxIterations);
+    // The graph path lies on the surface (its eSIG chords a little inside), so the
+    // geodesic is not much shorter than it: a stiffer round that ends more than 5 %
+    // longer than the graph path was pulled onto the wrong disks (across a gap of a
+    // coarse model, or of noise-averaged disks), not onto the surface; keep the last one.
+    if (polylineLength(stiffer) > std::max(1.05 * graphLength, polylineLength(path)))
+    {
+      break;
+    }
+    path.swap(stiffer);
+    result.Iterations += m.Iterations;
+    result.Converged = m.Converged;
+  }
+  result.Path = std::move(path);
+  return result;
+}
+
+GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimisePieces(
+  const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const
+{
+  const std::vector<Vec3> piece(graphPath.begin() + first, graphPath.begin() + last + 1);
+  if (last - first >= 2)
+  {
+    Minimised whole = minimiseFrom(piece);
+    if (!leavesSurface(whole.Path, *Disks, MeanRadius))
+    {
+      return whole;
+    }
+    const std::size_t middle = first + (last - first) / 2;
+    Minimised head = minimisePieces(graphPath, first, middle);
+    const Minimised tail = minimisePieces(graphPath, middle, last);
+    head.Path.insert(head.Path.end(), tail.Path.begin() + 1, tail.Path.end());
+    head.Iterations += whole.Iterations + tail.Iterations;
+    head.Converged = head.Converged && tail.Converged;
+    return head;
+  }
+  Minimised edge;
+  edge.Path = piece;
+  edge.Converged = true;
+  return edge;
+}
 
 GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options)
   : P(std::make_unique<Impl>())
@@ -439,75 +544,24 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
     return result;
   }
 
-  const std::vector<Vec3> graphPath = path;
-
-  // Control points from the thesis' rules on the graph path, then minimise.
-  {
-    PathEnergy probe(*P->Distance, o.Alpha, o.Beta, path.size());
-    upsample(path, probe, o.CurvatureThreshold, o.DistanceThreshold);
-  }
-  {
-    PathEnergy energy(*P->Distance, o.Alpha, o.Beta, path.size());
-    const MinimiseResult m = minimise(energy, path, o.Alpha, o.Tolerance, o.MaxIterations);
-    result.Iterations = m.Iterations;
-    result.Converged = m.Converged;
-  }
-  // Multi-resolution: split where the surface curves, minimise again, and keep the
-  // finer path only while its length grows no more than removing the bias explains.
-  for (int round = 0; o.MultiResolution && round < o.MaxRefinements; ++round)
-  {
-    std::vector<Vec3> finer = path;
-    double predicted = 0;
-    if (!refine(finer, 2.0 * P->MeanRadius, o.CurvatureThreshold * M_PI / 180.0, o.Alpha, predicted))
-    {
-      break;
-    }
-    PathEnergy energy(*P->Distance, o.Alpha, o.Beta, finer.size());
-    const MinimiseResult m = minimise(energy, finer, o.Alpha, o.Tolerance, o.MaxIterations);
-    const double before = polylineLength(path), after = polylineLength(finer);
-    const double gain = (after - before) / before;
-    if (gain > 2.0 * predicted + 10.0 * o.Tolerance)
-    {
-      break; // the finer path follows surfel noise: keep the coarser one
-    }
-    result.Iterations += m.Iterations;
-    result.Converged = m.Converged;
-    path.swap(finer);
-    if (std::abs(gain) <= o.Tolerance)
-    {
-      break;
-    }
-  }
-  double alpha = o.Alpha, beta = o.Beta;
-  for (int round = 0; round < o.PenaltyRounds; ++round)
-  {
-    alpha *= o.PenaltyGrowth;
-    beta *= o.PenaltyGrowth;
-    std::vector<Vec3> stiffer = path;
-    PathEnergy energy(*P->Distance, alpha, beta, stiffer.size());
-    const MinimiseResult m = minimise(energy, stiffer, alpha, o.Tolerance, o.MaxIterations);
-    // The graph path lies on the surface (its eSIG chords a little inside), so the
-    // geodesic is not much shorter than it: a stiffer round that ends more than 5 %
-    // longer than the graph path was pulled onto the wrong disks (across a gap of a
-    // coarse model, or of noise-averaged disks), not onto the surface; keep the last one.
-    if (polylineLength(stiffer) > std::max(1.05 * result.InitialLength, polylineLength(path)))
-    {
-      break;
-    }
-    path.swap(stiffer);
-    result.Iterations += m.Iterations;
-    result.Converged = m.Converged;
-  }
-  // A path that left the surface across a gap gives way to the graph path, which the eSIG
-  // keeps on the surface. (Not to an earlier stage: those took the same way across, where
-  // the test may not see it; on the slit of the unit test the first stage hops over it
-  // from rim to rim.)
-  if (P->Disks && leavesSurface(path, *P->Disks, P->MeanRadius))
+  Impl::Minimised minimised = P->minimiseFrom(path);
+  // A path that left the surface across a gap is minimised again in pieces between
+  // graph-path vertices (see minimisePieces), or is the graph path itself where that is
+  // shorter: both stay on the surface, and the geodesic is the shorter. Not an earlier
+  // stage: on the paths that left (camel, bull, surfelized) the first minimisation
+  // already had.
+  if (P->Disks && leavesSurface(minimised.Path, *P->Disks, P->MeanRadius))
   {
     result.LeftSurface = true;
-    path = graphPath;
+    minimised = P->minimisePieces(path, 0, path.size() - 1);
+    if (polylineLength(minimised.Path) > polylineLength(path))
+    {
+      minimised.Path = path;
+    }
   }
-  result.Path = std::move(path);
+  result.Iterations = minimised.Iterations;
+  result.Converged = minimised.Converged;
+  result.Path = std::move(minimised.Path);
   result.Length = polylineLength(result.Path);
   if (!std::isfinite(result.Length))
   {

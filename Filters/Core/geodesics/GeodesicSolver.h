@@ -7,7 +7,8 @@
 // disk, or the MLS surface), by Polak-Ribiere conjugate gradients with a Brent line
 // search. Control points are added at midpoints where the path turns sharply or a
 // midpoint lies far from the surface. On the Surfels model a minimised path that left
-// the surface across a gap (GeodesicResult::LeftSurface) gives way to the graph path.
+// the surface across a gap (GeodesicResult::LeftSurface) is minimised again in pieces
+// between graph-path vertices.
 // The Hofer-Pottmann method on the MLS surface is the baseline, from the same initial
 // path.
 #include "common/SurfelSet.h"
@@ -83,7 +84,8 @@ struct GeodesicResult
   int Iterations = 0;
   bool Converged = false;
   // Surfels model: the minimised path left the surface across a gap between two sheets
-  // (see leavesSurface in GeodesicSolver.cpp), and Path is the graph path.
+  // (see leavesSurface in GeodesicSolver.cpp), so Path was minimised in pieces between
+  // graph-path vertices (or is the graph path, where that is shorter).
   bool LeftSurface = false;
 };
 
