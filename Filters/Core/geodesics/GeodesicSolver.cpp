@@ -337,18 +337,18 @@ struct GeodesicSolver::Impl
     bool Converged = false;
   };
   // The thesis' scheme on a graph path with fixed ends: control points, minimisation,
-  // multi-resolution rounds, penalty continuation.
-  Minimised minimiseFrom(std::vector<Vec3> path) const;
+  // multi-resolution rounds, penalty continuation. graphLength: the length of the eSIG
+  // path it came from (before any noise averaging moved its vertices).
+  Minimised minimiseFrom(std::vector<Vec3> path, double graphLength) const;
   // The fallback for a path that left the surface: the graph path cut at its middle
   // vertex, each half minimised on its own and cut again while it still leaves, down to
   // single eSIG edges. The cuts pin the path to graph vertices, which lie on the surface.
   Minimised minimisePieces(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
 };
 
-GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<Vec3> path) const
+GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<Vec3> path, double graphLength) const
 {
   const GeodesicOptions& o = Options;
-  const double graphLength = polylineLength(path);
   Minimised result;
   // Control points from the thesis' rules on the graph path, then minimise.
   {
@@ -417,7 +417,7 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimisePieces(
   const std::vector<Vec3> piece(graphPath.begin() + first, graphPath.begin() + last + 1);
   if (last - first >= 2)
   {
-    Minimised whole = minimiseFrom(piece);
+    Minimised whole = minimiseFrom(piece, polylineLength(piece));
     if (!leavesSurface(whole.Path, *Disks, MeanRadius))
     {
       return whole;
@@ -544,7 +544,7 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
     return result;
   }
 
-  Impl::Minimised minimised = P->minimiseFrom(path);
+  Impl::Minimised minimised = P->minimiseFrom(path, result.InitialLength);
   // A path that left the surface across a gap is minimised again in pieces between
   // graph-path vertices (see minimisePieces), or is the graph path itself where that is
   // shorter: both stay on the surface, and the geodesic is the shorter. Not an earlier
