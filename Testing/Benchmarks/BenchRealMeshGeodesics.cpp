@@ -64,8 +64,15 @@
 // bunny00 (93,355) 0.935 / 0.0778 (12.0x), armadillo (474,566) 0.967 / 0.0856 (11.3x),
 // camel (258,852) 1.237 / 0.225 (5.5x), bull (349,852) 1.172 / 0.216 (5.4x). That
 // setting was picked on these pairs; on 100 others (ExactMeshGeodesics --seed 2) bull
-// holds (1.254 / 0.239, 5.2x) but camel does not: one graph path 30 % short (the eSIG
-// crosses a gap) and, among the other 99, an Energy path 15 % off give 1.218 / 1.533.
+// held (1.254 / 0.239, 5.2x) but camel did not: one graph path 30 % short (the eSIG
+// crossed a fold) and Energy paths 44 % and 15 % short gave 3.247 / 4.139.
+// The eSIG's chord tilt test (SurfelGraph.h) and the solver's check for paths that
+// leave the surface (GeodesicSolver.cpp) mend those: crease 20, flat disks, camel
+// 1.244 / 0.212 (5.9x), bull 1.172 / 0.128 (9.2x; its worst pair left the surface,
+// -1.74 % before, +0.05 % minimised in pieces), the others unchanged (no pair left the
+// surface); new pairs: camel 1.215 / 0.112 (10.9x, 3 pairs left the surface), bull
+// 1.254 / 0.239 (5.2x); crease 30: camel 1.131 / 0.215 (5.3x), bull 1.165 / 0.216
+// (5.4x: its -1.85 % pair is flagged but the pieces still cut across, -1.54 %).
 //
 // The ground truth comes from a separate program so that this benchmark links only
 // SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
