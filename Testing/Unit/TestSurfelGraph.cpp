@@ -378,4 +378,7 @@ TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)
   SurfelGraphOptions big;
   big.NeighborCount = 6;
   EXPECT_NE(message(s, big).find("fewer than NeighborCount"), std::string::npos);
+  SurfelGraphOptions negative;
+  negative.MaxChordTilt = -1;
+  EXPECT_NE(message(s, negative).find("MaxChordTilt must be at least 0"), std::string::npos);
 }

@@ -189,12 +189,6 @@ SurfelGraph SurfelGraph::build(
   // the normal angle plus the margin (by the half-angle formulas, without a trig call per
   // candidate).
   auto tooTilted = [&](const float* a, const float* c, double cosNormals, const float* p, const float* q) {
-    const double sinHalf = std::sqrt(std::max(0.0, 0.5 * (1.0 - cosNormals)));
-    const double cosHalf = std::sqrt(std::max(0.0, 0.5 * (1.0 + cosNormals)));
-    if (cosHalf <= sinMargin)
-    {
-      return false; // the limit reaches 90 degrees
-    }
     double along = 0, chord2 = 0;
     for (int d = 0; d < 3; ++d)
     {
@@ -202,8 +196,20 @@ SurfelGraph SurfelGraph::build(
       along += (double(a[d]) + c[d]) * step;
       chord2 += step * step;
     }
+    const double mean2 = 2.0 * (1.0 + cosNormals) * chord2; // |a + c|^2 |q - p|^2
+    // The limit is at least the margin: most chords lie within it, and need no square root.
+    if (along * along <= sinMargin * sinMargin * mean2)
+    {
+      return false;
+    }
+    const double sinHalf = std::sqrt(std::max(0.0, 0.5 * (1.0 - cosNormals)));
+    const double cosHalf = std::sqrt(std::max(0.0, 0.5 * (1.0 + cosNormals)));
+    if (cosHalf <= sinMargin)
+    {
+      return false; // the limit reaches 90 degrees
+    }
     const double sinLimit = sinHalf * cosMargin + cosHalf * sinMargin;
-    return along * along > sinLimit * sinLimit * 4.0 * cosHalf * cosHalf * chord2;
+    return along * along > sinLimit * sinLimit * mean2;
   };
   std::vector<std::vector<Candidate>> perThread(workerCount(n));
   parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned t) {
