@@ -362,7 +362,8 @@ TEST(GeodesicSolver, PathThatLeavesTheSurfaceAcrossASlitIsReplaced)
   // 0.25; disk radius 0.18, 0.4 on the walls, mean 0.31). The eSIG goes down and up the
   // slit; the minimised path slides up the walls and crosses the mouth, where it stays
   // within 0.25 of the walls' disks (which stick out above the mouth) but passes between
-  // walls that face each other. The geodesic between the two ends runs down the slit: 2.75 + 5 + 0.5 + 5 + 2.75.
+  // walls that face each other. The geodesic between the two ends runs down the slit:
+  // 2.75 + 5 + 0.5 + 5 + 2.75.
   const double exact = 16;
   SurfelSet s;
   auto add = [&](double x, double z, double nx, double nz) {

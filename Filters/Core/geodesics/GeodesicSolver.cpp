@@ -340,10 +340,12 @@ struct GeodesicSolver::Impl
   // multi-resolution rounds, penalty continuation. graphLength: the length of the eSIG
   // path it came from (before any noise averaging moved its vertices).
   Minimised minimiseFrom(std::vector<Vec3> path, double graphLength) const;
-  // The fallback for a path that left the surface: the graph path cut at its middle
-  // vertex, each half minimised on its own and cut again while it still leaves, down to
-  // single eSIG edges. The cuts pin the path to graph vertices, which lie on the surface.
-  Minimised minimisePieces(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
+  // The fallback for a path that left the surface: the graph path (vertices first..last)
+  // cut at its middle vertex, each half minimised on its own and cut again while it still
+  // leaves, down to single eSIG edges. The cuts pin the path to graph vertices, which lie
+  // on the surface.
+  Minimised minimiseHalves(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
+  Minimised minimisePiece(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
 };
 
 GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<Vec3> path, double graphLength) const
@@ -411,29 +413,37 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
   return result;
 }
 
-GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimisePieces(
+GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseHalves(
+  const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const
+{
+  const std::size_t middle = first + (last - first) / 2;
+  Minimised head = minimisePiece(graphPath, first, middle);
+  const Minimised tail = minimisePiece(graphPath, middle, last);
+  head.Path.insert(head.Path.end(), tail.Path.begin() + 1, tail.Path.end());
+  head.Iterations += tail.Iterations;
+  head.Converged = head.Converged && tail.Converged;
+  return head;
+}
+
+GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimisePiece(
   const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const
 {
   const std::vector<Vec3> piece(graphPath.begin() + first, graphPath.begin() + last + 1);
-  if (last - first >= 2)
+  if (last - first < 2)
   {
-    Minimised whole = minimiseFrom(piece, polylineLength(piece));
-    if (!leavesSurface(whole.Path, *Disks, MeanRadius))
-    {
-      return whole;
-    }
-    const std::size_t middle = first + (last - first) / 2;
-    Minimised head = minimisePieces(graphPath, first, middle);
-    const Minimised tail = minimisePieces(graphPath, middle, last);
-    head.Path.insert(head.Path.end(), tail.Path.begin() + 1, tail.Path.end());
-    head.Iterations += whole.Iterations + tail.Iterations;
-    head.Converged = head.Converged && tail.Converged;
-    return head;
+    Minimised edge;
+    edge.Path = piece;
+    edge.Converged = true;
+    return edge;
   }
-  Minimised edge;
-  edge.Path = piece;
-  edge.Converged = true;
-  return edge;
+  Minimised whole = minimiseFrom(piece, polylineLength(piece));
+  if (!leavesSurface(whole.Path, *Disks, MeanRadius))
+  {
+    return whole;
+  }
+  Minimised halves = minimiseHalves(graphPath, first, last);
+  halves.Iterations += whole.Iterations;
+  return halves;
 }
 
 GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options)
@@ -546,14 +556,16 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
 
   Impl::Minimised minimised = P->minimiseFrom(path, result.InitialLength);
   // A path that left the surface across a gap is minimised again in pieces between
-  // graph-path vertices (see minimisePieces), or is the graph path itself where that is
+  // graph-path vertices (see minimiseHalves), or is the graph path itself where that is
   // shorter: both stay on the surface, and the geodesic is the shorter. Not an earlier
   // stage: on the paths that left (camel, bull, surfelized) the first minimisation
   // already had.
   if (P->Disks && leavesSurface(minimised.Path, *P->Disks, P->MeanRadius))
   {
     result.LeftSurface = true;
-    minimised = P->minimisePieces(path, 0, path.size() - 1);
+    const int iterations = minimised.Iterations;
+    minimised = P->minimiseHalves(path, 0, path.size() - 1);
+    minimised.Iterations += iterations;
     if (polylineLength(minimised.Path) > polylineLength(path))
     {
       minimised.Path = path;
