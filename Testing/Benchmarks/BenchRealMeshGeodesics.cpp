@@ -65,7 +65,7 @@
 // camel (258,852) 1.237 / 0.225 (5.5x), bull (349,852) 1.172 / 0.216 (5.4x). That
 // setting was picked on these pairs; on 100 others (ExactMeshGeodesics --seed 2) bull
 // held (1.254 / 0.239, 5.2x) but camel did not: one graph path 30 % short (the eSIG
-// crossed a fold) and Energy paths 44 % and 15 % short gave 3.247 / 4.139.
+// crossed a fold) and Energy paths 38 % and 15 % short gave 3.247 / 4.139.
 // The eSIG's chord tilt test (SurfelGraph.h) and the solver's check for paths that
 // leave the surface (GeodesicSolver.cpp) mend those: crease 20, flat disks, camel
 // 1.244 / 0.212 (5.9x), bull 1.172 / 0.128 (9.2x; its worst pair left the surface,
