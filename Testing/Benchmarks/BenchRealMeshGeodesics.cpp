@@ -374,7 +374,8 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
     << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
     << ", \"dijkstra_over_energy_EG\": "
     << (energy.Sum2 > 0 ? std::sqrt(dijkstra.Sum2 / energy.Sum2) : std::numeric_limits<double>::infinity())
-    << ", \"left_surface_pairs\": " << leftSurface << ", \"shortcut_pairs\": " << shortcuts << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
+    << ", \"left_surface_pairs\": " << leftSurface << ", \"shortcut_pairs\": " << shortcuts
+    << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
     << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}}";
   std::fprintf(stderr, "  %s (noise level %.3g): Dijkstra EG %.3f %%, Energy EG %.3f %%\n", name.c_str(), solver.noiseLevel(),
     100 * std::sqrt(dijkstra.Sum2 / std::max(1, dijkstra.Count)), 100 * std::sqrt(energy.Sum2 / std::max(1, energy.Count)));

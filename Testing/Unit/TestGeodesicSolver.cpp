@@ -356,7 +356,7 @@ TEST(GeodesicSolver, DisconnectedEndsAndBadIdsAreRefused)
   EXPECT_THROW(GeodesicSolver(bare.view()), Error);
 }
 
-TEST(GeodesicSolver, PathThatLeavesTheSurfaceAcrossASlitIsReplaced)
+TEST(GeodesicSolver, PathThatLeavesTheSurfaceAcrossASlitGoesDownIt)
 {
   // A plane with a slit 0.5 wide and 5 deep (profile in x-z, extruded along y, spacing
   // 0.25; disk radius 0.18, 0.4 on the walls, mean 0.31). The eSIG goes down and up the

@@ -8,9 +8,8 @@
 // search. Control points are added at midpoints where the path turns sharply or a
 // midpoint lies far from the surface. On the Surfels model a minimised path that left
 // the surface across a gap (GeodesicResult::LeftSurface) is minimised again in pieces
-// between graph-path vertices.
-// The Hofer-Pottmann method on the MLS surface is the baseline, from the same initial
-// path.
+// between graph-path vertices. The Hofer-Pottmann method on the MLS surface is the
+// baseline, from the same initial path.
 #include "common/SurfelSet.h"
 #include "geodesics/MlsSurface.h"
 
