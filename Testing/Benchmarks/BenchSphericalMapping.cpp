@@ -30,7 +30,7 @@
 // ErrorSampleCount (|S_r| of eq. 3.3, 100; more partners lower its sampling noise, and change
 // the scale D, which is taken from their fields), --seed the Seed (1). --split-triangles K
 // splits every mesh triangle into four K times before the surfels are taken at the
-// vertices (splitTriangles; the model is named MESH_splitK; the generated ellipsoids are
+// vertices (surfaces/MeshSurfels.h splitTriangles; the model is named MESH_splitK; the generated ellipsoids are
 // not split): the thesis' model sizes. --bijective on runs
 // the Bijective mode on every model with faces (the meshes, and the generated ellipsoids,
 // which then get their triangulation; --bijective-rounds sets BijectiveRounds). --quick:
@@ -63,7 +63,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 using namespace surfelkit;
@@ -104,59 +103,6 @@ double peakMemoryMiB()
     }
   }
   return -1;
-}
-
-// The mesh with every triangle split into four at its edge midpoints, `times` times:
-// the surface and the faces' orientation are kept, the vertex count grows about 4x per
-// split (--split-triangles; see the top for why). Polygons other than triangles are
-// refused.
-SurfelSet splitTriangles(SurfelSet mesh, int times)
-{
-  if (times > 0)
-  {
-    mesh.normals.clear(); // per old vertex; surfelsFromMesh takes the normals from the faces
-    mesh.radii.clear();
-    mesh.colors.clear();
-  }
-  for (int t = 0; t < times; ++t)
-  {
-    const std::size_t faces = mesh.faceCount();
-    std::unordered_map<std::uint64_t, std::int64_t> midpoint;
-    auto middle = [&](std::int64_t a, std::int64_t b) {
-      const std::uint64_t key = std::uint64_t(std::min(a, b)) << 32 | std::uint64_t(std::max(a, b));
-      const auto found = midpoint.find(key);
-      if (found != midpoint.end())
-      {
-        return found->second;
-      }
-      const std::int64_t id = std::int64_t(mesh.size());
-      for (int c = 0; c < 3; ++c)
-      {
-        mesh.points.push_back(0.5f * (mesh.points[3 * a + c] + mesh.points[3 * b + c]));
-      }
-      midpoint.emplace(key, id);
-      return id;
-    };
-    std::vector<std::int64_t> offsets{ 0 }, indices;
-    for (std::size_t f = 0; f < faces; ++f)
-    {
-      if (mesh.faceOffsets[f + 1] - mesh.faceOffsets[f] != 3)
-      {
-        throw Error("splitTriangles: face " + std::to_string(f) + " is not a triangle.");
-      }
-      const std::int64_t* v = &mesh.faceIndices[mesh.faceOffsets[f]];
-      const std::int64_t m[3] = { middle(v[0], v[1]), middle(v[1], v[2]), middle(v[2], v[0]) };
-      const std::int64_t split[12] = { v[0], m[0], m[2], m[0], v[1], m[1], m[2], m[1], v[2], m[0], m[1], m[2] };
-      indices.insert(indices.end(), split, split + 12);
-      for (int k = 1; k <= 4; ++k)
-      {
-        offsets.push_back(offsets.back() + 3);
-      }
-    }
-    mesh.faceOffsets.swap(offsets);
-    mesh.faceIndices.swap(indices);
-  }
-  return mesh;
 }
 
 // The 3:2:1 ellipsoid (semi-axes a, b, c) as a closed mesh of 4 k^2 + 2 vertices: the

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <string>
+#include <unordered_map>
 
 namespace surfelkit
 {
@@ -72,5 +73,54 @@ SurfelSet surfelsFromMesh(const SurfelSet& mesh, std::vector<std::uint32_t>* ver
     s.radii.push_back(float(radius[i]));
   }
   return s;
+}
+
+SurfelSet splitTriangles(SurfelSet mesh, int times)
+{
+  if (times > 0)
+  {
+    mesh.normals.clear(); // per old vertex; surfelsFromMesh takes the normals from the faces
+    mesh.radii.clear();
+    mesh.colors.clear();
+  }
+  for (int t = 0; t < times; ++t)
+  {
+    const std::size_t faces = mesh.faceCount();
+    std::unordered_map<std::uint64_t, std::int64_t> midpoint;
+    auto middle = [&](std::int64_t a, std::int64_t b) {
+      const std::uint64_t key = std::uint64_t(std::min(a, b)) << 32 | std::uint64_t(std::max(a, b));
+      const auto found = midpoint.find(key);
+      if (found != midpoint.end())
+      {
+        return found->second;
+      }
+      const std::int64_t id = std::int64_t(mesh.size());
+      for (int c = 0; c < 3; ++c)
+      {
+        mesh.points.push_back(0.5f * (mesh.points[3 * a + c] + mesh.points[3 * b + c]));
+      }
+      midpoint.emplace(key, id);
+      return id;
+    };
+    std::vector<std::int64_t> offsets{ 0 }, indices;
+    for (std::size_t f = 0; f < faces; ++f)
+    {
+      if (mesh.faceOffsets[f + 1] - mesh.faceOffsets[f] != 3)
+      {
+        throw Error("Split triangles: face " + std::to_string(f) + " is not a triangle.");
+      }
+      const std::int64_t* v = &mesh.faceIndices[mesh.faceOffsets[f]];
+      const std::int64_t m[3] = { middle(v[0], v[1]), middle(v[1], v[2]), middle(v[2], v[0]) };
+      const std::int64_t split[12] = { v[0], m[0], m[2], m[0], v[1], m[1], m[2], m[1], v[2], m[0], m[1], m[2] };
+      indices.insert(indices.end(), split, split + 12);
+      for (int k = 1; k <= 4; ++k)
+      {
+        offsets.push_back(offsets.back() + 3);
+      }
+    }
+    mesh.faceOffsets.swap(offsets);
+    mesh.faceIndices.swap(indices);
+  }
+  return mesh;
 }
 } // namespace surfelkit

@@ -18,4 +18,12 @@ namespace surfelkit
 // must then equal the vertex ids). Throws surfelkit::Error for a set without faces or
 // with a face index out of range.
 SurfelSet surfelsFromMesh(const SurfelSet& mesh, std::vector<std::uint32_t>* vertexIds = nullptr);
+
+// The mesh with every triangle split into four at its edge midpoints, `times` times. The
+// surface and the faces' orientation do not change, and the old vertices keep their ids
+// (the midpoints are appended), so distances between them are the same on the split
+// mesh: a denser vertex sampling of one polyhedron. Normals, radii and colours are
+// dropped when times > 0 (they belonged to the old vertices). Throws surfelkit::Error for
+// a face that is not a triangle.
+SurfelSet splitTriangles(SurfelSet mesh, int times);
 } // namespace surfelkit
