@@ -2,10 +2,12 @@
 # Real-mesh geodesic accuracy: CGAL's exact polyhedral distances (ExactMeshGeodesics,
 # built when libcgal-dev is present) against the eSIG path and the energy-minimising
 # geodesic (BenchRealMeshGeodesics), on CGAL's sample meshes. Prints one JSON object.
-#   scripts/bench-real-meshes.sh [mesh-name ...]    (default: bunny00 refined_elephant armadillo)
+#   scripts/bench-real-meshes.sh [--flat-disks] [--split-triangles K] [mesh-name ...]    (default: bunny00 refined_elephant armadillo)
 #   scripts/bench-real-meshes.sh --surfelize [--target-count N] [--crease-angle DEG] [--flat-disks] [mesh-name ...]
 # (--target-count 0: the surfelizer's default spacing, whatever the count; --flat-disks:
-# Energy with CurvedDisks off, the setting for surfels made from a mesh)
+# Energy with CurvedDisks off, the setting for surfels made from a mesh; --split-triangles K:
+# the vertex surfels of the mesh with every triangle split into four K times, the same
+# polyhedron sampled more densely)
 # Without --surfelize the surfels are the mesh vertices. With it they come from the
 # feature-preserving surfelizer (N surfels, 100,000 by default; crease angle the
 # surfelizer's default unless given), the endpoints are the
@@ -24,7 +26,8 @@ while [ $# -gt 0 ]; do
     --surfelize) surfelize=1; shift ;;
     --target-count) count=$2; shift 2 ;;
     --crease-angle) surfelizer=(--crease-angle "$2"); tag=".c$2"; shift 2 ;;
-    --flat-disks) scoring=(--flat-disks); shift ;;
+    --flat-disks) scoring+=(--flat-disks); shift ;;
+    --split-triangles) scoring+=(--split-triangles "$2"); shift 2 ;;
     *) break ;;
   esac
 done

@@ -4,7 +4,8 @@
 // polyhedral geodesic distances.
 //
 //   ExactMeshGeodesics MESH.off > MESH.tsv          (built only when CGAL is found)
-//   BenchRealMeshGeodesics [--noise-threshold X] [--flat-disks] MESH.off MESH.tsv [MESH2.off MESH2.tsv ...]
+//   BenchRealMeshGeodesics [--noise-threshold X] [--flat-disks] [--split-triangles K] [--unit-sphere] MESH.off MESH.tsv [MESH2.off MESH2.tsv ...]
+//   BenchRealMeshGeodesics --write-sphere-mesh LEVEL OUT.off
 //
 // Surfelized meshes (the workflow recommended to users: a mesh's vertices are a poor
 // sampling of its surface), in two passes around the ground truth:
@@ -74,6 +75,28 @@
 // 1.254 / 0.239 (5.2x); crease 30: camel 1.131 / 0.215 (5.3x), bull 1.165 / 0.216
 // (5.4x: its -1.85 % pair is flagged but the pieces still cut across, -1.54 %).
 //
+// What the polyhedral ground truth measures at a coarse mesh's vertices: disks at the
+// vertices describe the smooth surface the vertices sample, not the polyhedron, and
+// Energy finds that surface's geodesics, so its error against CGAL is the polyhedron's
+// own error. Shown on the unit sphere of the synthetic tables: --write-sphere-mesh L
+// OUT.off writes makeSphere(L) as a mesh, and --unit-sphere scores against the great
+// circles too (100 pairs, curved disks; EG %; polyhedral truth against the sphere |
+// Dijkstra / Energy against the truth (ratio) | Energy against the sphere):
+//   level 2 (66 vertices):  1.98   | 1.44 / 2.21 (0.65x)   | 1.19
+//   level 3 (258):          0.563  | 1.42 / 0.632 (2.3x)   | 0.162
+//   level 4 (1,026):        0.148  | 1.43 / 0.151 (9.4x)   | 0.0047
+//   level 5 (4,098):        0.0377 | 1.69 / 0.0376 (45x)   | 0.00022
+// --split-triangles K scores the vertex surfels of the mesh with every triangle split
+// into four K times: the same polyhedron, more densely sampled, with the old vertex ids
+// (so MESH.tsv still applies). Level 3 split twice (4,098 vertices): 1.56 / 0.163
+// (9.5x), and Energy is now 0.443 % off the sphere, i.e. on the polyhedron. CGAL's
+// meshes, flat disks (ratio, vertex count): elephant 1.2x at its vertices, 2.7x split
+// twice (44,460), 5.1x three times (177,852); camel 1.0x, 7.7x split twice (156,290);
+// bull 0.96x, 2.3x twice (99,170), 4.3x three times (396,674); armadillo 1.5x, 2.0x
+// once (104,002), 4.8x twice (416,002). Split-mesh vertices on an old edge get the mean
+// normal of its two faces, so their disks cut the crease; the surfelizer's feature
+// rows do not, which is why its sets do better at similar counts (below).
+//
 // The ground truth comes from a separate program so that this benchmark links only
 // SurfelKitCore (BSD) and never CGAL (GPL). Each TSV row is `source target distance`
 // (vertex ids in file order).
@@ -92,6 +115,7 @@
 #include "io/OffIO.h"
 #include "common/KdTree.h"
 #include "normals/EstimateSurfels.h"
+#include "surfaces/AnalyticSurfaces.h"
 #include "surfaces/MeshSurfels.h"
 #include "surfelize/Surfelizer.h"
 
@@ -194,6 +218,8 @@ bool surfelizeMode = false;          // --surfelize: surfels from the surfelizer
 std::size_t targetCount = 100000;    // --target-count
 std::string writePoints;             // --write-points: the first pass of --surfelize
 double creaseAngle = SurfelizeOptions().CreaseAngle; // --crease-angle (degrees)
+int splitTimes = 0;                  // --split-triangles: vertex surfels of the split mesh
+bool unitSphere = false;             // --unit-sphere: also score against great-circle distances
 
 // The eSIG rejects two surfels at exactly one place; the surfelizer no longer makes them
 // on CGAL's meshes but for 2 on elephant (rounding at a corner of one triangle, same
@@ -279,6 +305,39 @@ void writeSurfelPairs(const SurfelSet& mesh, const SurfelSet& surfels, const std
     written, writePoints.c_str(), largestOffset);
 }
 
+// --write-sphere-mesh: the unit sphere of the synthetic tables (makeSphere's subdivided
+// octahedron) as an OFF mesh for ExactMeshGeodesics. Scored with --unit-sphere, it shows
+// what the polyhedral ground truth itself is worth against the smooth surface its
+// vertices sample.
+void writeSphereMesh(int level, const std::string& path)
+{
+  const SurfelSet sphere = makeSphere(level);
+  std::FILE* out = std::fopen(path.c_str(), "w");
+  if (!out)
+  {
+    throw Error("cannot write " + path);
+  }
+  std::fprintf(out, "OFF\n%zu %zu 0\n", sphere.size(), sphere.faceCount());
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    // %.9g prints a float exactly.
+    std::fprintf(out, "%.9g %.9g %.9g\n", sphere.points[3 * i], sphere.points[3 * i + 1], sphere.points[3 * i + 2]);
+  }
+  for (std::size_t f = 0; f < sphere.faceCount(); ++f)
+  {
+    std::fprintf(out, "%lld", static_cast<long long>(sphere.faceOffsets[f + 1] - sphere.faceOffsets[f]));
+    for (std::int64_t k = sphere.faceOffsets[f]; k < sphere.faceOffsets[f + 1]; ++k)
+    {
+      std::fprintf(out, " %lld", static_cast<long long>(sphere.faceIndices[k]));
+    }
+    std::fprintf(out, "\n");
+  }
+  if (std::fclose(out) != 0)
+  {
+    throw Error("cannot write " + path);
+  }
+}
+
 std::string scoreSet(const std::string& name, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -307,6 +366,7 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   // leg). Such pairs measure the graph's topology, not the path optimisation, so the
   // others are also scored apart.
   Errors dijkstra, energy, dijkstraClean, energyClean;
+  Errors truthOnSphere, dijkstraOnSphere, energyOnSphere; // --unit-sphere
   int failed = 0, shortcuts = 0, leftSurface = 0;
   std::FILE* dump = nullptr;
   if (!dumpPaths.empty() && !(dump = std::fopen(dumpPaths.c_str(), "w")))
@@ -334,6 +394,15 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
       dijkstra.add(r.InitialLength, p.Distance, 0.0);
       energy.add(r.Length, p.Distance, t);
       leftSurface += r.LeftSurface;
+      if (unitSphere)
+      {
+        const Vec3 a = Eigen::Map<const Eigen::Vector3f>(&surfels.points[3 * std::size_t(p.Source)]).cast<double>();
+        const Vec3 b = Eigen::Map<const Eigen::Vector3f>(&surfels.points[3 * std::size_t(p.Target)]).cast<double>();
+        const double arc = std::atan2(a.cross(b).norm(), a.dot(b)); // the radius is 1 (checked in main)
+        truthOnSphere.add(p.Distance, arc, 0.0);
+        dijkstraOnSphere.add(r.InitialLength, arc, 0.0);
+        energyOnSphere.add(r.Length, arc, 0.0);
+      }
       if (verbose)
       {
         std::fprintf(stderr,
@@ -376,7 +445,13 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
     << (energy.Sum2 > 0 ? std::sqrt(dijkstra.Sum2 / energy.Sum2) : std::numeric_limits<double>::infinity())
     << ", \"left_surface_pairs\": " << leftSurface << ", \"shortcut_pairs\": " << shortcuts
     << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
-    << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}}";
+    << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}";
+  if (unitSphere)
+  {
+    o << ", \"against_great_circles\": {\"polyhedral_truth\": " << truthOnSphere.json() << ", \"dijkstra\": "
+      << dijkstraOnSphere.json() << ", \"energy_surfels\": " << energyOnSphere.json() << "}";
+  }
+  o << "}";
   std::fprintf(stderr, "  %s (noise level %.3g): Dijkstra EG %.3f %%, Energy EG %.3f %%\n", name.c_str(), solver.noiseLevel(),
     100 * std::sqrt(dijkstra.Sum2 / std::max(1, dijkstra.Count)), 100 * std::sqrt(energy.Sum2 / std::max(1, energy.Count)));
   return o.str();
@@ -449,20 +524,46 @@ int main(int argc, char* argv[])
     {
       writePoints = argv[++first];
     }
+    else if (a == "--split-triangles" && first + 1 < argc)
+    {
+      splitTimes = std::max(0, std::atoi(argv[++first]));
+    }
+    else if (a == "--unit-sphere")
+    {
+      unitSphere = true;
+    }
+    else if (a == "--write-sphere-mesh" && first + 2 < argc)
+    {
+      const int level = std::atoi(argv[++first]);
+      const std::string out = argv[++first];
+      try
+      {
+        writeSphereMesh(level, out);
+      }
+      catch (const Error& e)
+      {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+      }
+      return 0;
+    }
     else
     {
       break;
     }
   }
-  if (argc - first < 2 || (argc - first) % 2 != 0 || (!writePoints.empty() && (!surfelizeMode || argc - first != 2)))
+  // --split-triangles and --unit-sphere are about the vertex surfels, whose ids the pairs name.
+  if (argc - first < 2 || (argc - first) % 2 != 0 || (!writePoints.empty() && (!surfelizeMode || argc - first != 2)) ||
+    (surfelizeMode && (splitTimes > 0 || unitSphere)))
   {
     std::fprintf(stderr,
       "usage: %s [--alpha A] [--beta B] [--noise-threshold X] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] "
       "[--tolerance T] [--max-iterations N] "
-      "[--mesh-only] [--verbose] [--dump-paths FILE] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n"
+      "[--mesh-only] [--verbose] [--dump-paths FILE] [--split-triangles K] [--unit-sphere] MESH.off EXACT.tsv [MESH.off EXACT.tsv ...]\n"
+      "       %s --write-sphere-mesh LEVEL OUT.off\n"
       "       %s --surfelize [--target-count N] [--crease-angle DEG] --write-points POINTS.tsv MESH.off EXACT.tsv\n"
       "       %s --surfelize [--target-count N] [--crease-angle DEG] [flags as above] MESH.off SURFEL_EXACT.tsv [...]\n",
-      argv[0], argv[0], argv[0]);
+      argv[0], argv[0], argv[0], argv[0]);
     return 2;
   }
   std::vector<std::string> rows;
@@ -472,8 +573,17 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "BenchRealMeshGeodesics: %s\n", meshFile.c_str());
     try
     {
-      const SurfelSet mesh = readOff(meshFile);
+      const SurfelSet mesh = splitTriangles(readOff(meshFile), splitTimes);
       const std::vector<ExactPair> pairs = readExact(exactFile);
+      for (std::size_t k = 0; unitSphere && k < 2 * pairs.size(); ++k)
+      {
+        // The pairs' vertices, which the split keeps (its midpoints are inside the sphere).
+        const std::uint32_t v = k % 2 ? pairs[k / 2].Target : pairs[k / 2].Source;
+        if (v >= mesh.size() || std::abs(Eigen::Map<const Eigen::Vector3f>(&mesh.points[3 * std::size_t(v)]).cast<double>().norm() - 1) > 1e-6)
+        {
+          throw Error("--unit-sphere: vertex " + std::to_string(v) + " is not on the unit sphere");
+        }
+      }
       Eigen::AlignedBox3d box;
       for (std::size_t k = 0; k < mesh.size(); ++k)
       {
@@ -539,7 +649,7 @@ int main(int argc, char* argv[])
       SurfelSet cloud;
       cloud.points = mesh.points;
       std::ostringstream o;
-      o << "{\"mesh\": \"" << base << "\", \"vertices\": " << mesh.size() << ", \"faces\": " << mesh.faceCount()
+      o << "{\"mesh\": \"" << base << "\", \"split_triangles\": " << splitTimes << ", \"vertices\": " << mesh.size() << ", \"faces\": " << mesh.faceCount()
         << ", \"bbox_diagonal\": " << box.diagonal().norm() << ",\n      " << scoreSet("mesh_surfels", surfelsFromMesh(mesh), pairs)
         << (meshOnly ? std::string() : ",\n      " + scoreSet("estimated_surfels", estimateSurfels(cloud.view()), pairs)) << "}";
       rows.push_back(o.str());
