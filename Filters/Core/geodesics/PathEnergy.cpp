@@ -83,6 +83,9 @@ const Disk& DiskDistance::disk(std::uint32_t i) const
       }
       const double limit = 0.5 / d.Radius;
       d.Curvature = std::clamp(bend, -limit, limit);
+      const double angle = d.Radius / (1.0 / std::abs(d.Curvature)); // as closestOnDisk had it: the same bits
+      d.CapCos = std::cos(angle);
+      d.CapSin = std::sin(angle);
     }
     Ready[i] = 1;
   }
@@ -119,8 +122,8 @@ Vec3 closestOnDisk(const Disk& disk, const Vec3& q)
     return disk.Centre;
   }
   const Vec3 e = v / length;
-  const double angle = disk.Radius / R, cosine = e.dot(axis);
-  if (cosine >= std::cos(angle))
+  const double cosine = e.dot(axis);
+  if (cosine >= disk.CapCos)
   {
     return disk.Centre - R * axis + R * e;
   }
@@ -134,7 +137,7 @@ Vec3 closestOnDisk(const Disk& disk, const Vec3& q)
   {
     t /= tn;
   }
-  return disk.Centre - R * axis + R * (std::cos(angle) * axis + std::sin(angle) * t);
+  return disk.Centre - R * axis + R * (disk.CapCos * axis + disk.CapSin * t);
 }
 } // namespace
 

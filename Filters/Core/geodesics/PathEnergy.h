@@ -29,6 +29,9 @@ struct Disk
   Eigen::Vector3d Centre, Normal;
   double Radius;
   double Curvature = 0;
+  // A cap's half-angle Radius / R (R = 1 / |Curvature|) as cosine and sine, set with
+  // Curvature: the trigonometry was a sixth of the time of a path on curved disks.
+  double CapCos = 1, CapSin = 0;
 };
 
 // The nearest disks of an evaluation point, copied here and kept while the point stays
