@@ -728,3 +728,14 @@ TEST_F(SphericalMappingOnBunny, DenseWithFiftyReferencesAvoidsTheMirroredBasin)
   EXPECT_LT(r.RMSMappingError, 0.195); // measured 0.1868
   EXPECT_LT(double(folded(r)), 0.3 * double(Mesh.faceCount())); // 22 %
 }
+
+// Dense starts from 10 and from 30 references placed first and keeps the start of lower
+// S_D: at seed 4 the 10-first start alone ends with more of the model mirrored (RMS
+// 0.2086, 23.3 % of the faces folded).
+TEST_F(SphericalMappingOnBunny, DenseKeepsTheStartOfLowerStress)
+{
+  Options.Seed = 4;
+  const SphericalMappingResult r = map();
+  EXPECT_LT(r.RMSMappingError, 0.2); // measured 0.1916
+  EXPECT_LT(double(folded(r)), 0.21 * double(Mesh.faceCount())); // 19.4 %
+}

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <atomic>
 #include <thread>
@@ -29,6 +30,16 @@ constexpr float Infinity = std::numeric_limits<float>::infinity();
 // References kept per surfel for the interpolation of step 2 (Franke-Nielson: the
 // farthest of them sets the support radius, so NearestCount - 1 carry weight).
 constexpr std::size_t NearestCount = 8;
+// How many references step 1 places first, by classical scaling (see placeReferences).
+// Dense starts from each of its levels, runs steps 1-2 and keeps the start of lowest
+// S_D (eq. 3.2 over all surfels, which those steps cost a fraction of a second to get).
+// Which first level avoids a mirrored basin depends on the references: measured on
+// bunny00, n = 100, seeds 1-5, eq. 3.3 against 300 partners, 10 -> 10 or 30: .1801 ->
+// .1801, .1810 -> .1810, .1773 -> .1773, .1896 -> .1771, .1709 -> .1709 (the lowest S_D
+// after step 2 picked the better start at every seed; 50 was worse at all five); camel
+// and armadillo reach the same basin from either (within 1e-4).
+const std::vector<std::size_t> DenseFirstLevels = { 10, 30 };
+const std::vector<std::size_t> SquareFirstLevels = { 400 };
 
 SpherePoint spherePointOf(const float* v)
 {
@@ -369,11 +380,11 @@ std::vector<SpherePoint> classicalScaling(const float* delta, std::size_t n, std
 // n = 50 .2197 -> .1868, .1998 -> .1987, .1881 -> .1783; n = 100 .1780 -> .1784,
 // .2103 -> .1963, .1871 -> .1815; n = 150 .2009 -> .1791, .2039 -> .1964, .1831 -> .1798
 // (faces folded at seed 1, n = 50: 45 % -> 22 %); camel, armadillo, homer, blobby and
-// the 3:2:1 ellipsoids at levels 5 and 6 change by 1e-4 or less at seed 1.
+// the 3:2:1 ellipsoids at levels 5 and 6 change by 1e-4 or less at seed 1. Ten is not
+// always the best first level, so Dense tries two (DenseFirstLevels).
 std::vector<SpherePoint> placeReferences(
-  const std::vector<float>& delta, std::size_t n, const SphericalMappingOptions& o, int& iterations)
+  const std::vector<float>& delta, std::size_t n, std::size_t firstLevel, const SphericalMappingOptions& o, int& iterations)
 {
-  const std::size_t firstLevel = o.Method == SphericalMappingMethod::Dense ? 10 : 400;
   const double cgTolerance = o.ConjugateGradientTolerance;
   const std::size_t first = std::min(n, firstLevel);
   std::vector<float> sub(first * first);
@@ -1537,32 +1548,69 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   {
     d = static_cast<float>(d / data.Scale);
   }
-  const std::vector<SpherePoint> refs = placeReferences(delta, n, o, result.ConjugateGradientIterations);
-  if (progress)
-  {
-    progress(0.6);
-  }
-  clock.lap("step1");
-
-  // Step 2.
-  std::vector<SpherePoint> x(N);
+  // Step 2 from the references placed by step 1.
   const std::size_t nearest = std::min(NearestCount, n);
-  parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
-    for (std::size_t j = begin; j < end; ++j)
+  auto interpolateAll = [&](const std::vector<SpherePoint>& refs) {
+    std::vector<SpherePoint> x(N);
+    parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned) {
+      for (std::size_t j = begin; j < end; ++j)
+      {
+        x[j] = interpolate(&data.NearestDistance[j * NearestCount], &data.NearestReference[j * NearestCount],
+          nearest, refs);
+      }
+    });
+    for (std::size_t k = 0; k < n; ++k)
     {
-      x[j] = interpolate(&data.NearestDistance[j * NearestCount], &data.NearestReference[j * NearestCount],
-        nearest, refs);
+      x[data.References[k]] = refs[k];
     }
-  });
-  for (std::size_t k = 0; k < n; ++k)
+    return x;
+  };
+  // Steps 1 and 2; Dense from each of its first levels, keeping the start of lowest S_D.
+  // The weights of S_D depend only on the distances, so one refinement object (bound to
+  // x) measures every start and then runs steps 3-6.
+  std::vector<SpherePoint> x;
+  std::optional<DenseRefinement> refinement;
+  if (dense)
   {
-    x[data.References[k]] = refs[k];
+    refinement.emplace(data, graph, x, o.CellWeights, o.ErrorWeights);
+  }
+  double startStress = std::numeric_limits<double>::infinity();
+  std::size_t firstPlaced = 0;
+  for (const std::size_t level : dense ? DenseFirstLevels : SquareFirstLevels)
+  {
+    if (std::min(n, level) == firstPlaced)
+    {
+      continue; // n at most the smaller level: the same start again
+    }
+    firstPlaced = std::min(n, level);
+    int iterations = 0;
+    std::vector<SpherePoint> candidate = interpolateAll(placeReferences(delta, n, level, o, iterations));
+    result.ConjugateGradientIterations += iterations;
+    if (x.empty())
+    {
+      x.swap(candidate);
+      continue;
+    }
+    if (!(startStress < std::numeric_limits<double>::infinity()))
+    {
+      startStress = refinement->stress();
+    }
+    x.swap(candidate); // candidate now holds the best start so far
+    const double stress = refinement->stress();
+    if (stress < startStress)
+    {
+      startStress = stress;
+    }
+    else
+    {
+      x.swap(candidate);
+    }
   }
   if (progress)
   {
     progress(0.62);
   }
-  clock.lap("step2");
+  clock.lap("steps1and2");
 
   if (dense)
   {
@@ -1577,7 +1625,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     // against the validation samples V (eq. 3.3 on fields apart from S_r) and undone,
     // ending the iteration, when it raised their error; rounds go on while the stress
     // and that error drop.
-    DenseRefinement refine(data, graph, x, o.CellWeights, o.ErrorWeights);
+    DenseRefinement& refine = *refinement;
     if (o.Iterations > 0 && !o.Bijective)
     {
       const std::vector<SpherePoint> interpolated = x;
@@ -1707,6 +1755,11 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   }
   else
   {
+    std::vector<SpherePoint> refs(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      refs[k] = x[data.References[k]];
+    }
     result.Stress = referenceStress(refs, delta);
     if (o.FoldRepair)
     {

@@ -15,6 +15,9 @@
 //           all), which keeps limbs from starting mirrored (see SphericalMapping.cpp).
 //   Step 2: every other surfel starts at the Franke-Nielson (modified Shepard)
 //           interpolation of its geodesically nearest references.
+//   Dense runs steps 1-2 twice, with 10 and with 30 references placed first, and goes
+//   on from the start of lower S_D (eq. 3.2): which one escapes a mirrored basin
+//   depends on the references (bunny00 at seed 4: 0.2086 -> 0.1916).
 //   Step 3: the non-reference surfels minimise the rectangular stress (eq. 3.2).
 //   Step 4: relaxation: the references move against all N surfels, then the others
 //           follow again.
@@ -166,7 +169,7 @@ struct SphericalMappingResult
   std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way in the float output (crushed faces can flip when rounded: camel 94 of 19,536)
   std::size_t BijectiveJointAttempts = 0; // bijective mode: guarded joint-move attempts, all rounds
   std::size_t BijectiveCrushedVisits = 0; // bijective mode: vertices given crushed sweeps, summed over the rounds
-  // Wall-clock seconds per stage, in order ("graph", "distances", "step1", ...).
+  // Wall-clock seconds per stage, in order ("graph", "distances", "steps1and2", ...).
   std::vector<std::pair<std::string, double>> Seconds;
 };
 
