@@ -48,6 +48,10 @@
 // (65,538) 0.1255 / 0.1256, the --large ellipsoid (134,345) 0.11405 / 0.11398. Against
 // 1000 partners (--error-samples 1000): the --large ellipsoid 0.11614 / 0.11646, level 7
 // 0.12312 / 0.12324, homer 0.15787 / 0.15814, armadillo 0.19682 / 0.19757.
+// Seed 1 is not typical of the vertex sets over 5000 surfels: over seeds 1-5 (100
+// partners, Dense with its two starts) Dense / S5000 average bunny00 0.1834 / 0.1901 (Dense
+// ahead at 5 of 5 seeds), camel 0.1737 / 0.1798 (4 of 5), armadillo 0.1959 / 0.1960 (4 of
+// 5); seed 1 is the one where S5000 is ahead on camel and armadillo.
 #include "common/Error.h"
 #include "graph/SurfelGraph.h"
 #include "io/OffIO.h"

@@ -1576,7 +1576,11 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   }
   double startStress = std::numeric_limits<double>::infinity();
   std::size_t firstPlaced = 0;
-  for (const std::size_t level : dense ? DenseFirstLevels : SquareFirstLevels)
+  // Bijective replaces steps 3-6 and starts from an embedding of its own: one start does.
+  const std::vector<std::size_t> levels = !dense ? SquareFirstLevels
+    : o.Bijective                              ? std::vector<std::size_t>{ DenseFirstLevels.front() }
+                                               : DenseFirstLevels;
+  for (const std::size_t level : levels)
   {
     if (std::min(n, level) == firstPlaced)
     {
