@@ -86,6 +86,7 @@ const Disk& DiskDistance::disk(std::uint32_t i) const
       const double angle = d.Radius / (1.0 / std::abs(d.Curvature)); // as closestOnDisk had it: the same bits
       d.CapCos = std::cos(angle);
       d.CapSin = std::sin(angle);
+      d.CapDepth = d.Curvature != 0 ? (1.0 - d.CapCos) / std::abs(d.Curvature) : 0.0;
     }
     Ready[i] = 1;
   }
@@ -208,7 +209,27 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
   std::size_t bestK = 0;
   for (std::size_t k = 0; k < cache.Count; ++k)
   {
-    const Vec3 p = closestOnDisk(cache.Disks[k], q);
+    const Disk& d = cache.Disks[k];
+    if (best < std::numeric_limits<double>::infinity())
+    {
+      // A disk is no nearer than the slab of offsets from its tangent plane that it
+      // spans (the plane itself when flat): most candidates are ruled out by one dot
+      // product. The margin keeps rounding from ever skipping a disk the full test would
+      // have kept, so the answer is the same bits.
+      const Vec3 w = q - d.Centre;
+      const double h = w.dot(d.Normal);
+      double gap = std::abs(h);
+      if (d.CapDepth > 0)
+      {
+        const double low = d.Curvature > 0 ? -d.CapDepth : 0.0, high = d.Curvature < 0 ? d.CapDepth : 0.0;
+        gap = h < low ? low - h : h > high ? h - high : 0.0;
+      }
+      if (gap * gap > best + 1e-9 * (best + w.squaredNorm()))
+      {
+        continue;
+      }
+    }
+    const Vec3 p = closestOnDisk(d, q);
     const double d2 = (q - p).squaredNorm();
     if (d2 < best)
     {

@@ -32,6 +32,9 @@ struct Disk
   // A cap's half-angle Radius / R (R = 1 / |Curvature|) as cosine and sine, set with
   // Curvature: the trigonometry was a sixth of the time of a path on curved disks.
   double CapCos = 1, CapSin = 0;
+  // How far the cap bends away from its tangent plane (to -Normal where Curvature > 0,
+  // to +Normal where < 0; 0 when flat): its points' offsets from that plane lie between.
+  double CapDepth = 0;
 };
 
 // The nearest disks of an evaluation point, copied here and kept while the point stays
