@@ -136,7 +136,8 @@ TEST(GeodesicSolver, LargeDiskBehindNearerSmallOnesIsFound)
   // One disk of radius 1 in z = 0 and a row of twelve small disks (radius 0.005, so the
   // radii span 200x) standing 0.3 above it: from q = (0.5, 0, 0), on the large disk, the
   // twelve small centres are all nearer than the large one's, but the large disk is at
-  // distance 0.
+  // distance 0. Its radius is above the 99th percentile, so the search finds it in
+  // DiskDistance's tree of large disks (the test fails without that search).
   SurfelSet s;
   auto add = [&](const Vec3& c, const Vec3& n, float r) {
     s.points.insert(s.points.end(), { float(c.x()), float(c.y()), float(c.z()) });

@@ -29,6 +29,24 @@ DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface
     smallest = std::min(smallest, All[i].Radius);
   }
   WideRadii = MaxRadius > WideRadiusRatio * smallest;
+  if (WideRadii)
+  {
+    std::vector<float> radii(s.radii, s.radii + s.count);
+    std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(0.99 * double(s.count - 1)), radii.end());
+    SplitRadius = radii[std::size_t(0.99 * double(s.count - 1))];
+    for (std::size_t i = 0; i < s.count; ++i)
+    {
+      if (All[i].Radius > SplitRadius)
+      {
+        LargePoints.insert(LargePoints.end(), s.points + 3 * i, s.points + 3 * i + 3);
+        LargeIds.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    if (!LargeIds.empty())
+    {
+      LargeTree = std::make_unique<KdTree>(LargePoints.data(), LargeIds.size());
+    }
+  }
 }
 
 const Disk& DiskDistance::disk(std::uint32_t i) const
@@ -177,7 +195,7 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
       const double reach = nearest + 2.0 * std::sqrt(Refresh2);
       std::array<std::pair<double, std::uint32_t>, CandidateCache::Size> best;
       std::size_t count = 0;
-      Tree.forEachWithin(query, float(reach + MaxRadius), [&](std::uint32_t id, float squaredDistance) {
+      auto consider = [&](std::uint32_t id, float squaredDistance) {
         const double bound = std::sqrt(double(squaredDistance)) - All[id].Radius;
         if (bound > reach || (count == best.size() && bound >= best[count - 1].first))
         {
@@ -189,7 +207,20 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
           best[k] = best[k - 1];
         }
         best[k] = { bound, id };
+      };
+      // The window grows by 1e-6 so that rounding to float never drops a disk the
+      // bound keeps (the disks of radius up to SplitRadius), as the old window did not.
+      Tree.forEachWithin(query, float((reach + SplitRadius) * (1 + 1e-6)), [&](std::uint32_t id, float squaredDistance) {
+        if (All[id].Radius <= SplitRadius)
+        {
+          consider(id, squaredDistance);
+        }
       });
+      if (LargeTree)
+      {
+        LargeTree->forEachWithin(query, float(reach + MaxRadius),
+          [&](std::uint32_t k, float squaredDistance) { consider(LargeIds[k], squaredDistance); });
+      }
       for (std::size_t k = 0; k < count; ++k)
       {
         cache.Disks[k] = disk(best[k].second);

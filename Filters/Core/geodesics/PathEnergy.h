@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace surfelkit
@@ -110,6 +111,13 @@ private:
   // spans 260x (refined_elephant) to 5.6e6x (bull), its edge disks going down to e_max.
   static constexpr double WideRadiusRatio = 100.0;
   bool WideRadii = false;
+  // With wide radii, the largest 1 % of the disks (radius above SplitRadius) also sit in
+  // a tree of their own, so the search for the rest needs a window of reach plus
+  // SplitRadius, not plus MaxRadius (bull surfelized: 0.0024 against 0.0082).
+  double SplitRadius = std::numeric_limits<double>::infinity();
+  std::vector<float> LargePoints;
+  std::vector<std::uint32_t> LargeIds;
+  std::unique_ptr<KdTree> LargeTree;
 };
 
 // Distance to the MLS projection; the projection is the nearest surface point to first
