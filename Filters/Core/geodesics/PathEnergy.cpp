@@ -208,8 +208,9 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
         }
         best[k] = { bound, id };
       };
-      // The window grows by 1e-6 so that rounding to float never drops a disk the
-      // bound keeps (the disks of radius up to SplitRadius), as the old window did not.
+      // Disks up to SplitRadius from the main tree, the larger ones from their own. The
+      // window is widened by 1e-6 so that rounding to float cannot drop a disk whose
+      // bound is within reach.
       Tree.forEachWithin(query, float((reach + SplitRadius) * (1 + 1e-6)), [&](std::uint32_t id, float squaredDistance) {
         if (All[id].Radius <= SplitRadius)
         {
