@@ -92,7 +92,7 @@
 // (9.5x), and Energy is now 0.443 % off the sphere, i.e. on the polyhedron. CGAL's
 // meshes, flat disks (ratio, vertex count): elephant 1.2x at its vertices, 2.7x split
 // twice (44,460), 5.1x three times (177,852); camel 1.0x, 7.7x split twice (156,290);
-// bull 0.96x, 2.3x twice (99,170), 4.3x three times (396,674); armadillo 1.5x, 2.0x
+// bull 0.98x, 2.3x twice (99,170), 4.3x three times (396,674); armadillo 1.25x, 2.0x
 // once (104,002), 4.8x twice (416,002). Split-mesh vertices on an old edge get the mean
 // normal of its two faces, so their disks cut the crease; the surfelizer's feature
 // rows do not, which is why its sets do better at similar counts (below).
