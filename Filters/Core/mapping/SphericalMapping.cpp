@@ -36,8 +36,9 @@ constexpr std::size_t NearestCount = 8;
 // Which first level avoids a mirrored basin depends on the references: measured on
 // bunny00, n = 100, seeds 1-5, eq. 3.3 against 300 partners, 10 -> 10 or 30: .1801 ->
 // .1801, .1810 -> .1810, .1773 -> .1773, .1896 -> .1771, .1709 -> .1709 (the lowest S_D
-// after step 2 picked the better start at every seed; 50 was worse at all five); camel
-// and armadillo reach the same basin from either (within 1e-4).
+// after step 2 picked the better start at every seed; a third start, 50 first, ended
+// worse than the picked one at all five); camel and armadillo reach the same basin from
+// either (within 1e-4).
 const std::vector<std::size_t> DenseFirstLevels = { 10, 30 };
 const std::vector<std::size_t> SquareFirstLevels = { 400 };
 
