@@ -73,6 +73,23 @@ TEST(SplitTriangles, ZeroTimesReturnsTheMeshAsItIs)
   EXPECT_EQ(same.faceIndices, octahedron.faceIndices);
 }
 
+TEST(SplitTriangles, RefusesAVertexIdOutOfRange)
+{
+  SurfelSet triangle;
+  triangle.points = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+  triangle.faceOffsets = { 0, 3 };
+  triangle.faceIndices = { 0, 1, 3 };
+  try
+  {
+    splitTriangles(triangle, 1);
+    FAIL() << "a face with vertex 3 of 3 was split";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("vertex id 3, out of range"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SplitTriangles, RefusesAFaceThatIsNotATriangle)
 {
   SurfelSet quad;

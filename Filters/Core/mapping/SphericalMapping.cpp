@@ -1589,26 +1589,17 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     }
     firstPlaced = std::min(n, level);
     int iterations = 0;
-    std::vector<SpherePoint> candidate = interpolateAll(placeReferences(delta, n, level, o, iterations));
+    std::vector<SpherePoint> best = interpolateAll(placeReferences(delta, n, level, o, iterations));
     result.ConjugateGradientIterations += iterations;
-    if (x.empty())
-    {
-      x.swap(candidate);
-      continue;
-    }
-    if (!(startStress < std::numeric_limits<double>::infinity()))
-    {
-      startStress = refinement->stress();
-    }
-    x.swap(candidate); // candidate now holds the best start so far
-    const double stress = refinement->stress();
-    if (stress < startStress)
+    best.swap(x); // x: this start; best: the best one before it (none at first)
+    const double stress = levels.size() > 1 ? refinement->stress() : 0.0;
+    if (best.empty() || stress < startStress)
     {
       startStress = stress;
     }
     else
     {
-      x.swap(candidate);
+      x.swap(best);
     }
   }
   if (progress)

@@ -83,6 +83,14 @@ SurfelSet splitTriangles(SurfelSet mesh, int times)
     mesh.radii.clear();
     mesh.colors.clear();
   }
+  for (std::size_t k = 0; times > 0 && k < mesh.faceIndices.size(); ++k)
+  {
+    const std::int64_t v = mesh.faceIndices[k];
+    if (v < 0 || std::size_t(v) >= mesh.size())
+    {
+      throw Error("Split triangles: a face has the vertex id " + std::to_string(v) + ", out of range.");
+    }
+  }
   for (int t = 0; t < times; ++t)
   {
     const std::size_t faces = mesh.faceCount();

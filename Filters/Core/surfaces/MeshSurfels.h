@@ -24,6 +24,6 @@ SurfelSet surfelsFromMesh(const SurfelSet& mesh, std::vector<std::uint32_t>* ver
 // (the midpoints are appended), so distances between them are the same on the split
 // mesh: a denser vertex sampling of one polyhedron. Normals, radii and colours are
 // dropped when times > 0 (they belonged to the old vertices). Throws surfelkit::Error for
-// a face that is not a triangle.
+// a face that is not a triangle or names a vertex that does not exist.
 SurfelSet splitTriangles(SurfelSet mesh, int times);
 } // namespace surfelkit
