@@ -286,6 +286,14 @@ bool refine(std::vector<Vec3>& path, double window, double thresholdRadians, dou
 // Measured on the surfelized camel and bull (crease angle 20, 200 pairs): the crossing
 // paths reach 143-168 degrees there, those that stay on the surface at most 130
 // (transitions over concave creases).
+// One crossing both tests miss: surfelized bull at crease 30, pair 157304-18128 (1.54 %
+// short) hops over the cleft of a hoof between walls 132 degrees apart, its midpoint 0.33
+// mean radii off the disks. Asking instead, above 120 degrees, that each point lie more
+// than 0.3 segment lengths from the other disk's plane catches it (a valid crossing
+// passes at the crease, on both planes: above 120 degrees, the valid crossings of 100
+// paths each on bull at crease 30 and camel at crease 20 reached 0.05). It was not
+// adopted: the pieces then still cut through the hoof's thin wall (0.83 % short), and no
+// test surface reproduces the hop yet.
 constexpr double FacingAngle = 135.0;
 
 bool leavesSurface(const std::vector<Vec3>& path, const DiskDistance& disks, double gap)

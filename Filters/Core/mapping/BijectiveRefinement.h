@@ -49,6 +49,15 @@
 // 0.1955 (0 % / 0.2073), blobby 0 % / 0.1433 (0 % / 0.1436); the unconstrained Dense
 // map folds 20-49 % of the faces of the first four at 0.151-0.196. Time: 15.3 s for bunny00's 37,706 vertices at
 // that load, linear in N per round (targets, sweeps) plus the crushed sweeps.
+// The result is a local optimum that the options hardly move (bunny00, seed 1, eq. 3.3
+// against 100 partners; 0.1838 with the defaults, Dense 0.1780, SquareInterpolated n = 5000
+// 0.1798): 60 / 120 rounds 0.1830 / 0.1821; BarrierEnd 1e-5, TermStride 1, 100 partners,
+// SmoothingPasses 1 or 10, BarrierStart 0.03 or 3: 0.1836-0.1849; twelve other outer
+// triangles for the start 0.1818-0.1838 (the lowest stress had the lowest error). A start
+// shaped like the folded Dense map (Floater's embedding with mean-value weights taken from
+// its stereographic image) was worse: an error of 0.91 with 12,378 of the 75,408 faces
+// under the floor, against about 0.28 and 2,534 for the uniform start, because the
+// mirrored ears give weights no fold-free map satisfies.
 #include "mapping/SphericalStress.h"
 
 #include <cstddef>
