@@ -54,10 +54,11 @@
 // 0.1798): 60 / 120 rounds 0.1830 / 0.1821; BarrierEnd 1e-5, TermStride 1, 100 partners,
 // SmoothingPasses 1 or 10, BarrierStart 0.03 or 3: 0.1836-0.1849; twelve other outer
 // triangles for the start 0.1818-0.1838 (the lowest stress had the lowest error). A start
-// shaped like the folded Dense map (Floater's embedding with mean-value weights taken from
-// its stereographic image) was worse: an error of 0.91 with 12,378 of the 75,408 faces
-// under the floor, against about 0.28 and 2,534 for the uniform start, because the
-// mirrored ears give weights no fold-free map satisfies.
+// shaped like the folded Dense map was worse: Floater's embedding of its stereographic
+// image (pole on a well-shaped triangle covered once; mean-value weights, uniform ones on
+// the folded faces and two rings around them) is fold-free but has an error of 0.91,
+// against about 0.28 for the uniform start: the mirrored patches are turned against the
+// rest, so no fold-free map lies near the Dense one.
 #include "mapping/SphericalStress.h"
 
 #include <cstddef>
