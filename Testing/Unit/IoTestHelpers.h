@@ -79,6 +79,17 @@ void expectMissingFileRejected(const std::string& name, Read read, CanRead canRe
   EXPECT_FALSE(canRead(missing));
 }
 
+// What every reader does with a path that is not a regular file: a directory, and a
+// device that never ends (read into memory whole, it would exhaust it).
+template <class Read>
+void expectNonFilesRejected(Read read)
+{
+  const std::string folder = scratch("a-folder");
+  std::filesystem::create_directories(folder);
+  expectError([&] { read(folder); }, { folder, "is a directory" });
+  expectError([&] { read(std::string("/dev/zero")); }, { "/dev/zero", "not a regular file" });
+}
+
 // Leftover temporary files of an atomic write of path ("<name>.tmp.*"); with remove,
 // deletes them (stale ones from an earlier crashed run must not fail a later one).
 inline int temporaryFilesBeside(const std::string& path, bool remove = false)

@@ -145,6 +145,7 @@ TEST(OffIO, FilesOnDisk)
     iotest::scratchFile("headerless.off", "# comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 2 1 0\n")));
   EXPECT_FALSE(canReadOff(iotest::scratchFile("not-off.off", "ply\nformat ascii 1.0\n")));
   iotest::expectMissingFileRejected("missing.off", readOff, canReadOff);
+  iotest::expectNonFilesRejected(readOff);
 }
 
 TEST(OffIO, SmallDataFileInTheRepository)

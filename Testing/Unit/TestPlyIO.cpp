@@ -491,6 +491,7 @@ TEST(PlyIO, HugeCountInCorruptHeaderFailsCleanly)
 TEST(PlyIO, MissingFile)
 {
   iotest::expectMissingFileRejected("does-not-exist.ply", readPly, canReadPly);
+  iotest::expectNonFilesRejected(readPly);
 }
 
 TEST(PlyIO, CanReadChecksTheMagic)

@@ -74,6 +74,7 @@ TEST(PwnIO, FilesOnDisk)
   EXPECT_TRUE(canReadPwn(iotest::scratchFile("counted.xyz", "1\n1 2 3\n")));
   EXPECT_FALSE(canReadPwn(iotest::scratchFile("not-points.xyz", "OFF\n3 1 0\n")));
   iotest::expectMissingFileRejected("missing.xyz", readPwn, canReadPwn);
+  iotest::expectNonFilesRejected(readPwn);
 }
 
 TEST(PwnIO, SmallDataFileInTheRepository)

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -24,6 +25,18 @@ std::string readFileContent(const std::string& path)
   if (path.empty())
   {
     throw Error("cannot read a file: no file name given");
+  }
+  // The whole file is read into memory, so a stream without an end (a device such as
+  // /dev/zero, a pipe) would never finish; a directory would read as an empty file.
+  std::error_code status;
+  const std::filesystem::file_status kind = std::filesystem::status(path, status);
+  if (!status && std::filesystem::is_directory(kind))
+  {
+    throw Error("cannot read '" + path + "': it is a directory, not a file");
+  }
+  if (!status && std::filesystem::exists(kind) && !std::filesystem::is_regular_file(kind))
+  {
+    throw Error("cannot read '" + path + "': it is not a regular file (a device, pipe or socket)");
   }
   std::ifstream stream(path, std::ios::binary);
   if (!stream)

@@ -10,7 +10,8 @@
 
 namespace surfelkit
 {
-// The file's bytes; throws surfelkit::Error naming the file when it cannot be read.
+// The file's bytes; throws surfelkit::Error naming the file when it cannot be read or is
+// not a regular file (a directory, a device, a pipe).
 std::string readFileContent(const std::string& path);
 // Up to maxBytes from the start of the file, empty when it cannot be read: enough for
 // the CanReadFile checks, which must be cheap and must not throw.
