@@ -96,7 +96,7 @@ public:
    * alpha: weight of the squared distances of the path points to the surface
    * (thesis: 0.7).
    */
-  vtkSetClampMacro(Alpha, double, 0.0, 1e6);
+  vtkSetMacro(Alpha, double);
   vtkGetMacro(Alpha, double);
   ///@}
 
@@ -104,7 +104,7 @@ public:
   /**
    * beta: weight of the midpoint term d^4(m_i) / |v_{i+1} - v_i|^2 (thesis: 0.7).
    */
-  vtkSetClampMacro(Beta, double, 0.0, 1e6);
+  vtkSetMacro(Beta, double);
   vtkGetMacro(Beta, double);
   ///@}
 
@@ -186,7 +186,7 @@ public:
   /**
    * MLS bandwidth h as a multiple of the mean surfel radius (default 2).
    */
-  vtkSetClampMacro(MlsBandwidth, double, 1e-3, 1e3);
+  vtkSetMacro(MlsBandwidth, double);
   vtkGetMacro(MlsBandwidth, double);
   ///@}
 

@@ -64,9 +64,9 @@ public:
    * M, B and the sampling seed used to describe surfel or mesh inputs (defaults 256, 16,
    * 0). Descriptor tables and database files carry their own.
    */
-  vtkSetClampMacro(ReferenceCount, int, 2, 100000);
+  vtkSetMacro(ReferenceCount, int);
   vtkGetMacro(ReferenceCount, int);
-  vtkSetClampMacro(BinCount, int, 1, 4096);
+  vtkSetMacro(BinCount, int);
   vtkGetMacro(BinCount, int);
   vtkSetMacro(Seed, int);
   vtkGetMacro(Seed, int);

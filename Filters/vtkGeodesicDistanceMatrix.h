@@ -56,7 +56,7 @@ public:
   /**
    * M: the number of reference points (thesis: 256; 1000 for high precision).
    */
-  vtkSetClampMacro(ReferenceCount, int, 2, 100000);
+  vtkSetMacro(ReferenceCount, int);
   vtkGetMacro(ReferenceCount, int);
   ///@}
 
@@ -64,7 +64,7 @@ public:
   /**
    * B: bins per row histogram (thesis: 16; 64 with M = 1000).
    */
-  vtkSetClampMacro(BinCount, int, 1, 4096);
+  vtkSetMacro(BinCount, int);
   vtkGetMacro(BinCount, int);
   ///@}
 
@@ -98,7 +98,7 @@ public:
    * The histogram bins span [0, HistogramRange] times the mean geodesic distance
    * (default 3); larger distances go to the last bin.
    */
-  vtkSetClampMacro(HistogramRange, double, 1e-3, 1e3);
+  vtkSetMacro(HistogramRange, double);
   vtkGetMacro(HistogramRange, double);
   ///@}
 

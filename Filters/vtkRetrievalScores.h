@@ -53,7 +53,7 @@ public:
   /**
    * G: recall levels 1/G, 2/G, ..., 1 of the precision-recall curve (default 20).
    */
-  vtkSetClampMacro(RecallSteps, int, 1, 10000);
+  vtkSetMacro(RecallSteps, int);
   vtkGetMacro(RecallSteps, int);
   ///@}
 
@@ -61,7 +61,7 @@ public:
   /**
    * Queries of classes with fewer other models are skipped (default 2).
    */
-  vtkSetClampMacro(MinOtherMembers, int, 1, 1000000);
+  vtkSetMacro(MinOtherMembers, int);
   vtkGetMacro(MinOtherMembers, int);
   ///@}
 

@@ -62,7 +62,7 @@ public:
    * n, the number of reference surfels picked by farthest point sampling on the eSIG
    * (default 100; clamped to the number of surfels; at least 4).
    */
-  vtkSetClampMacro(ReferenceCount, int, 4, 1000000);
+  vtkSetMacro(ReferenceCount, int);
   vtkGetMacro(ReferenceCount, int);
   ///@}
 
@@ -88,7 +88,7 @@ public:
    * Outer iterations of steps 3-5 (default 3; 0 stops after the interpolation of step
    * 2). DENSE only.
    */
-  vtkSetClampMacro(Iterations, int, 0, 1000);
+  vtkSetMacro(Iterations, int);
   vtkGetMacro(Iterations, int);
   ///@}
 
@@ -97,7 +97,7 @@ public:
    * Steps 3-5 stop early when an outer iteration lowers the stress by less than this
    * fraction (default 1e-4).
    */
-  vtkSetClampMacro(Tolerance, double, 0.0, 1.0);
+  vtkSetMacro(Tolerance, double);
   vtkGetMacro(Tolerance, double);
   ///@}
 
@@ -138,7 +138,7 @@ public:
    * the start crushed limbs (camel: 0.246 and 0.50 % of the faces folded with 30, 0.235
    * and 0.10 % with 60) and not elsewhere (homer: 0.195 with 30, 0.196 with 60).
    */
-  vtkSetClampMacro(BijectiveRounds, int, 1, 1000);
+  vtkSetMacro(BijectiveRounds, int);
   vtkGetMacro(BijectiveRounds, int);
   ///@}
 

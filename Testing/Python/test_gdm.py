@@ -134,6 +134,14 @@ text = skt.expect_error(lambda: GDMDissimilarity(Input=sphere, DatabaseDirectory
 assert "cannot be read" in text, text
 text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, ReferenceCount=5000).UpdatePipeline())
 assert "exceeds the 4098 surfels" in text, text
+text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, HistogramRange=0).UpdatePipeline())
+assert "HistogramRange must be a positive number" in text, text
+text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, BinCount=0).UpdatePipeline())
+assert "BinCount (B) must lie in 1..4096, got 0" in text, text
+text = skt.expect_error(lambda: GDMDissimilarity(Input=sphere, Source=sphere, ReferenceCount=1).UpdatePipeline())
+assert "ReferenceCount (M) must be at least 2, got 1" in text, text
+text = skt.expect_error(lambda: RetrievalScores(Input=pairs, ClassificationFile=cla, RecallSteps=0).UpdatePipeline())
+assert "RecallSteps" in text, text
 text = skt.expect_error(lambda: RetrievalScores(Input=pairs).UpdatePipeline())
 assert "ClassificationFile" in text, text
 print("test_gdm: ok (near %.4g, far %.4g)" % (near, far))

@@ -83,4 +83,9 @@ moved.Transform.Translate = [5.0, 0.0, 0.0]
 two = ExtractSurface(Input=AppendDatasets(Input=[SurfelSphere(SubdivisionLevel=3), moved]))
 text = skt.expect_error(lambda: SphericalMapping(Input=two, ReferenceCount=10).UpdatePipeline())
 assert "2 connected components" in text, text
+# Parameters out of range are refused by name, not clamped (3 references gave a degenerate map).
+text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=3).UpdatePipeline())
+assert "ReferenceCount must be at least 4, got 3" in text, text
+text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Iterations=-1).UpdatePipeline())
+assert "Iterations must not be negative, got -1" in text, text
 print("test_spherical_mapping: OK")

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Energy-minimising geodesics: the analytic gradient against finite differences, and
 // the paths against exact geodesics of planes and spheres.
+#include "IoTestHelpers.h"
 #include "SurfaceTestHelpers.h"
 
 #include "common/Error.h"
@@ -13,6 +14,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 using namespace surfelkit;
@@ -355,6 +357,22 @@ TEST(GeodesicSolver, DisconnectedEndsAndBadIdsAreRefused)
   SurfelSet bare = two;
   bare.normals.clear();
   EXPECT_THROW(GeodesicSolver(bare.view()), Error);
+}
+
+TEST(GeodesicSolver, WeightsThatIgnoreTheSurfaceAreRefused)
+{
+  const SurfelSet s = makeSphere(3);
+  GeodesicOptions o;
+  o.Alpha = 0;
+  o.Beta = 0;
+  iotest::expectError([&] { GeodesicSolver(s.view(), o); }, { "Alpha and Beta are both 0" });
+  o.Method = GeodesicMethod::HoferPottmann; // uses neither weight
+  EXPECT_NO_THROW(GeodesicSolver(s.view(), o));
+  o.Method = GeodesicMethod::Energy;
+  o.Beta = 0.7; // the midpoint term alone still sees the surface
+  EXPECT_NO_THROW(GeodesicSolver(s.view(), o));
+  o.Alpha = std::numeric_limits<double>::quiet_NaN();
+  iotest::expectError([&] { GeodesicSolver(s.view(), o); }, { "finite non-negative" });
 }
 
 TEST(GeodesicSolver, PathThatLeavesTheSurfaceAcrossASlitGoesDownIt)

@@ -460,9 +460,16 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   requirePoints(surfels, Who);
   requireNormals(surfels, Who);
   requireRadii(surfels, Who);
-  if (!(options.Alpha >= 0) || !(options.Beta >= 0))
+  if (!(options.Alpha >= 0) || !(options.Beta >= 0) || !std::isfinite(options.Alpha) || !std::isfinite(options.Beta))
   {
-    throw Error(std::string(Who) + ": Alpha and Beta must be non-negative.");
+    throw Error(std::string(Who) + ": Alpha and Beta must be finite non-negative numbers, got " +
+      std::to_string(options.Alpha) + " and " + std::to_string(options.Beta) + ".");
+  }
+  if (options.Method == GeodesicMethod::Energy && options.Alpha == 0 && options.Beta == 0)
+  {
+    // Only the distance terms see the surface: without them the minimum is the chord.
+    throw Error(std::string(Who) + ": Alpha and Beta are both 0, so the energy is the path length alone and its "
+      "minimum is the straight chord through the model; give at least one of them a positive weight.");
   }
   P->Surfels = surfels;
   P->Options = options;

@@ -31,9 +31,9 @@ void checkOptions(const GdmOptions& o)
   {
     throw Error(std::string(Who) + ": ReferenceCount (M) must be at least 2, got " + std::to_string(o.ReferenceCount) + ".");
   }
-  if (o.BinCount < 1)
+  if (o.BinCount < 1 || o.BinCount > 4096)
   {
-    throw Error(std::string(Who) + ": BinCount (B) must be at least 1, got " + std::to_string(o.BinCount) + ".");
+    throw Error(std::string(Who) + ": BinCount (B) must lie in 1..4096, got " + std::to_string(o.BinCount) + ".");
   }
   if (!(o.HistogramRange > 0) || !std::isfinite(o.HistogramRange))
   {
