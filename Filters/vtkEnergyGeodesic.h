@@ -131,7 +131,7 @@ public:
    * Stop when the relative change of the energy (Hofer-Pottmann: of the length) falls
    * below this (default 1e-7).
    */
-  vtkSetClampMacro(Tolerance, double, 0.0, 1.0);
+  vtkSetMacro(Tolerance, double);
   vtkGetMacro(Tolerance, double);
   ///@}
 
@@ -139,7 +139,7 @@ public:
   /**
    * Cap on conjugate-gradient iterations (Hofer-Pottmann: sweeps), default 500.
    */
-  vtkSetClampMacro(MaxIterations, int, 1, 1000000);
+  vtkSetMacro(MaxIterations, int);
   vtkGetMacro(MaxIterations, int);
   ///@}
 
@@ -150,7 +150,7 @@ public:
    * times the path's curvature (measured over two mean surfel radii) exceeds it
    * (default 0.5).
    */
-  vtkSetClampMacro(CurvatureThreshold, double, 0.0, 180.0);
+  vtkSetMacro(CurvatureThreshold, double);
   vtkGetMacro(CurvatureThreshold, double);
   ///@}
 
@@ -159,7 +159,7 @@ public:
    * k: a midpoint farther from the surface than mean + k * standard deviation of the
    * midpoint distances gets a control point (default 1).
    */
-  vtkSetClampMacro(DistanceThreshold, double, 0.0, 1e6);
+  vtkSetMacro(DistanceThreshold, double);
   vtkGetMacro(DistanceThreshold, double);
   ///@}
 
@@ -178,7 +178,7 @@ public:
   /**
    * Up-sampling rounds of the multi-resolution scheme (default 6).
    */
-  vtkSetClampMacro(MaxRefinements, int, 0, 100);
+  vtkSetMacro(MaxRefinements, int);
   vtkGetMacro(MaxRefinements, int);
   ///@}
 
@@ -209,7 +209,7 @@ public:
    * onto an MLS surface wide enough to average the noise and the path, endpoints
    * included, runs there. Negative: never.
    */
-  vtkSetClampMacro(NoiseThreshold, double, -1.0, 1e3);
+  vtkSetMacro(NoiseThreshold, double);
   vtkGetMacro(NoiseThreshold, double);
   ///@}
 
@@ -219,7 +219,7 @@ public:
    * radius; 0 (default) chooses it from the measured noise level (9 sqrt(level), at
    * least 2).
    */
-  vtkSetClampMacro(NoiseBandwidth, double, 0.0, 1e3);
+  vtkSetMacro(NoiseBandwidth, double);
   vtkGetMacro(NoiseBandwidth, double);
   ///@}
 
@@ -247,9 +247,9 @@ public:
    * about (h k)^2 / Alpha; the stiffer penalty puts it on the surface. Default 2 rounds
    * of growth 10; 0: off.
    */
-  vtkSetClampMacro(PenaltyRounds, int, 0, 10);
+  vtkSetMacro(PenaltyRounds, int);
   vtkGetMacro(PenaltyRounds, int);
-  vtkSetClampMacro(PenaltyGrowth, double, 1.0, 1e6);
+  vtkSetMacro(PenaltyGrowth, double);
   vtkGetMacro(PenaltyGrowth, double);
   ///@}
 

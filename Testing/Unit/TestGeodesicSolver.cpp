@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <limits>
 #include <random>
 
@@ -373,6 +374,34 @@ TEST(GeodesicSolver, WeightsThatIgnoreTheSurfaceAreRefused)
   EXPECT_NO_THROW(GeodesicSolver(s.view(), o));
   o.Alpha = std::numeric_limits<double>::quiet_NaN();
   iotest::expectError([&] { GeodesicSolver(s.view(), o); }, { "finite non-negative" });
+}
+
+TEST(GeodesicSolver, OptionsOutOfRangeAreRefusedByName)
+{
+  const SurfelSet s = makeSphere(3);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<std::function<void(GeodesicOptions&)>, std::string>> cases = {
+    { [&](GeodesicOptions& o) { o.Tolerance = nan; }, "Tolerance must be a finite number >= 0" },
+    { [](GeodesicOptions& o) { o.Tolerance = -1; }, "Tolerance must be a finite number >= 0" },
+    { [](GeodesicOptions& o) { o.MaxIterations = 0; }, "MaxIterations must be at least 1" },
+    { [&](GeodesicOptions& o) { o.CurvatureThreshold = nan; }, "CurvatureThreshold must lie in [0, 180]" },
+    { [](GeodesicOptions& o) { o.DistanceThreshold = -2; }, "DistanceThreshold must be a finite number >= 0" },
+    { [](GeodesicOptions& o) { o.MaxRefinements = -1; }, "MaxRefinements must not be negative" },
+    { [&](GeodesicOptions& o) { o.NoiseThreshold = nan; }, "NoiseThreshold must be a number" },
+    { [](GeodesicOptions& o) { o.DenoiseBandwidth = -1; }, "NoiseBandwidth must be a finite number >= 0" },
+    { [](GeodesicOptions& o) { o.PenaltyRounds = -1; }, "PenaltyRounds must not be negative" },
+    { [](GeodesicOptions& o) { o.PenaltyGrowth = 0.5; }, "PenaltyGrowth must be a finite number >= 1" },
+  };
+  for (const auto& [spoil, message] : cases)
+  {
+    GeodesicOptions o;
+    spoil(o);
+    iotest::expectError([&] { GeodesicSolver(s.view(), o); }, { message });
+  }
+  GeodesicOptions o;
+  o.NoiseThreshold = -1; // negative switches the noise test off: still valid
+  o.Tolerance = 0;       // run to MaxIterations: still valid
+  EXPECT_NO_THROW(GeodesicSolver(s.view(), o));
 }
 
 TEST(GeodesicSolver, PathThatLeavesTheSurfaceAcrossASlitGoesDownIt)

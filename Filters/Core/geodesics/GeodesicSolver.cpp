@@ -471,6 +471,26 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
     throw Error(std::string(Who) + ": Alpha and Beta are both 0, so the energy is the path length alone and its "
       "minimum is the straight chord through the model; give at least one of them a positive weight.");
   }
+  auto require = [](bool ok, const std::string& what, double got) {
+    if (!ok)
+    {
+      throw Error(std::string(Who) + ": " + what + ", got " + std::to_string(got) + ".");
+    }
+  };
+  const GeodesicOptions& o = options;
+  require(o.Tolerance >= 0 && std::isfinite(o.Tolerance), "Tolerance must be a finite number >= 0", o.Tolerance);
+  require(o.MaxIterations >= 1, "MaxIterations must be at least 1", o.MaxIterations);
+  require(o.CurvatureThreshold >= 0 && o.CurvatureThreshold <= 180, "CurvatureThreshold must lie in [0, 180] degrees",
+    o.CurvatureThreshold);
+  require(o.DistanceThreshold >= 0 && std::isfinite(o.DistanceThreshold), "DistanceThreshold must be a finite number >= 0",
+    o.DistanceThreshold);
+  require(o.MaxRefinements >= 0, "MaxRefinements must not be negative", o.MaxRefinements);
+  require(!std::isnan(o.NoiseThreshold), "NoiseThreshold must be a number (negative: no noise test)", o.NoiseThreshold);
+  require(o.DenoiseBandwidth >= 0 && std::isfinite(o.DenoiseBandwidth),
+    "NoiseBandwidth must be a finite number >= 0 (0: from the noise level)", o.DenoiseBandwidth);
+  require(o.PenaltyRounds >= 0, "PenaltyRounds must not be negative", o.PenaltyRounds);
+  require(o.PenaltyGrowth >= 1 && std::isfinite(o.PenaltyGrowth), "PenaltyGrowth must be a finite number >= 1",
+    o.PenaltyGrowth);
   P->Surfels = surfels;
   P->Options = options;
   P->Graph = SurfelGraph::build(surfels);
