@@ -377,7 +377,7 @@ TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)
   EXPECT_NE(message(bad).find("points 3 and 4 are duplicates"), std::string::npos);
   SurfelGraphOptions big;
   big.NeighborCount = 6;
-  EXPECT_NE(message(s, big).find("fewer than NeighborCount"), std::string::npos);
+  EXPECT_NE(message(s, big).find("too few for a surfel graph: it needs at least"), std::string::npos);
   SurfelGraphOptions negative;
   negative.MaxChordTilt = -1;
   EXPECT_NE(message(s, negative).find("MaxChordTilt must be at least 0"), std::string::npos);

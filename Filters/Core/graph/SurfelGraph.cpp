@@ -110,8 +110,11 @@ SurfelGraph SurfelGraph::build(
   }
   if (n <= static_cast<std::size_t>(opt.NeighborCount))
   {
+    // Also reached from the filters that build the graph inside (geodesics, mapping),
+    // which have no NeighborCount property: the count comes first, the option second.
     throw Error(std::string(Who) + ": the input has " + std::to_string(n) +
-      " points, fewer than NeighborCount + 1 = " + std::to_string(opt.NeighborCount + 1) + ".");
+      " points, too few for a surfel graph: it needs at least " + std::to_string(opt.NeighborCount + 1) +
+      " (NeighborCount + 1, each surfel's nearest-neighbour candidates and itself).");
   }
 
   SurfelGraph g;
