@@ -19,6 +19,8 @@
 #include <type_traits>
 #include <vector>
 
+#include <sys/stat.h>
+
 using namespace surfelkit;
 using iotest::expectError;
 using iotest::readBytes;
@@ -561,6 +563,29 @@ TEST(PlyIO, WriteIntoMissingFolderFailsAndCreatesNothing)
   expectError([&] { writePly(path, awkwardSurfels(true, true, true)); },
     { "cannot write '" + path + "'", "temporary file", "No such file" });
   EXPECT_FALSE(std::filesystem::exists(folder));
+}
+
+TEST(AtomicFile, WritesThroughALinkAndRefusesWhatIsNoFile)
+{
+  const std::string target = scratch("linked-target.txt"), link = scratch("the-link.txt");
+  std::filesystem::remove(link);
+  writeFileAtomically(target, [](std::ostream& out) { out << "old"; });
+  std::filesystem::create_symlink(std::filesystem::path(target).filename(), link);
+  writeFileAtomically(link, [](std::ostream& out) { out << "new"; });
+  EXPECT_TRUE(std::filesystem::is_symlink(std::filesystem::symlink_status(link)));
+  EXPECT_EQ(readBytes(target), "new");
+  EXPECT_EQ(iotest::temporaryFilesBeside(target), 0);
+
+  const std::string pipe = scratch("a-pipe");
+  std::filesystem::remove(pipe);
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+  expectError([&] { writeFileAtomically(pipe, [](std::ostream& out) { out << "x"; }); },
+    { pipe, "not a regular file" });
+  EXPECT_TRUE(std::filesystem::is_fifo(pipe));
+  const std::string folder = scratch("a-folder-to-write");
+  std::filesystem::create_directories(folder);
+  expectError([&] { writeFileAtomically(folder, [](std::ostream& out) { out << "x"; }); },
+    { folder, "a directory" });
 }
 
 TEST(AtomicFile, ReplacesOnlyWhenComplete)

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include <fcntl.h>
@@ -48,11 +49,30 @@ std::string createTemporary(const std::string& path)
 }
 } // namespace
 
-void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write)
+void writeFileAtomically(const std::string& requested, const std::function<void(std::ostream&)>& write)
 {
-  if (path.empty())
+  if (requested.empty())
   {
     throw Error("cannot write a file: no file name given");
+  }
+  // The rename replaces whatever has the name: through a symbolic link the file it names
+  // is written (the link stays), and a device or pipe is refused rather than turned into
+  // a regular file.
+  std::string path = requested;
+  std::error_code status;
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(requested, status)))
+  {
+    path = std::filesystem::weakly_canonical(requested, status).string();
+    if (status)
+    {
+      throw Error("cannot write '" + requested + "': cannot follow the symbolic link: " + status.message());
+    }
+  }
+  const std::filesystem::file_status kind = std::filesystem::status(path, status);
+  if (!status && std::filesystem::exists(kind) && !std::filesystem::is_regular_file(kind))
+  {
+    throw Error("cannot write '" + requested + "': it is not a regular file (" +
+      (std::filesystem::is_directory(kind) ? "a directory" : "a device, pipe or socket") + ")");
   }
   const std::string temporary = createTemporary(path);
   try

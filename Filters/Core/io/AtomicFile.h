@@ -10,8 +10,10 @@
 
 namespace surfelkit
 {
-// Calls write(stream) on a temporary file beside path, then renames it to path.
-// Throws surfelkit::Error when the folder is not writable, a write fails, or write
-// itself throws (its Error is rethrown after cleaning up).
+// Calls write(stream) on a temporary file beside path, then renames it to path (when
+// path is a symbolic link: to the file it names, so the link stays). Throws
+// surfelkit::Error when path names something other than a regular file (a directory,
+// device or pipe), the folder is not writable, a write fails, or write itself throws
+// (its Error is rethrown after cleaning up).
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 } // namespace surfelkit
