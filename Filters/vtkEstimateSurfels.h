@@ -37,7 +37,7 @@ public:
   /**
    * k: points in each PCA neighbourhood, the point itself included. Default 10.
    */
-  vtkSetClampMacro(NeighborCount, int, 3, 256);
+  vtkSetMacro(NeighborCount, int);
   vtkGetMacro(NeighborCount, int);
   ///@}
 
@@ -46,7 +46,7 @@ public:
    * k_r: the radius reaches the k_r-th nearest other point. Default 9 (covers random
    * samplings; 8 suffices for regular grids).
    */
-  vtkSetClampMacro(RadiusNeighbor, int, 1, 256);
+  vtkSetMacro(RadiusNeighbor, int);
   vtkGetMacro(RadiusNeighbor, int);
   ///@}
 

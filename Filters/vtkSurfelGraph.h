@@ -38,7 +38,7 @@ public:
   /**
    * k: the sphere of influence reaches the k-th nearest neighbour (thesis: 4).
    */
-  vtkSetClampMacro(NeighborCount, int, 1, 64);
+  vtkSetMacro(NeighborCount, int);
   vtkGetMacro(NeighborCount, int);
   ///@}
 
@@ -64,7 +64,7 @@ public:
   /**
    * theta_t in degrees, slightly more than a right angle (default 100).
    */
-  vtkSetClampMacro(MaxNormalAngle, double, 0.0, 180.0);
+  vtkSetMacro(MaxNormalAngle, double);
   vtkGetMacro(MaxNormalAngle, double);
   ///@}
 
@@ -76,7 +76,7 @@ public:
    * most half the normal angle; steeper chords join sheets stacked along their normals
    * (a flap over the surface, lips), which the normal test lets through.
    */
-  vtkSetClampMacro(MaxChordTilt, double, 0.0, 90.0);
+  vtkSetMacro(MaxChordTilt, double);
   vtkGetMacro(MaxChordTilt, double);
   ///@}
 
@@ -93,7 +93,7 @@ public:
   /**
    * f in the pruning threshold Q3 + f * (Q3 - Q1) (thesis: 1).
    */
-  vtkSetClampMacro(IQRFactor, double, 0.0, 100.0);
+  vtkSetMacro(IQRFactor, double);
   vtkGetMacro(IQRFactor, double);
   ///@}
 

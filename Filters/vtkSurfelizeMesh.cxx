@@ -20,6 +20,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -109,7 +110,8 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
   options.MaxRadius = this->RadiusRange[1];
   options.UseTargetCount = this->SpacingMode == TARGET_COUNT;
   options.LatticeSpacing = this->LatticeSpacing;
-  options.TargetCount = static_cast<std::size_t>(this->TargetCount);
+  // Negative counts would wrap to huge ones in Core's unsigned count.
+  options.TargetCount = static_cast<std::size_t>(std::max<vtkIdType>(0, this->TargetCount));
   surfelkit::SurfelizeResult result;
   try
   {

@@ -57,7 +57,7 @@ public:
    * theta_t: an edge whose triangles meet at a dihedral angle above this (degrees) is a
    * crease and preserved. Default 30.
    */
-  vtkSetClampMacro(CreaseAngle, double, 0.0, 180.0);
+  vtkSetMacro(CreaseAngle, double);
   vtkGetMacro(CreaseAngle, double);
   ///@}
 
@@ -66,7 +66,7 @@ public:
    * d_t: a vertex farther than this from the average plane of its triangles is not
    * flat (no vertex disk). A fraction of the bounding-box diagonal; default 2e-4.
    */
-  vtkSetClampMacro(FlatnessThreshold, double, 0.0, 1.0);
+  vtkSetMacro(FlatnessThreshold, double);
   vtkGetMacro(FlatnessThreshold, double);
   ///@}
 
@@ -76,7 +76,7 @@ public:
    * bounding-box diagonal; default 2e-4. In TARGET_COUNT mode relaxed (with
    * RadiusRange[1]) when the count cannot be met otherwise; see OverEdgeErrorUsed.
    */
-  vtkSetClampMacro(OverEdgeError, double, 1e-9, 1.0);
+  vtkSetMacro(OverEdgeError, double);
   vtkGetMacro(OverEdgeError, double);
   ///@}
 
@@ -105,7 +105,7 @@ public:
    * h: the side of a lattice pixel, a fraction of the bounding-box diagonal. Default
    * 2e-3. Used when SpacingMode is SPACING.
    */
-  vtkSetClampMacro(LatticeSpacing, double, 1e-6, 1.0);
+  vtkSetMacro(LatticeSpacing, double);
   vtkGetMacro(LatticeSpacing, double);
   ///@}
 
@@ -117,7 +117,7 @@ public:
    * spacing, by at most 100 times (field data OverEdgeErrorUsed, MaxRadiusUsed,
    * FeatureRelaxation); a warning tells when even that is not enough.
    */
-  vtkSetClampMacro(TargetCount, vtkIdType, 1, VTK_ID_MAX);
+  vtkSetMacro(TargetCount, vtkIdType);
   vtkGetMacro(TargetCount, vtkIdType);
   ///@}
 

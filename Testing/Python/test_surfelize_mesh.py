@@ -118,4 +118,12 @@ expect(labels.GetNumberOfPoints() > 0 and labels.GetPointData().GetArray("RGB") 
 text = skt.expect_error(lambda: SurfelizeMesh(Input=PointSource(NumberOfPoints=10)).UpdatePipeline())
 expect("no faces" in text, "point input: %r" % text)
 
+# --- Options out of range are refused by name, not clamped ------------------------------
+text = skt.expect_error(lambda: SurfelizeMesh(Input=Box(), LatticeSpacing=0).UpdatePipeline())
+expect("the lattice spacing h must be > 0" in text and "got 0" in text, "spacing 0: %r" % text)
+text = skt.expect_error(lambda: SurfelizeMesh(Input=Box(), SpacingMode="TargetCount", TargetCount=-1).UpdatePipeline())
+expect("the target surfel count must be in [1," in text and "got 0" in text, "count -1: %r" % text)
+text = skt.expect_error(lambda: SurfelizeMesh(Input=Box(), CreaseAngle=-10).UpdatePipeline())
+expect("the crease angle must be in [0, 180] degrees" in text, "crease -10: %r" % text)
+
 print("test_surfelize_mesh: all checks passed")

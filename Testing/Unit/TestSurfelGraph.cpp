@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 #include <utility>
@@ -381,4 +382,13 @@ TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)
   SurfelGraphOptions negative;
   negative.MaxChordTilt = -1;
   EXPECT_NE(message(s, negative).find("MaxChordTilt must be at least 0"), std::string::npos);
+  SurfelGraphOptions angle;
+  angle.MaxNormalAngle = -10; // used to give a graph without edges
+  EXPECT_NE(message(s, angle).find("MaxNormalAngle must lie in [0, 180] degrees, got -10"), std::string::npos);
+  SurfelGraphOptions factor;
+  factor.IQRFactor = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(s, factor).find("IQRFactor must be a finite number >= 0"), std::string::npos);
+  SurfelGraphOptions many;
+  many.NeighborCount = 65;
+  EXPECT_NE(message(s, many).find("NeighborCount must lie in 1..64, got 65"), std::string::npos);
 }

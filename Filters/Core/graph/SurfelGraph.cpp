@@ -99,9 +99,18 @@ SurfelGraph SurfelGraph::build(
   {
     throw Error(std::string(Who) + ": MaxChordTilt must be at least 0 degrees (90 turns the tilt test off).");
   }
-  if (opt.NeighborCount < 1)
+  if (opt.NeighborCount < 1 || opt.NeighborCount > 64)
   {
-    throw Error(std::string(Who) + ": NeighborCount must be at least 1.");
+    throw Error(std::string(Who) + ": NeighborCount must lie in 1..64, got " + std::to_string(opt.NeighborCount) + ".");
+  }
+  if (!(opt.MaxNormalAngle >= 0.0 && opt.MaxNormalAngle <= 180.0))
+  {
+    throw Error(std::string(Who) + ": MaxNormalAngle must lie in [0, 180] degrees, got " +
+      std::to_string(opt.MaxNormalAngle) + ".");
+  }
+  if (!(opt.IQRFactor >= 0.0) || !std::isfinite(opt.IQRFactor))
+  {
+    throw Error(std::string(Who) + ": IQRFactor must be a finite number >= 0, got " + std::to_string(opt.IQRFactor) + ".");
   }
   const std::size_t n = s.count;
   if (n > std::numeric_limits<Index>::max() / 2)
