@@ -482,8 +482,8 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   require(o.MaxIterations >= 1, "MaxIterations must be at least 1", o.MaxIterations);
   require(o.CurvatureThreshold >= 0 && o.CurvatureThreshold <= 180, "CurvatureThreshold must lie in [0, 180] degrees",
     o.CurvatureThreshold);
-  require(o.DistanceThreshold >= 0 && std::isfinite(o.DistanceThreshold), "DistanceThreshold must be a finite number >= 0",
-    o.DistanceThreshold);
+  require(o.DistanceThreshold >= 0 && std::isfinite(o.DistanceThreshold),
+    "DistanceThreshold must be a finite number >= 0", o.DistanceThreshold);
   require(o.MaxRefinements >= 0, "MaxRefinements must not be negative", o.MaxRefinements);
   require(!std::isnan(o.NoiseThreshold), "NoiseThreshold must be a number (negative: no noise test)", o.NoiseThreshold);
   require(o.DenoiseBandwidth >= 0 && std::isfinite(o.DenoiseBandwidth),

@@ -110,7 +110,8 @@ SurfelGraph SurfelGraph::build(
   }
   if (!(opt.IQRFactor >= 0.0) || !std::isfinite(opt.IQRFactor))
   {
-    throw Error(std::string(Who) + ": IQRFactor must be a finite number >= 0, got " + std::to_string(opt.IQRFactor) + ".");
+    throw Error(
+      std::string(Who) + ": IQRFactor must be a finite number >= 0, got " + std::to_string(opt.IQRFactor) + ".");
   }
   const std::size_t n = s.count;
   if (n > std::numeric_limits<Index>::max() / 2)
