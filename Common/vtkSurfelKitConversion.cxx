@@ -233,3 +233,20 @@ std::string vtkSurfelKitConversion::ErrorText(const char* filterName, const std:
   const std::string text = error.what();
   return text.rfind(filterName, 0) == 0 ? text : std::string(filterName) + ": " + text;
 }
+
+void vtkSurfelKitConversion::RequireChoice(const char* property, int value, std::initializer_list<const char*> names)
+{
+  if (value >= 0 && std::size_t(value) < names.size())
+  {
+    return;
+  }
+  std::string choices;
+  int index = 0;
+  for (const char* name : names)
+  {
+    choices += (index == 0 ? "" : index + 1 == int(names.size()) ? " or " : ", ") + std::to_string(index) + " (" +
+      name + ")";
+    ++index;
+  }
+  throw surfelkit::Error(std::string(property) + " must be " + choices + ", got " + std::to_string(value));
+}

@@ -18,6 +18,7 @@
 #include <vtkSmartPointer.h>
 
 #include <exception>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,10 @@ public:
   /// A Core error as the filter reports it: prefixed with the filter's name unless
   /// Core's input checks already named it.
   static std::string ErrorText(const char* filterName, const std::exception& error);
+
+  /// Throws surfelkit::Error "property must be 0 (a), 1 (b) or 2 (c), got v" unless
+  /// 0 <= value < names.size(): enumerations are checked, not clamped to an end.
+  static void RequireChoice(const char* property, int value, std::initializer_list<const char*> names);
 };
 
 #endif

@@ -146,6 +146,9 @@ int vtkEnergyGeodesic::RequestData(
 
   try
   {
+    vtkSurfelKitConversion::RequireChoice("SurfaceModel", this->SurfaceModel, { "Surfels", "MLS" });
+    vtkSurfelKitConversion::RequireChoice("Method", this->Method, { "Energy", "Hofer-Pottmann" });
+    vtkSurfelKitConversion::RequireChoice("MlsFit", this->MlsFit, { "Sphere", "Plane" });
     std::vector<std::pair<vtkIdType, vtkIdType>> pairs;
     if (this->IdPairs.empty())
     {

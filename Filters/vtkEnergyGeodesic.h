@@ -114,7 +114,7 @@ public:
    * MLS (the moving-least-squares projection). Ignored by HOFER_POTTMANN, which always
    * works on the MLS surface.
    */
-  vtkSetClampMacro(SurfaceModel, int, SURFELS, MLS);
+  vtkSetMacro(SurfaceModel, int);
   vtkGetMacro(SurfaceModel, int);
   ///@}
 
@@ -122,7 +122,7 @@ public:
   /**
    * ENERGY (default) or HOFER_POTTMANN (the baseline).
    */
-  vtkSetClampMacro(Method, int, ENERGY, HOFER_POTTMANN);
+  vtkSetMacro(Method, int);
   vtkGetMacro(Method, int);
   ///@}
 
@@ -196,7 +196,7 @@ public:
    * MLS_SPHERE (default; an algebraic sphere, which stays on curved surfaces) or
    * MLS_PLANE (the weighted-average plane, which shrinks them by about h^2 k / 2).
    */
-  vtkSetClampMacro(MlsFit, int, MLS_SPHERE, MLS_PLANE);
+  vtkSetMacro(MlsFit, int);
   vtkGetMacro(MlsFit, int);
   ///@}
 

@@ -100,6 +100,8 @@ int vtkGDMDissimilarity::RequestData(
   options.Seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed));
   try
   {
+    vtkSurfelKitConversion::RequireChoice(
+      "HistogramDistance", this->HistogramDistance, { "Chi Square", "Scale Search" });
     vtkNew<vtkDoubleArray> dissimilarity;
     dissimilarity->SetName("Dissimilarity");
     if (!this->DatabaseDirectory || !*this->DatabaseDirectory)

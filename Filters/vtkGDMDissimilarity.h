@@ -55,7 +55,7 @@ public:
   /**
    * CHI_SQUARE (default) or SCALE_SEARCH.
    */
-  vtkSetClampMacro(HistogramDistance, int, CHI_SQUARE, SCALE_SEARCH);
+  vtkSetMacro(HistogramDistance, int);
   vtkGetMacro(HistogramDistance, int);
   ///@}
 

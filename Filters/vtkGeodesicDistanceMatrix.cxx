@@ -98,6 +98,7 @@ int vtkGeodesicDistanceMatrix::RequestData(
   options.LargestComponentOnly = this->LargestComponentOnly;
   try
   {
+    vtkSurfelKitConversion::RequireChoice("Sampling", this->Sampling, { "Farthest Point", "Dart Throwing" });
     const surfelkit::GdmResult result =
       vtkGDMDescriptorBridge::Compute(input, options, [this](double f) { this->UpdateProgress(0.99 * f); });
     const int m = static_cast<int>(result.ReferenceIds.size());

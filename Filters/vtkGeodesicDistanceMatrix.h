@@ -80,7 +80,7 @@ public:
   /**
    * FARTHEST_POINT (default) or DART_THROWING.
    */
-  vtkSetClampMacro(Sampling, int, FARTHEST_POINT, DART_THROWING);
+  vtkSetMacro(Sampling, int);
   vtkGetMacro(Sampling, int);
   ///@}
 

@@ -108,6 +108,7 @@ int vtkSphericalMapping::RequestData(
   surfelkit::SphericalMappingResult result;
   try
   {
+    vtkSurfelKitConversion::RequireChoice("Method", this->Method, { "Dense", "Square Interpolated" });
     vtkSurfelKitConversion::BorrowedSurfels surfels;
     vtkSurfelKitConversion::Borrow(input, surfels);
     std::vector<std::int64_t> offsets, indices;

@@ -79,7 +79,7 @@ public:
   /**
    * DENSE (default) or SQUARE_INTERPOLATED (the baseline).
    */
-  vtkSetClampMacro(Method, int, DENSE, SQUARE_INTERPOLATED);
+  vtkSetMacro(Method, int);
   vtkGetMacro(Method, int);
   ///@}
 

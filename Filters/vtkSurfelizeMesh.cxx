@@ -115,6 +115,7 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
   surfelkit::SurfelizeResult result;
   try
   {
+    vtkSurfelKitConversion::RequireChoice("SpacingMode", this->SpacingMode, { "Spacing", "TargetCount" });
     // Unsigned-char point scalars count as colours (the suite's rule) only when they
     // have 3 or 4 components: a one-component label must not fail the conversion.
     vtkNew<vtkPolyData> shallow;

@@ -94,7 +94,7 @@ public:
    * SPACING (default): rasterise with LatticeSpacing; TARGET_COUNT: find the spacing
    * that yields about TargetCount surfels.
    */
-  vtkSetClampMacro(SpacingMode, int, SPACING, TARGET_COUNT);
+  vtkSetMacro(SpacingMode, int);
   vtkGetMacro(SpacingMode, int);
   void SetSpacingModeToSpacing() { this->SetSpacingMode(SPACING); }
   void SetSpacingModeToTargetCount() { this->SetSpacingMode(TARGET_COUNT); }

@@ -135,6 +135,8 @@ assert "Alpha and Beta must be finite non-negative numbers" in text, text
 text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3, SurfaceModel=1,
                                                MlsBandwidth=0).UpdatePipeline())
 assert "bandwidth factor must be positive" in text, text
+text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3, SurfaceModel=2).UpdatePipeline())
+assert "SurfaceModel must be 0 (Surfels) or 1 (MLS), got 2" in text, text
 
 # Two disjoint sheets: no geodesic joins them.
 two = AppendDatasets(Input=[SurfelPlane(), Transform(Input=SurfelPlane())])

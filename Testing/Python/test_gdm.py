@@ -142,6 +142,8 @@ text = skt.expect_error(lambda: GDMDissimilarity(Input=sphere, Source=sphere, Re
 assert "ReferenceCount (M) must be at least 2, got 1" in text, text
 text = skt.expect_error(lambda: RetrievalScores(Input=pairs, ClassificationFile=cla, RecallSteps=0).UpdatePipeline())
 assert "RecallSteps" in text, text
+text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, Sampling=-1).UpdatePipeline())
+assert "Sampling must be 0 (Farthest Point) or 1 (Dart Throwing), got -1" in text, text
 text = skt.expect_error(lambda: RetrievalScores(Input=pairs).UpdatePipeline())
 assert "ClassificationFile" in text, text
 print("test_gdm: ok (near %.4g, far %.4g)" % (near, far))

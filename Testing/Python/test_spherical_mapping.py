@@ -88,4 +88,6 @@ text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=3)
 assert "ReferenceCount must be at least 4, got 3" in text, text
 text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Iterations=-1).UpdatePipeline())
 assert "Iterations must not be negative, got -1" in text, text
+text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Method=7).UpdatePipeline())
+assert "Method must be 0 (Dense) or 1 (Square Interpolated), got 7" in text, text
 print("test_spherical_mapping: OK")

@@ -125,5 +125,7 @@ text = skt.expect_error(lambda: SurfelizeMesh(Input=Box(), SpacingMode="TargetCo
 expect("the target surfel count must be in [1," in text and "got 0" in text, "count -1: %r" % text)
 text = skt.expect_error(lambda: SurfelizeMesh(Input=Box(), CreaseAngle=-10).UpdatePipeline())
 expect("the crease angle must be in [0, 180] degrees" in text, "crease -10: %r" % text)
+text = skt.expect_error(lambda: SurfelizeMesh(Input=Box(), SpacingMode=7).UpdatePipeline())
+expect("SpacingMode must be 0 (Spacing) or 1 (TargetCount), got 7" in text, "mode 7: %r" % text)
 
 print("test_surfelize_mesh: all checks passed")
