@@ -110,12 +110,16 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
   options.MaxRadius = this->RadiusRange[1];
   options.UseTargetCount = this->SpacingMode == TARGET_COUNT;
   options.LatticeSpacing = this->LatticeSpacing;
-  // Negative counts would wrap to huge ones in Core's unsigned count.
+  // Negative counts are refused below, before they could wrap in Core's unsigned count.
   options.TargetCount = static_cast<std::size_t>(std::max<vtkIdType>(0, this->TargetCount));
   surfelkit::SurfelizeResult result;
   try
   {
     vtkSurfelKitConversion::RequireChoice("SpacingMode", this->SpacingMode, { "Spacing", "TargetCount" });
+    if (this->SpacingMode == TARGET_COUNT && this->TargetCount < 1)
+    {
+      throw surfelkit::Error("TargetCount must be at least 1, got " + std::to_string(this->TargetCount));
+    }
     // Unsigned-char point scalars count as colours (the suite's rule) only when they
     // have 3 or 4 components: a one-component label must not fail the conversion.
     vtkNew<vtkPolyData> shallow;
