@@ -20,7 +20,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 
-#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -110,8 +109,7 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
   options.MaxRadius = this->RadiusRange[1];
   options.UseTargetCount = this->SpacingMode == TARGET_COUNT;
   options.LatticeSpacing = this->LatticeSpacing;
-  // Negative counts are refused below, before they could wrap in Core's unsigned count.
-  options.TargetCount = static_cast<std::size_t>(std::max<vtkIdType>(0, this->TargetCount));
+  options.TargetCount = static_cast<std::size_t>(this->TargetCount); // under 1 is refused below
   surfelkit::SurfelizeResult result;
   try
   {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "AtomicFile.h"
 
+#include "TextFile.h"
 #include "common/Error.h"
 
 #include <atomic>
@@ -68,11 +69,9 @@ void writeFileAtomically(const std::string& requested, const std::function<void(
       throw Error("cannot write '" + requested + "': cannot follow the symbolic link: " + status.message());
     }
   }
-  const std::filesystem::file_status kind = std::filesystem::status(path, status);
-  if (!status && std::filesystem::exists(kind) && !std::filesystem::is_regular_file(kind))
+  if (const char* kind = nonRegularKind(path))
   {
-    throw Error("cannot write '" + requested + "': it is not a regular file (" +
-      (std::filesystem::is_directory(kind) ? "a directory" : "a device, pipe or socket") + ")");
+    throw Error("cannot write '" + requested + "': it is " + kind + ", not a regular file");
   }
   const std::string temporary = createTemporary(path);
   try

@@ -28,15 +28,9 @@ std::string readFileContent(const std::string& path)
   }
   // The whole file is read into memory, so a stream without an end (a device such as
   // /dev/zero, a pipe) would never finish; a directory would read as an empty file.
-  std::error_code status;
-  const std::filesystem::file_status kind = std::filesystem::status(path, status);
-  if (!status && std::filesystem::is_directory(kind))
+  if (const char* kind = nonRegularKind(path))
   {
-    throw Error("cannot read '" + path + "': it is a directory, not a file");
-  }
-  if (!status && std::filesystem::exists(kind) && !std::filesystem::is_regular_file(kind))
-  {
-    throw Error("cannot read '" + path + "': it is not a regular file (a device, pipe or socket)");
+    throw Error("cannot read '" + path + "': it is " + kind + ", not a regular file");
   }
   std::ifstream stream(path, std::ios::binary);
   if (!stream)
@@ -50,6 +44,17 @@ std::string readFileContent(const std::string& path)
     throw Error("cannot read '" + path + "': " + std::strerror(errno));
   }
   return std::move(content).str();
+}
+
+const char* nonRegularKind(const std::string& path)
+{
+  std::error_code status;
+  const std::filesystem::file_status kind = std::filesystem::status(path, status);
+  if (status || !std::filesystem::exists(kind) || std::filesystem::is_regular_file(kind))
+  {
+    return nullptr;
+  }
+  return std::filesystem::is_directory(kind) ? "a directory" : "a device, pipe or socket";
 }
 
 std::string readFilePrefix(const std::string& path, std::size_t maxBytes)

@@ -13,6 +13,10 @@ namespace surfelkit
 // The file's bytes; throws surfelkit::Error naming the file when it cannot be read or is
 // not a regular file (a directory, a device, a pipe).
 std::string readFileContent(const std::string& path);
+// What path names when it exists but is not a regular file: "a directory" or "a device,
+// pipe or socket"; null when it is a regular file or does not exist. The readers and
+// the atomic writer refuse such paths (a device never ends, a rename would replace it).
+const char* nonRegularKind(const std::string& path);
 // Up to maxBytes from the start of the file, empty when it cannot be read: enough for
 // the CanReadFile checks, which must be cheap and must not throw.
 std::string readFilePrefix(const std::string& path, std::size_t maxBytes);
