@@ -106,6 +106,23 @@ int vtkRetrievalScores::RequestData(
         classOf[i] = cla.ClassOfModel[i];
       }
     }
+    // Unclassified models are allowed (a database may hold more than the benchmark
+    // classifies), but the scores then cover fewer models than the matrix has: say so.
+    std::size_t unclassified = 0;
+    std::string examples;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (classOf[i] < 0 && unclassified++ < 3)
+      {
+        examples += (examples.empty() ? "" : ", ") + (names[i].empty() ? "row " + std::to_string(i) : names[i]);
+      }
+    }
+    if (unclassified > 0)
+    {
+      vtkWarningMacro(<< unclassified << " of the " << n << " models are not in the classification file ("
+                      << examples << (unclassified > 3 ? ", ..." : "")
+                      << "): they are neither queries nor relevant to any query.");
+    }
     std::vector<double> distances(std::size_t(n) * n);
     for (vtkIdType j = 0; j < n; ++j)
     {

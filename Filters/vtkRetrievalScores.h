@@ -14,7 +14,7 @@
  * output of vtkGDMDissimilarity), optionally with a string column `Name` naming the
  * models. ClassificationFile: a Princeton .cla file; models are found by name (without a
  * `Name` column: in the file's order). Unclassified models are no query and never
- * relevant.
+ * relevant; a warning names them.
  *
  * Output port 0: one row per evaluated query: `Name`, `Class`, `NearestNeighbor`,
  * `FirstTier`, `SecondTier`, `EMeasure`, `DCG`, `P50`, `P100`; the micro-averages as

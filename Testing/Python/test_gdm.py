@@ -124,6 +124,16 @@ grey = np.asarray(picture.GetPointData().GetArray("Distance")).reshape(6, 6)
 assert grey.max() == 255 and np.all(np.diag(grey) == 0)
 assert grey[:3, :3].max() < grey[:3, 3:].min(), grey  # dark diagonal blocks
 
+# A model the classification does not name is left out, with a warning that names it.
+partial = os.path.join(folder, "partial.cla")
+with open(partial, "w") as f:
+    f.write("PSB 1\n2 5\n\nsphere 0 2\nsphere-a\nsphere-b\n\ncylinder 0 3\ncylinder-a\ncylinder-b\ncylinder-c\n")
+fewer = RetrievalScores(Input=pairs, ClassificationFile=partial, MinOtherMembers=1)
+text = skt.messages(lambda: fewer.UpdatePipeline())
+assert "1 of the 6 models are not in the classification file (sphere-c)" in text, text
+assert skt.fetch(fewer, 0).GetNumberOfRows() == 5
+assert "not in the classification" not in skt.messages(lambda: RetrievalScores(Input=pairs, ClassificationFile=cla).UpdatePipeline())
+
 # Bad input: one clear error each.
 cloud = PointSource(NumberOfPoints=500)  # points without normals, radii or faces
 text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=cloud).UpdatePipeline())
