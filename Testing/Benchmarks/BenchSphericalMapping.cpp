@@ -19,10 +19,11 @@
 // 133,958-vertex mesh of the same ellipsoid), --huge the 1,048,578-surfel ellipsoid (level-9
 // sphere scaled), both with Dense n = 100 (or the --runs when given), with the peak
 // resident memory of the process.
-// --models picks models (mesh names in DIR, ellipsoid_3_2_1_levelL for the 3:2:1
-// ellipsoid on the level-L sphere, or ellipsoid_3_2_1_latticeK for the 3:2:1 ellipsoid
-// meshed by the octahedron's edges cut into K, 4 K^2 + 2 vertices, a mesh of any size
-// between the levels: K = 183 gives 133,958, near Igea's 134,345; '' for none); --runs replaces the table (e.g.
+// --models picks models (mesh names in DIR, ellipsoid_A_B_C_levelL for the ellipsoid of
+// semi-axes A/2, B/2, C/2 on the level-L sphere, e.g. ellipsoid_3_2_1_level5, or
+// ellipsoid_A_B_C_latticeK for it meshed by the octahedron's edges cut into K, 4 K^2 + 2
+// vertices, a mesh of any size between the levels: K = 183 gives 133,958, near Igea's
+// 134,345; '' for none); --runs replaces the table (e.g.
 // Dense:100,SquareInterpolated:5000). --iterations and --validation set the Dense
 // options Iterations and ValidationSampleCount (0: the relaxation unchecked), --partners
 // and --partner-rounds PartnerCount and PartnerRounds (step 6; 0: none, for before/after),
@@ -350,6 +351,31 @@ std::vector<std::string> split(const std::string& list)
   }
   return names;
 }
+// ellipsoid_A_B_C_levelL (the level-L sphere scaled) or ellipsoid_A_B_C_latticeK
+// (latticeEllipsoidMesh): semi-axes A / 2, B / 2, C / 2, whole numbers.
+struct Ellipsoid
+{
+  double A = 0, B = 0, C = 0;
+  int Size = 0;
+  bool Lattice = false;
+};
+bool generatedEllipsoid(const std::string& name, Ellipsoid& e)
+{
+  int a = 0, b = 0, c = 0, size = 0, used = 0;
+  char kind[8] = {};
+  if (std::sscanf(name.c_str(), "ellipsoid_%d_%d_%d_%7[a-z]%d%n", &a, &b, &c, kind, &size, &used) != 5 ||
+    used != int(name.size()) || a < 1 || b < 1 || c < 1 || size < 0)
+  {
+    return false;
+  }
+  const std::string k = kind;
+  if (k != "level" && k != "lattice")
+  {
+    return false;
+  }
+  e = { 0.5 * a, 0.5 * b, 0.5 * c, size, k == "lattice" };
+  return true;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -466,18 +492,18 @@ int main(int argc, char* argv[])
   }
   else
   {
-    const std::string generated = "ellipsoid_3_2_1_level", lattice = "ellipsoid_3_2_1_lattice";
     for (const std::string& name : names)
     {
-      if (name.rfind(lattice, 0) == 0)
+      Ellipsoid e;
+      if (generatedEllipsoid(name, e) && e.Lattice)
       {
-        Model m{ name, {}, latticeEllipsoidMesh(std::stoi(name.substr(lattice.size())), 1.5, 1.0, 0.5) };
+        Model m{ name, {}, latticeEllipsoidMesh(e.Size, e.A, e.B, e.C) };
         m.Surfels = surfelsFromMesh(m.Mesh);
         rows.push_back(modelJson(m, table, false));
       }
-      else if (name.rfind(generated, 0) == 0)
+      else if (generatedEllipsoid(name, e))
       {
-        Model m{ name, makeEllipsoid(std::stoi(name.substr(generated.size())), 1.5, 1.0, 0.5), {} };
+        Model m{ name, makeEllipsoid(e.Size, e.A, e.B, e.C), {} };
         if (Bijective)
         {
           m.Mesh = m.Surfels; // its triangulation: the bijective mode needs it

@@ -450,6 +450,12 @@ TEST(Surfelizer, BadInputIsRejectedWithOneMessage)
   flat.point(2, 0, 0);
   flat.face({ 0, 1, 2 });
   iotest::expectError([&] { surfelize(flat.view()); }, { "no triangle of non-zero area" });
+  Mesh sliver; // area 5e-10: not zero, but no surfel fits
+  sliver.point(0, 0, 0);
+  sliver.point(1, 0, 0);
+  sliver.point(0.5, 1e-9, 0);
+  sliver.face({ 0, 1, 2 });
+  iotest::expectError([&] { surfelize(sliver.view()); }, { "no surfel could be placed", "1 triangles", "5e-10" });
   SurfelizeOptions bad;
   bad.MinRadius = 0.1;
   bad.MaxRadius = 0.01;

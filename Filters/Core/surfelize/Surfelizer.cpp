@@ -13,9 +13,11 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <iomanip>
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -1851,6 +1853,16 @@ SurfelizeResult surfelize(const PreparedMesh& mesh, const MeshView& source, cons
 
   Sink out;
   run(*s, h, out, progress, o.UseTargetCount ? 0.6 : 0.1, 1.0);
+  if (out.points.empty())
+  {
+    // Measured: a lone triangle 1e-9 high on a base of 1 (area 5e-10 of the diagonal
+    // squared) takes no surfel; an empty output would pass for a result.
+    std::ostringstream area;
+    area << std::setprecision(3) << mesh.totalArea / (D * D);
+    throw Error("surfelize: no surfel could be placed: the mesh's " + std::to_string(mesh.triangles.size()) +
+      " triangles have an area of " + area.str() +
+      " times the bounding-box diagonal squared, too thin to cover (a degenerate or near-degenerate mesh?)");
+  }
   SurfelizeResult result;
   result.latticeSpacing = h;
   result.overEdgeError = s->overEdge;
