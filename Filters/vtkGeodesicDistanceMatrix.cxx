@@ -24,6 +24,7 @@
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTable.h>
 
+#include <algorithm>
 #include <string>
 
 vtkStandardNewMacro(vtkGeodesicDistanceMatrix);
@@ -82,6 +83,11 @@ int vtkGeodesicDistanceMatrix::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
+  const vtkMTimeType now = std::max(this->GetMTime(), input ? input->GetMTime() : 0);
+  if (now == this->FailedAt)
+  {
+    return 0; // the same inputs and properties as the failure just reported
+  }
   vtkPolyData* points = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   vtkImageData* image = vtkImageData::GetData(outputVector, 2);
@@ -141,8 +147,10 @@ int vtkGeodesicDistanceMatrix::RequestData(
   catch (const surfelkit::Error& error)
   {
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
+    this->FailedAt = now;
     return 0;
   }
+  this->FailedAt = 0;
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -156,6 +156,10 @@ protected:
   int NeighborCount;
   bool LargestComponentOnly;
   char* DescriptorFileName = nullptr;
+  // The pipeline asks this filter for its data twice per update (its ports differ in
+  // type), and a failed run leaves every port out of date: the time of the inputs and
+  // properties of the last failure, so that it is reported once.
+  vtkMTimeType FailedAt = 0;
 
 private:
   vtkGeodesicDistanceMatrix(const vtkGeodesicDistanceMatrix&) = delete;

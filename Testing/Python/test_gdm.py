@@ -146,8 +146,12 @@ text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, ReferenceCo
 assert "exceeds the 4098 surfels" in text, text
 text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, HistogramRange=0).UpdatePipeline())
 assert "HistogramRange must be a positive number" in text, text
-text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, BinCount=0).UpdatePipeline())
+unset = GeodesicDistanceMatrix(Input=sphere, BinCount=0)
+text = skt.expect_error(lambda: unset.UpdatePipeline())
 assert "BinCount (B) must lie in 1..4096, got 0" in text, text
+assert text.count("BinCount (B)") == 1, text  # once, though the pipeline asks twice
+unset.BinCount = 16  # mended: it runs again
+assert skt.fetch(unset, 1).GetNumberOfColumns() > 0
 text = skt.expect_error(lambda: GDMDissimilarity(Input=sphere, Source=sphere, ReferenceCount=1).UpdatePipeline())
 assert "ReferenceCount (M) must be at least 2, got 1" in text, text
 text = skt.expect_error(lambda: RetrievalScores(Input=pairs, ClassificationFile=cla, RecallSteps=0).UpdatePipeline())
