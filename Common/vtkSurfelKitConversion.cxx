@@ -11,8 +11,10 @@
 #include <vtkPoints.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkTriangleStrip.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <cstdint>
 #include <string>
 
 namespace
@@ -151,17 +153,40 @@ void vtkSurfelKitConversion::ToSurfelSet(vtkPolyData* input, surfelkit::SurfelSe
   {
     CopyColors(rgb, static_cast<vtkIdType>(n), out.colors);
   }
-  vtkCellArray* polys = input->GetPolys();
-  if (polys && polys->GetNumberOfCells() > 0)
+  CollectFaces(input, out.faceOffsets, out.faceIndices);
+}
+
+void vtkSurfelKitConversion::CollectFaces(
+  vtkPolyData* input, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& indices)
+{
+  offsets.clear();
+  indices.clear();
+  vtkNew<vtkCellArray> stripTriangles;
+  if (vtkCellArray* strips = input->GetStrips())
   {
-    out.faceOffsets.reserve(polys->GetNumberOfCells() + 1);
-    out.faceOffsets.push_back(0);
     vtkIdType npts;
     const vtkIdType* pts;
-    for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+    for (strips->InitTraversal(); strips->GetNextCell(npts, pts);)
     {
-      out.faceIndices.insert(out.faceIndices.end(), pts, pts + npts);
-      out.faceOffsets.push_back(static_cast<std::int64_t>(out.faceIndices.size()));
+      vtkTriangleStrip::DecomposeStrip(static_cast<int>(npts), pts, stripTriangles);
+    }
+  }
+  for (vtkCellArray* cells : { input->GetPolys(), stripTriangles.Get() })
+  {
+    if (!cells || cells->GetNumberOfCells() == 0)
+    {
+      continue;
+    }
+    if (offsets.empty())
+    {
+      offsets.push_back(0);
+    }
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
+    {
+      indices.insert(indices.end(), pts, pts + npts);
+      offsets.push_back(static_cast<std::int64_t>(indices.size()));
     }
   }
 }

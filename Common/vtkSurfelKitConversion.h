@@ -46,7 +46,12 @@ public:
   /// set has faces), Normals, Radius and RGB arrays as present.
   static vtkSmartPointer<vtkPolyData> ToPolyData(const surfelkit::SurfelSet& surfels);
 
-  /// Fills a Core set from a polydata (points, normals, radii, colours, polygons).
+  /// The polygons of a polydata as Core's face lists (offsets: one more than faces),
+  /// followed by its triangle strips cut into triangles; both empty when it has none.
+  static void CollectFaces(vtkPolyData* input, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& indices);
+
+  /// Fills a Core set from a polydata (points, normals, radii, colours, and the faces
+  /// of CollectFaces).
   /// Colours come from the array named `RGB`, else from unsigned-char active scalars
   /// (never from other active scalars, which are data, not colours): integer arrays as
   /// 0..255, floating-point ones as 0..1, clamped, NaN as 0. Throws surfelkit::Error

@@ -48,26 +48,6 @@ void addFieldValue(vtkPolyData* output, const char* name, double value)
   array->InsertNextValue(value);
   output->GetFieldData()->AddArray(array);
 }
-
-// The polygons of the input as Core's face lists (empty when there are none).
-void collectFaces(vtkPolyData* input, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& indices)
-{
-  vtkCellArray* polys = input->GetPolys();
-  if (!polys || polys->GetNumberOfCells() == 0)
-  {
-    return;
-  }
-  offsets.push_back(0);
-  auto cells = vtk::TakeSmartPointer(polys->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdType count;
-    const vtkIdType* ids;
-    cells->GetCurrentCell(count, ids);
-    indices.insert(indices.end(), ids, ids + count);
-    offsets.push_back(static_cast<std::int64_t>(indices.size()));
-  }
-}
 } // namespace
 
 vtkSphericalMapping::vtkSphericalMapping()
@@ -112,7 +92,7 @@ int vtkSphericalMapping::RequestData(
     vtkSurfelKitConversion::BorrowedSurfels surfels;
     vtkSurfelKitConversion::Borrow(input, surfels);
     std::vector<std::int64_t> offsets, indices;
-    collectFaces(input, offsets, indices);
+    vtkSurfelKitConversion::CollectFaces(input, offsets, indices);
     surfelkit::MeshFaces faces{ offsets.data(), indices.data(), offsets.empty() ? 0 : offsets.size() - 1 };
     result = surfelkit::sphericalMapping(
       surfels.View, options, [this](double f) { this->UpdateProgress(0.98 * f); }, faces.FaceCount ? &faces : nullptr);

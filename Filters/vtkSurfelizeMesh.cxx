@@ -89,7 +89,8 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
 
-  // Core fan-triangulates polygons itself; strips only VTK knows.
+  // Core fan-triangulates polygons itself. Strips go through vtkTriangleFilter here, not
+  // through CollectFaces, so that each of their triangles keeps its strip's cell colour.
   vtkSmartPointer<vtkPolyData> mesh = input;
   if (input && input->GetNumberOfStrips() > 0)
   {

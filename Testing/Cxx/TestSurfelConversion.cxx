@@ -3,13 +3,15 @@
 // tuple short fails with an error naming it (instead of Core reading past its end), and
 // colour arrays convert by the one rule (integer 0..255, floating 0..1, NaN -> 0; only
 // 'RGB' or unsigned-char active scalars are colours). Checked through vtkSurfelGraph
-// and the ascii output of vtkSurfelPLYWriter, i.e. through public classes only.
+// and the ascii output of vtkSurfelPLYWriter, i.e. through public classes only; faces
+// include triangle strips.
 #include "PipelineTestHelpers.h"
 
 #include "vtkSurfelGraph.h"
 #include "vtkSurfelPLYWriter.h"
 #include "vtkSurfelSphereSource.h"
 
+#include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIntArray.h>
 #include <vtkMath.h>
@@ -197,6 +199,39 @@ void CheckColors(const std::string& output)
   CHECK(HasColors(w));
   CHECK(w.Colors == (Rows{ { 10, 20, 30 }, { 40, 50, 60 }, { 70, 80, 90 } }));
 }
+// Faces given as a triangle strip are written as its triangles, after the polygons (the
+// writer dropped them before).
+void CheckStripsWritten(const std::string& output)
+{
+  vtkSmartPointer<vtkPolyData> surfels = ThreeSurfels();
+  surfels->GetPoints()->InsertNextPoint(1, 1, 0);
+  surfels->GetPointData()->GetNormals()->InsertNextTuple3(0, 0, 1);
+  surfels->GetPointData()->GetArray("Radius")->InsertNextTuple1(0.5);
+  vtkNew<vtkCellArray> polys, strips;
+  const vtkIdType triangle[] = { 0, 1, 3 }, strip[] = { 0, 1, 2, 3 };
+  polys->InsertNextCell(3, triangle);
+  strips->InsertNextCell(4, strip);
+  surfels->SetPolys(polys);
+  surfels->SetStrips(strips);
+  const std::string path = output + "/conversion-strips.ply";
+  const Written w = WriteAscii(surfels, path);
+  CHECK(w.Errors.empty());
+  CHECK(w.Header.find("element face 3\n") != std::string::npos);
+  std::ifstream stream(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(stream, line);)
+  {
+    lines.push_back(line);
+  }
+  CHECK(lines.size() >= 3);
+  if (lines.size() >= 3)
+  {
+    // A strip turns every other triangle back, so that all keep one orientation.
+    CHECK(lines[lines.size() - 3] == "3 0 1 3");
+    CHECK(lines[lines.size() - 2] == "3 0 1 2");
+    CHECK(lines[lines.size() - 1] == "3 2 1 3");
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -211,5 +246,6 @@ int main(int argc, char* argv[])
   }
   CheckShortNormalsNamed(output);
   CheckColors(output);
+  CheckStripsWritten(output);
   return pipelinetest::failures == 0 ? 0 : 1;
 }
