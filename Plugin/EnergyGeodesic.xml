@@ -39,7 +39,7 @@
       </IdTypeVectorProperty>
       <IdTypeVectorProperty name="IdPairs" command="AddIdPair" clean_command="RemoveAllIdPairs"
         repeat_command="1" number_of_elements_per_command="2" number_of_elements="0">
-        <Documentation>A batch of (start, end) point-id pairs, one polyline each; when given, they replace StartId and EndId.</Documentation>
+        <Documentation>A batch of (start, end) point-id pairs, one polyline each, as one flat list s0 e0 s1 e1 ...; when given, they replace StartId and EndId. ParaView passes the ids two at a time, so an unpaired last id is dropped before the filter sees it.</Documentation>
       </IdTypeVectorProperty>
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
