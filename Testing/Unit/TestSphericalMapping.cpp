@@ -656,6 +656,44 @@ TEST(SphericalMapping, BijectiveLeavesNoFoldedFaceWhereTheStressFolds)
   EXPECT_EQ(again.RMSMappingError, bijective.RMSMappingError);
 }
 
+// Where the stress optimum is fold-free the bijective map reaches it; on an elongated
+// surface, smooth and convex as it is, the stress optimum folds (the surface taken in
+// two along its length, which spares the girth the stretch a fold-free map needs), and
+// the fold-free map pays for it in eq. 3.3.
+TEST(SphericalMapping, ElongatedSpheroidsFoldUnderTheStress)
+{
+  struct Case
+  {
+    double Length;
+    bool Folds;
+  };
+  for (const Case c : { Case{ 2.0, false }, Case{ 3.0, true } })
+  {
+    SCOPED_TRACE("spheroid " + std::to_string(c.Length) + ":1:1");
+    const SurfelSet spheroid = makeEllipsoid(4, c.Length, 1.0, 1.0);
+    const MeshFaces faces = facesOf(spheroid);
+    SphericalMappingOptions o = denseOptions(50);
+    const SphericalMappingResult dense = sphericalMapping(spheroid.view(), o, {}, &faces);
+    o.Bijective = true;
+    const SphericalMappingResult bijective = sphericalMapping(spheroid.view(), o, {}, &faces);
+    expectTrianglesAgree(spheroid, bijective.SphereCoordinates);
+    const double folded = double(foldedFaces(faces, dense.SphereCoordinates).Folded) / double(faces.FaceCount);
+    if (c.Folds)
+    {
+      // Measured (1,026 vertices): 46 % of the faces folded, RMS 0.184 against 0.221
+      // fold-free.
+      EXPECT_GT(folded, 0.3);
+      EXPECT_GT(bijective.RMSMappingError, 1.1 * dense.RMSMappingError);
+    }
+    else
+    {
+      // Measured: no face folded, RMS 0.1318 and 0.1327 fold-free.
+      EXPECT_EQ(folded, 0.0);
+      EXPECT_NEAR(bijective.RMSMappingError, dense.RMSMappingError, 0.02 * dense.RMSMappingError);
+    }
+  }
+}
+
 TEST(SphericalMapping, BijectiveRefusesPointSetsAndTheBaseline)
 {
   const SurfelSet ellipsoid = makeEllipsoid(3, 3, 2, 1);

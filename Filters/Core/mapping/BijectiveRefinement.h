@@ -6,7 +6,9 @@
 //
 // The stress of eqs. 3.2/3.3 sees only distances, so it cannot tell a patch from its
 // mirror image: ears and limbs come out mirrored, folded over their rims (bunny00 20 %
-// of the faces, camel 48 %). Here orientation is a constraint instead:
+// of the faces, camel 48 %); on elongated parts that fold is the stress's optimum (see
+// SphericalMapping.h: a 3:1:1 spheroid folds too). Here orientation is a constraint
+// instead:
 //   1. Start: the Tutte embedding (uniform weights) of the mesh minus one triangle into
 //      a triangle in the plane, lifted to the sphere by inverse stereographic
 //      projection, then Moebius-centred (the vertex mean moved to the centre), the

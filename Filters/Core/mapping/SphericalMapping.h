@@ -57,6 +57,22 @@
 // bunny00 0.184 against 0.178, homer 0.195 against 0.150, camel 0.246 against 0.172,
 // with 0-0.50 % folded faces against 19-50 %). A
 // point set is refused (the start and the guard need triangles); FoldRepair is skipped.
+// The folds are the stress's own optimum on elongated parts, not a failure to find a
+// fold-free one. A fold-free map covers the sphere once, so the girth loop whose image
+// halves the sphere's area maps onto a curve at least 2 pi long (the isoperimetric
+// inequality), 2 in normalised arc, however short the girth; a map that folds the part
+// in two along its length lays each girth loop onto a doubled arc and spares that
+// stretch. Measured on spheroids (BenchSphericalMapping --models
+// ellipsoid_A_2_2_level6, A = 3, 4, 6, 12; 16,386 vertices, Dense n = 100, seeds 1 / 2 / 3,
+// RMS, faces folded):
+//   axes 1.5:1:1  default .0734 / .0719 / .0717, 0 %;      Bijective .0738 / .0722 / .0721
+//        2:1:1            .1308 / .1281 / .1275, <0.01 %;             .1310 / .1284 / .1279
+//        3:1:1            .1913 / .1795 / .1774, 41-49 %;             .2163 / .2094 / .2100
+//        6:1:1            .1575 / .1460 / .1534, 49-50 %;             .2196 / .2003 / .2168
+// (Bijective 0 % folded throughout). Where the optimum is fold-free, the bijective map
+// reaches it (within 0.6 %); from axis ratio 3 on, a smooth convex surface folds half
+// its faces under eq. 3.2, and a fold-free map costs 13-41 %. Bunny00's ears and the
+// limbs of camel, armadillo and homer are elongated parts of this kind.
 //
 // Method SquareInterpolated is the baseline of Elad & Kimmel: step 1 on the n
 // references only (square n x n matrix), then step 2 as the final answer.
