@@ -51,7 +51,8 @@ surfelkit::GdmResult vtkGDMDescriptorBridge::Compute(
   vtkSurfelKitConversion::BorrowedSurfels surfels;
   vtkSurfelKitConversion::Borrow(input, surfels);
   surfelkit::SurfelSet mesh, surfelized;
-  const bool isMesh = (!surfels.View.normals || !surfels.View.radii) && input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0;
+  const bool isMesh = (!surfels.View.normals || !surfels.View.radii) &&
+    input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0;
   if (isMesh)
   {
     // A mesh is surfelized on the fly with Surfelize Mesh's defaults (thesis 4.3), so a

@@ -48,7 +48,8 @@ public:
 
   /// The polygons of a polydata as Core's face lists (offsets: one more than faces),
   /// followed by its triangle strips cut into triangles; both empty when it has none.
-  static void CollectFaces(vtkPolyData* input, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& indices);
+  static void CollectFaces(
+    vtkPolyData* input, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& indices);
 
   /// Fills a Core set from a polydata (points, normals, radii, colours, and the faces
   /// of CollectFaces).

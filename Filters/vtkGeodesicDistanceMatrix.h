@@ -156,9 +156,10 @@ protected:
   int NeighborCount;
   bool LargestComponentOnly;
   char* DescriptorFileName = nullptr;
-  // The pipeline asks this filter for its data twice per update (its ports differ in
-  // type), and a failed run leaves every port out of date: the time of the inputs and
-  // properties of the last failure, so that it is reported once.
+  // After a failed run every port is out of date, and one update asks for the data
+  // again (measured: the error came twice per UpdatePipeline, up to 8 times with the
+  // three outputs shown). The time of the inputs and properties of the last failure, so
+  // that it is reported once.
   vtkMTimeType FailedAt = 0;
 
 private:

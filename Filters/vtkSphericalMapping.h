@@ -21,7 +21,9 @@
  * vectors) and `MappingError` (eq. 3.3: per surfel, the relative RMS mismatch of arc and
  * geodesic distance to 100 random surfels), and the field arrays `RMSMappingError`,
  * `Stress` (S_D of eq. 3.2, or S_C of the references for the baseline),
- * `FoldedFraction`, `DistanceScale` (the geodesic length that maps to half a great
+ * `FoldedFraction` (the share of surfels on a face turned over on the sphere when the
+ * input has polygons, else the share whose eSIG neighbourhood comes out mirrored),
+ * `DistanceScale` (the geodesic length that maps to half a great
  * circle: twice the mean geodesic distance) and `ReferenceIds`.
  * Output port 1: the same surfels placed on the unit sphere (normals radial, radii scaled
  * by pi / DistanceScale, the same point arrays), to look at the mapping.

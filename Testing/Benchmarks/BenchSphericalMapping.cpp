@@ -11,8 +11,9 @@
 // their vertices (surfelsFromMesh: face-averaged normals, covering radii), skipped with
 // the reason when the mesh is not a consistently oriented closed genus-0 mesh, plus
 // generated ellipsoids. Per model: RMS mapping error (eq. 3.3, 100 random surfels, the
-// same for every run), time and folded fraction (the surfel measure of the mapping, and
-// its check on the faces: folded faces and the surfels on them) for Dense with n = 10, 50, 100, 150 and
+// same for every run), time and folded fraction (the mapping's FoldedFraction, from the
+// faces when the model is a mesh; the neighbour test of foldedSurfels on every model; the
+// faces' check: folded faces and the surfels on them) for Dense with n = 10, 50, 100, 150 and
 // SquareInterpolated with n = 1000, 2000, 5000 (n clamped to N, reported as n_used).
 // --large adds the timing row of a 134,345-surfel ellipsoid (Igea's size; Fibonacci
 // points with estimated surfels; with --bijective on also ellipsoid_3_2_1_lattice183, the
@@ -280,6 +281,12 @@ std::string runJson(const Model& model, const Run& run)
   {
     onFolded += f;
   }
+  // The neighbour test too, which is FoldedFraction's for point sets (r's for meshes is
+  // surfels_on_folded_faces).
+  const std::vector<std::uint8_t> neighbourFolds =
+    foldedSurfels(SurfelGraph::build(model.Surfels.view()), model.Surfels.view(), r.SphereCoordinates);
+  const double neighbourFolded =
+    double(std::count(neighbourFolds.begin(), neighbourFolds.end(), std::uint8_t(1))) / double(neighbourFolds.size());
   std::ostringstream out;
   out.precision(6);
   out << "{\"method\": \"" << methodName(run.Method) << "\", \"n\": " << run.References
@@ -292,6 +299,7 @@ std::string runJson(const Model& model, const Run& run)
       << ", \"patches_reflected\": " << r.PatchesReflected
       << ", \"folded_face_fraction\": " << (folds.Faces ? double(folds.Folded) / double(folds.Faces) : -1.0)
       << ", \"surfels_on_folded_faces\": " << (folds.Faces ? double(onFolded) / double(r.SphereCoordinates.size() / 3) : -1.0)
+      << ", \"neighbour_folded_fraction\": " << neighbourFolded
       << ", \"validation_error\": " << r.ValidationError << ", \"relaxation_rejected\": " << (r.RelaxationRejected ? "true" : "false")
       << ", \"partner_rounds\": " << r.PartnerRoundsKept << ", \"partner_rejected\": " << (r.PartnerRejected ? "true" : "false")
       << ", \"outer_iterations\": " << r.OuterIterations << ", \"cg_iterations\": " << r.ConjugateGradientIterations

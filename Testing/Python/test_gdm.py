@@ -132,7 +132,8 @@ fewer = RetrievalScores(Input=pairs, ClassificationFile=partial, MinOtherMembers
 text = skt.messages(lambda: fewer.UpdatePipeline())
 assert "1 of the 6 models are not in the classification file (sphere-c)" in text, text
 assert skt.fetch(fewer, 0).GetNumberOfRows() == 5
-assert "not in the classification" not in skt.messages(lambda: RetrievalScores(Input=pairs, ClassificationFile=cla).UpdatePipeline())
+complete = RetrievalScores(Input=pairs, ClassificationFile=cla)
+assert "not in the classification" not in skt.messages(lambda: complete.UpdatePipeline())
 
 # Bad input: one clear error each.
 cloud = PointSource(NumberOfPoints=500)  # points without normals, radii or faces

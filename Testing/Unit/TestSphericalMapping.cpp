@@ -276,9 +276,11 @@ TEST(SphericalMapping, PartnerRoundsLowerTheHeldOutError)
   const SphericalMappingResult unchecked = sphericalMapping(ellipsoid.view(), o, {}, &faces);
   EXPECT_EQ(unchecked.PartnerRoundsKept, 2);
   EXPECT_FALSE(unchecked.PartnerRejected);
-  EXPECT_EQ(unchecked.FoldedFraction, 0.0);
-  // Not quite fold-free on the faces (measured: 7 of 8,192 after 3 unchecked rounds).
+  // Not quite fold-free on the faces (measured: 7 of 8,192 after 3 unchecked rounds);
+  // FoldedFraction counts the surfels on them (16 of 4,098 here).
   EXPECT_LT(foldedFaces(faces, unchecked.SphereCoordinates).Folded, faces.FaceCount / 500);
+  EXPECT_GT(unchecked.FoldedFraction, 0.0);
+  EXPECT_LT(unchecked.FoldedFraction, 0.01);
 }
 
 // The weights of steps 3-6 aim at the expectation of eq. 3.3 over its random partners, so
@@ -753,6 +755,9 @@ TEST_F(SphericalMappingOnBunny, BijectiveHasNoFoldedFace)
   const SphericalMappingResult r = map();
   EXPECT_EQ(folded(r), 0u);
   EXPECT_EQ(r.InvertedTriangles, 0u);
+  // The face test is what FoldedFraction reports for a mesh; the neighbour test flags
+  // 6.7 % of these surfels, where the map compresses strongly without folding.
+  EXPECT_EQ(r.FoldedFraction, 0.0);
   EXPECT_LT(r.RMSMappingError, 0.19); // measured 0.1838 (unconstrained 0.1784)
 }
 

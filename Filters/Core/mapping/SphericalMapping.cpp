@@ -1524,6 +1524,26 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   // closed, and thin or sharp parts of it can show gaps (39 of 17,495 surfels of
   // libcgal-demo's closed man.off).
   const bool checkedMesh = faces && faces->FaceCount > 0;
+  // The fold measure: with faces it is exact (each face's turning on the sphere); the
+  // neighbour test of foldedSurfels, all a point set has, misreads strongly compressed
+  // but fold-free parts (measured, Bijective, seed 1: bunny00 6.7 % of the surfels
+  // flagged with no face folded; camel 25.7 % with 0.62 % of the faces folded, 1.4 % of
+  // the surfels on them).
+  const auto foldedOf = [&](const std::vector<float>& sphere) {
+    return checkedMesh ? foldedFaces(*faces, sphere).OnFoldedFace : foldedSurfels(graph, surfels, sphere);
+  };
+  const auto foldedShare = [&](const std::vector<SpherePoint>& points) {
+    std::vector<float> sphere(3 * points.size());
+    for (std::size_t j = 0; j < points.size(); ++j)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        sphere[3 * j + c] = static_cast<float>(points[j][c]);
+      }
+    }
+    const std::vector<std::uint8_t> folded = foldedOf(sphere);
+    return double(std::count(folded.begin(), folded.end(), std::uint8_t(1))) / double(points.size());
+  };
   const std::size_t boundary = checkedMesh ? 0 : countBoundarySurfels(graph, surfels, o.BoundaryGapDegrees);
   const std::size_t allowed = std::max<std::size_t>(8, surfels.count / 500);
   if (boundary > allowed)
@@ -1740,9 +1760,10 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       // more faces folded (2.82 % vs 2.45 %; camel 13.7 vs 13.2 %, homer 7.5 vs 6.7 %)
       // at 3x the time: every step toward lower stress folds a fan, the stress
       // preferring the mirrored patch.
+      const double before = foldedShare(x);
       const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
       result.FoldRepaired = true;
-      result.FoldedFractionBeforeRepair = repaired.first;
+      result.FoldedFractionBeforeRepair = before;
       result.PatchesReflected = repaired.second;
       result.ValidationError = refine.validationError();
       clock.lap("foldrepair");
@@ -1759,9 +1780,10 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     result.Stress = referenceStress(refs, delta);
     if (o.FoldRepair)
     {
+      const double before = foldedShare(x);
       const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
       result.FoldRepaired = true;
-      result.FoldedFractionBeforeRepair = repaired.first;
+      result.FoldedFractionBeforeRepair = before;
       result.PatchesReflected = repaired.second;
       clock.lap("foldrepair");
     }
@@ -1776,7 +1798,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     }
   }
   mappingErrors(data, x, result);
-  result.Folded = foldedSurfels(graph, surfels, result.SphereCoordinates);
+  result.Folded = foldedOf(result.SphereCoordinates);
   std::size_t folded = 0;
   for (std::uint8_t f : result.Folded)
   {

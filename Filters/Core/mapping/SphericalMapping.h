@@ -69,10 +69,12 @@
 //        2:1:1            .1308 / .1281 / .1275, <0.01 %;             .1310 / .1284 / .1279
 //        3:1:1            .1913 / .1795 / .1774, 41-49 %;             .2163 / .2094 / .2100
 //        6:1:1            .1575 / .1460 / .1534, 49-50 %;             .2196 / .2003 / .2168
-// (Bijective 0 % folded throughout). Where the optimum is fold-free, the bijective map
-// reaches it (within 0.6 %); from axis ratio 3 on, a smooth convex surface folds half
-// its faces under eq. 3.2, and a fold-free map costs 13-41 %. Bunny00's ears and the
-// limbs of camel, armadillo and homer are elongated parts of this kind.
+// (Bijective 0 % folded throughout; the baseline SquareInterpolated n = 5000 on the
+// 3:1:1 spheroid, seed 1: .1912 with 48.5 % folded). Where the optimum is fold-free,
+// the bijective map reaches it (within 0.6 %); from axis ratio 3 on, a smooth convex
+// surface folds half its faces under eq. 3.2, the baseline's as much as Dense's, and a
+// fold-free map costs 13-41 %. Bunny00's ears and the limbs of camel, armadillo and
+// homer are elongated parts of this kind.
 //
 // Method SquareInterpolated is the baseline of Elad & Kimmel: step 1 on the n
 // references only (square n x n matrix), then step 2 as the final answer.
@@ -176,7 +178,9 @@ struct SphericalMappingResult
   bool PartnerRejected = false; // Dense: a round of step 6 raised the validation error and was undone
   double ValidationError = 0; // Dense: eq. 3.3 against V (RMS) of the final mapping
   int ConjugateGradientIterations = 0; // step 1
-  std::vector<std::uint8_t> Folded; // N: 1 where the local orientation flips (see below)
+  // N: 1 where the mapping folds: with faces, on a face turned over on the sphere
+  // (foldedFaces, exact); without, where the local orientation flips (foldedSurfels).
+  std::vector<std::uint8_t> Folded;
   double FoldedFraction = 0;
   bool FoldRepaired = false;         // the repair ran
   double FoldedFractionBeforeRepair = 0; // folded surfels before it (= FoldedFraction without it)
