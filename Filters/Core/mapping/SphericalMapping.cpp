@@ -1236,17 +1236,14 @@ std::size_t guardedMoves(const FanRings& fans, std::vector<SpherePoint>& x, cons
 
 // The repair's driver: reflect the mirrored patches, then `rounds` guarded passes in
 // which the surfels of misoriented fans move to the mean of their neighbours
-// (untangling; the others stay). Returns the folded fraction (foldedSurfels) before and
-// the patches reflected.
-std::pair<double, std::size_t> runFoldRepair(const SurfelGraph& graph, const SurfelView& surfels,
-  std::vector<SpherePoint>& x, int rounds)
+// (untangling; the others stay). Returns the patches reflected.
+std::size_t runFoldRepair(const SurfelGraph& graph, const SurfelView& surfels, std::vector<SpherePoint>& x, int rounds)
 {
   const std::size_t N = graph.vertexCount();
   const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, toFloats(x));
-  const double before = double(std::count(folded.begin(), folded.end(), 1)) / double(N);
-  if (before == 0)
+  if (std::count(folded.begin(), folded.end(), 1) == 0)
   {
-    return { 0.0, 0 }; // fold-free: left as it is
+    return 0; // fold-free: left as it is
   }
   const FanRings fans(graph, surfels);
   const int majority = majorityOrientation(fans, x);
@@ -1277,7 +1274,7 @@ std::pair<double, std::size_t> runFoldRepair(const SurfelGraph& graph, const Sur
     });
     guardedMoves(fans, x, proposal, majority);
   }
-  return { before, reflected };
+  return reflected;
 }
 
 void requireGenusZeroMesh(std::size_t vertexCount, const MeshFaces& faces)
@@ -1425,7 +1422,7 @@ std::size_t repairFolds(const SurfelGraph& graph, const SurfelView& surfels, std
     x[j] = spherePointOf(&sphere[3 * j]);
   }
   const std::vector<SpherePoint> given = x;
-  const std::size_t reflected = runFoldRepair(graph, surfels, x, rounds).second;
+  const std::size_t reflected = runFoldRepair(graph, surfels, x, rounds);
   for (std::size_t j = 0; j < N; ++j)
   {
     if (x[j] == given[j])
@@ -1533,15 +1530,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     return checkedMesh ? foldedFaces(*faces, sphere).OnFoldedFace : foldedSurfels(graph, surfels, sphere);
   };
   const auto foldedShare = [&](const std::vector<SpherePoint>& points) {
-    std::vector<float> sphere(3 * points.size());
-    for (std::size_t j = 0; j < points.size(); ++j)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        sphere[3 * j + c] = static_cast<float>(points[j][c]);
-      }
-    }
-    const std::vector<std::uint8_t> folded = foldedOf(sphere);
+    const std::vector<std::uint8_t> folded = foldedOf(toFloats(points));
     return double(std::count(folded.begin(), folded.end(), std::uint8_t(1))) / double(points.size());
   };
   const std::size_t boundary = checkedMesh ? 0 : countBoundarySurfels(graph, surfels, o.BoundaryGapDegrees);
@@ -1760,11 +1749,9 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       // more faces folded (2.82 % vs 2.45 %; camel 13.7 vs 13.2 %, homer 7.5 vs 6.7 %)
       // at 3x the time: every step toward lower stress folds a fan, the stress
       // preferring the mirrored patch.
-      const double before = foldedShare(x);
-      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
+      result.FoldedFractionBeforeRepair = foldedShare(x);
+      result.PatchesReflected = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
       result.FoldRepaired = true;
-      result.FoldedFractionBeforeRepair = before;
-      result.PatchesReflected = repaired.second;
       result.ValidationError = refine.validationError();
       clock.lap("foldrepair");
     }
@@ -1780,11 +1767,9 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     result.Stress = referenceStress(refs, delta);
     if (o.FoldRepair)
     {
-      const double before = foldedShare(x);
-      const auto repaired = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
+      result.FoldedFractionBeforeRepair = foldedShare(x);
+      result.PatchesReflected = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
       result.FoldRepaired = true;
-      result.FoldedFractionBeforeRepair = before;
-      result.PatchesReflected = repaired.second;
       clock.lap("foldrepair");
     }
   }
