@@ -31,9 +31,11 @@ namespace
 {
 const char* const Who = "Spherical Mapping";
 
-vtkSmartPointer<vtkFloatArray> floatArray(const char* name, int components, const std::vector<float>& values)
+// A point array of `components` values per point, converted to the array's type.
+template <class Array, class Value>
+vtkSmartPointer<Array> pointArray(const char* name, int components, const std::vector<Value>& values)
 {
-  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  auto array = vtkSmartPointer<Array>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
   array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
@@ -104,8 +106,8 @@ int vtkSphericalMapping::RequestData(
     return 0;
   }
 
-  auto coordinates = floatArray("SphereCoordinates", 3, result.SphereCoordinates);
-  auto error = floatArray("MappingError", 1, result.MappingError);
+  auto coordinates = pointArray<vtkDoubleArray>("SphereCoordinates", 3, result.SphereCoordinates);
+  auto error = pointArray<vtkFloatArray>("MappingError", 1, result.MappingError);
   vtkNew<vtkIdTypeArray> references;
   references->SetName("ReferenceIds");
   for (std::uint32_t id : result.References)
@@ -130,7 +132,7 @@ int vtkSphericalMapping::RequestData(
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
   sphereOutput->SetPoints(points);
-  auto normals = floatArray("Normals", 3, result.SphereCoordinates);
+  auto normals = pointArray<vtkFloatArray>("Normals", 3, result.SphereCoordinates);
   sphereOutput->GetPointData()->SetNormals(normals);
   if (vtkDataArray* radius = input->GetPointData()->GetArray("Radius"))
   {

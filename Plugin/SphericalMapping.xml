@@ -18,10 +18,11 @@
         on held-out surfels). Method
         Square Interpolated is the Elad-Kimmel baseline: the references alone, the rest
         interpolated. The first output is the input with the point arrays
-        SphereCoordinates (unit vectors) and MappingError (eq. 3.3: per surfel, the
-        relative RMS mismatch of arc and geodesic distances to 100 random surfels) and the
-        field arrays RMSMappingError, Stress, FoldedFraction, DistanceScale and
-        ReferenceIds; the second output holds the same surfels placed on the unit sphere.
+        SphereCoordinates (unit vectors, in double) and MappingError (eq. 3.3: per surfel,
+        the relative RMS mismatch of arc and geodesic distances to 100 random surfels) and
+        the field arrays RMSMappingError, Stress, FoldedFraction (the share of surfels on
+        faces turned over on the sphere for a mesh; for a point set, of surfels whose
+        neighbourhood comes out mirrored), DistanceScale and ReferenceIds; the second output holds the same surfels placed on the unit sphere.
         The input must be one closed genus-0 surface: several connected components,
         boundaries (holes) and, for meshes, an Euler characteristic other than 2 are
         refused with an error that says which.
@@ -70,13 +71,13 @@
       </IntVectorProperty>
       <IntVectorProperty name="Bijective" command="SetBijective" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Bijective (fold-free) mapping, off by default; Dense and meshes only (an input with polygons: a point set is refused with an error, as the start and the guard need triangles). Instead of steps 3-6, the Tutte embedding of the mesh lifted to the sphere (fold-free) is fitted to the same distances: Gauss-Newton targets, then per-vertex Newton steps with a barrier on the signed area of the incident triangles, each limited so that no triangle turns over; only triangles that the start crushed can flip when the result is rounded to float (camel's legs). Measured with Dense n = 100 (faces folded, mapping error; without it -> with it): bunny00 19.5 % / 0.178 -> 0 % / 0.184, camel 49.9 % / 0.172 -> 0.50 % / 0.246, armadillo 40.9 % / 0.197 -> 0 % / 0.284, homer 41.8 % / 0.150 -> 0 % / 0.195, blobby 0 % / 0.143 -> 0 % / 0.143; bunny00 takes about 1.3 times as long (18.7 s against 14.0 s on a loaded 2-core machine). FoldRepair is ignored when this is on.</Documentation>
+        <Documentation>Bijective (fold-free) mapping, off by default; Dense and meshes only (an input with polygons: a point set is refused with an error, as the start and the guard need triangles). Instead of steps 3-6, the Tutte embedding of the mesh lifted to the sphere (fold-free) is fitted to the same distances: Gauss-Newton targets, then per-vertex Newton steps with a barrier on the signed area of the incident triangles, each limited so that no triangle turns over; only triangles that the start crushed may come out turned over, where their signed area is too small for its sign to be sure (camel: 6 of 19,536). Measured with Dense n = 100 (faces folded, mapping error; without it -> with it): bunny00 19.5 % / 0.178 -> 0 % / 0.184, camel 49.9 % / 0.172 -> 0.03 % / 0.246, armadillo 40.9 % / 0.197 -> 0 % / 0.284, homer 41.8 % / 0.150 -> 0 % / 0.195, blobby 0 % / 0.143 -> 0 % / 0.143; bunny00 takes about 1.3 times as long (18.7 s against 14.0 s on a loaded 2-core machine). FoldRepair is ignored when this is on.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
       </IntVectorProperty>
       <IntVectorProperty name="BijectiveRounds" command="SetBijectiveRounds" number_of_elements="1" default_values="30"
         panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="1000" />
-        <Documentation>Rounds of the bijective mode: each gives every vertex a Gauss-Newton target, then guarded sweeps move the vertices toward them. The cost is proportional to the rounds. More rounds help where the start crushed limbs (camel: 0.246 and 0.50 % of the faces folded with 30, 0.235 and 0.10 % with 60) and not elsewhere (homer: 0.195 with 30, 0.196 with 60).</Documentation>
+        <Documentation>Rounds of the bijective mode: each gives every vertex a Gauss-Newton target, then guarded sweeps move the vertices toward them. The cost is proportional to the rounds. More rounds help where the start crushed limbs (camel: 0.246 with 30, 0.235 with 60) and not elsewhere (homer: 0.195 with 30, 0.196 with 60).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Bijective" value="1" /></Hints>
       </IntVectorProperty>
       <Hints>

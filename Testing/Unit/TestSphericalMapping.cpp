@@ -26,9 +26,16 @@ using namespace surfelkit;
 
 namespace
 {
-SpherePoint point(const std::vector<float>& xyz, std::size_t i)
+template <class T>
+SpherePoint point(const std::vector<T>& xyz, std::size_t i)
 {
   return SpherePoint(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+}
+
+// A model's points as sphere coordinates (the fold tests take doubles).
+std::vector<double> asDoubles(const std::vector<float>& xyz)
+{
+  return std::vector<double>(xyz.begin(), xyz.end());
 }
 
 MeshFaces facesOf(const SurfelSet& s)
@@ -38,7 +45,7 @@ MeshFaces facesOf(const SurfelSet& s)
 
 // Orientation of every generator triangle on the sphere: a bijective, fold-free mapping
 // turns them all the same way (foldedFaces, checked against known answers below).
-void expectTrianglesAgree(const SurfelSet& s, const std::vector<float>& sphere)
+void expectTrianglesAgree(const SurfelSet& s, const std::vector<double>& sphere)
 {
   const FaceFolds folds = foldedFaces(facesOf(s), sphere);
   EXPECT_EQ(std::min(folds.Positive, folds.Negative), 0u)
@@ -47,7 +54,7 @@ void expectTrianglesAgree(const SurfelSet& s, const std::vector<float>& sphere)
 }
 
 // Smallest angle between two mapped surfels, relative to the mean spacing sqrt(4 pi / N).
-double closestPairOverSpacing(const std::vector<float>& sphere)
+double closestPairOverSpacing(const std::vector<double>& sphere)
 {
   const std::size_t n = sphere.size() / 3;
   double closest = 10;
@@ -456,13 +463,13 @@ TEST(SphericalMapping, FoldMeasuresFindAMirroredCap)
     return std::size_t(std::count(flags.begin(), flags.end(), std::uint8_t(1)));
   };
 
-  const FaceFolds same = foldedFaces(faces, sphere.points);
+  const FaceFolds same = foldedFaces(faces, asDoubles(sphere.points));
   EXPECT_EQ(same.Folded, 0u);
   EXPECT_EQ(same.Positive, faces.FaceCount) << "outward faces turn counter-clockwise seen from outside";
   EXPECT_EQ(count(same.OnFoldedFace), 0u);
-  EXPECT_EQ(count(foldedSurfels(graph, sphere.view(), sphere.points)), 0u);
+  EXPECT_EQ(count(foldedSurfels(graph, sphere.view(), asDoubles(sphere.points))), 0u);
 
-  std::vector<float> mirrored = sphere.points, cap = sphere.points;
+  std::vector<double> mirrored = asDoubles(sphere.points), cap = asDoubles(sphere.points);
   for (std::size_t i = 0; i < sphere.size(); ++i)
   {
     mirrored[3 * i] = -mirrored[3 * i];
@@ -559,7 +566,7 @@ TEST(SphericalMapping, FoldRepairTurnsAMirroredCapBack)
     return std::size_t(std::count(flags.begin(), flags.end(), std::uint8_t(1)));
   };
 
-  std::vector<float> folded = sphere.points;
+  std::vector<double> folded = asDoubles(sphere.points);
   std::size_t moved = 0;
   const float radius = std::sqrt(sphere.points[0] * sphere.points[0] + sphere.points[1] * sphere.points[1] +
     sphere.points[2] * sphere.points[2]);
@@ -586,16 +593,16 @@ TEST(SphericalMapping, FoldRepairTurnsAMirroredCapBack)
   }
 
   // A rotation: no fold, nothing to do.
-  std::vector<float> turned(sphere.points.size());
+  std::vector<double> turned(sphere.points.size());
   const double c = std::cos(0.7), s = std::sin(0.7);
   for (std::size_t i = 0; i < sphere.size(); ++i)
   {
     const float* p = &sphere.points[3 * i];
-    turned[3 * i] = float(c * p[0] - s * p[1]);
-    turned[3 * i + 1] = float(s * p[0] + c * p[1]);
+    turned[3 * i] = c * p[0] - s * p[1];
+    turned[3 * i + 1] = s * p[0] + c * p[1];
     turned[3 * i + 2] = p[2];
   }
-  const std::vector<float> before = turned;
+  const std::vector<double> before = turned;
   EXPECT_EQ(repairFolds(graph, sphere.view(), turned), 0u);
   EXPECT_EQ(turned, before);
 }

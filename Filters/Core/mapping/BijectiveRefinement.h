@@ -39,13 +39,13 @@
 //      the vertices of triangles smaller than CrushedFraction of the mean get
 //      CrushedSweeps more sweeps per round.
 //   Every face also keeps det >= MinimumArea / 2 times its longest edge (or, if it is
-//   already below, does not shrink), so that rounding the result to float (the
-//   output) does not flip the faces at or above that floor. Faces still under it at
-//   the end (crushed by the start and never reopened) can flip when rounded: that is
-//   where camel's 94 inverted triangles (0.49 %, below) come from: before the rounding,
-//   in double, 7 are, crushed faces whose det is too small for its sign to be sure.
+//   already below, does not shrink), so that rounding the result to float does not
+//   flip the faces at or above that floor. Faces still under it at the end (crushed by
+//   the start and never reopened) can flip when rounded: camel had 94-122 inverted
+//   triangles (0.49-0.62 %, below) in float, where in double 6-7 are, crushed faces
+//   whose det is too small for its sign to be sure; so SphericalMapping keeps double.
 // The terms carry the eq. 3.3 weights of the Dense fits when the caller gives them
-// (ReferenceCell, VertexWeight). Measured (Dense n = 100, faces folded / eq. 3.3, load
+// (ReferenceCell, VertexWeight). Measured (Dense n = 100, faces folded in float / eq. 3.3, load
 // 2.6-5; uniform terms in brackets): bunny00 0 % / 0.1840 (0 % / 0.1859), camel 0.49 % /
 // 0.2425 (0.01 % / 0.2739), armadillo 0 % / 0.2872 (0.002 % / 0.2966), homer 0 % /
 // 0.1955 (0 % / 0.2073), blobby 0 % / 0.1433 (0 % / 0.1436); the unconstrained Dense

@@ -47,6 +47,12 @@ SpherePoint spherePointOf(const float* v)
   return SpherePoint(v[0], v[1], v[2]).normalized();
 }
 
+// Point i of a flat 3N array of sphere coordinates, normalised (a caller's may not be).
+SpherePoint coordinatesOf(const std::vector<double>& sphere, std::size_t i)
+{
+  return SpherePoint(sphere[3 * i], sphere[3 * i + 1], sphere[3 * i + 2]).normalized();
+}
+
 // Per-stage wall-clock seconds for the result.
 class StageClock
 {
@@ -1037,14 +1043,14 @@ int majorityOrientation(const FanRings& fans, const std::vector<SpherePoint>& x)
   return balance.load() >= 0 ? 1 : -1;
 }
 
-std::vector<float> toFloats(const std::vector<SpherePoint>& x)
+std::vector<double> flatten(const std::vector<SpherePoint>& x)
 {
-  std::vector<float> out(3 * x.size());
+  std::vector<double> out(3 * x.size());
   for (std::size_t j = 0; j < x.size(); ++j)
   {
     for (int c = 0; c < 3; ++c)
     {
-      out[3 * j + c] = static_cast<float>(x[j][c]);
+      out[3 * j + c] = x[j][c];
     }
   }
   return out;
@@ -1068,7 +1074,7 @@ std::size_t reflectPatches(const FanRings& fans, const SurfelView& surfels, std:
   std::vector<char> mark(N, 0); // 1: in the patch, 2: on its rim
   for (int pass = 0; pass < 4; ++pass)
   {
-    const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, toFloats(x));
+    const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, flatten(x));
     std::vector<std::vector<Index>> patches; // internal ids
     std::vector<char> seen(N, 0);
     for (std::size_t s = 0; s < N; ++s)
@@ -1240,7 +1246,7 @@ std::size_t guardedMoves(const FanRings& fans, std::vector<SpherePoint>& x, cons
 std::size_t runFoldRepair(const SurfelGraph& graph, const SurfelView& surfels, std::vector<SpherePoint>& x, int rounds)
 {
   const std::size_t N = graph.vertexCount();
-  const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, toFloats(x));
+  const std::vector<std::uint8_t> folded = foldedSurfels(graph, surfels, flatten(x));
   if (std::count(folded.begin(), folded.end(), 1) == 0)
   {
     return 0; // fold-free: left as it is
@@ -1374,7 +1380,7 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
 }
 
 std::vector<std::uint8_t> foldedSurfels(
-  const SurfelGraph& graph, const SurfelView& surfels, const std::vector<float>& sphere)
+  const SurfelGraph& graph, const SurfelView& surfels, const std::vector<double>& sphere)
 {
   const std::size_t N = graph.vertexCount();
   std::vector<signed char> sign(N, 0);
@@ -1382,12 +1388,12 @@ std::vector<std::uint8_t> foldedSurfels(
     for (std::size_t v = begin; v < end; ++v)
     {
       const Index i = graph.inputId(static_cast<Index>(v));
-      const SpherePoint x = spherePointOf(&sphere[3 * std::size_t(i)]);
+      const SpherePoint x = coordinatesOf(sphere, std::size_t(i));
       SpherePoint f1, f2;
       tangentBasis(x, f1, f2);
       Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
       forEachTangentNeighbour(graph, surfels, static_cast<Index>(v), [&](Index k, const Eigen::Vector2d& u) {
-        const SpherePoint d = spherePointOf(&sphere[3 * std::size_t(k)]) - x;
+        const SpherePoint d = coordinatesOf(sphere, std::size_t(k)) - x;
         m += Eigen::Vector2d(d.dot(f1), d.dot(f2)) * u.transpose();
       });
       const double det = m.determinant();
@@ -1409,7 +1415,7 @@ std::vector<std::uint8_t> foldedSurfels(
   return folded;
 }
 
-std::size_t repairFolds(const SurfelGraph& graph, const SurfelView& surfels, std::vector<float>& sphere, int rounds)
+std::size_t repairFolds(const SurfelGraph& graph, const SurfelView& surfels, std::vector<double>& sphere, int rounds)
 {
   const std::size_t N = graph.vertexCount();
   if (sphere.size() != 3 * N)
@@ -1419,7 +1425,7 @@ std::size_t repairFolds(const SurfelGraph& graph, const SurfelView& surfels, std
   std::vector<SpherePoint> x(N);
   for (std::size_t j = 0; j < N; ++j)
   {
-    x[j] = spherePointOf(&sphere[3 * j]);
+    x[j] = coordinatesOf(sphere, j);
   }
   const std::vector<SpherePoint> given = x;
   const std::size_t reflected = runFoldRepair(graph, surfels, x, rounds);
@@ -1427,17 +1433,17 @@ std::size_t repairFolds(const SurfelGraph& graph, const SurfelView& surfels, std
   {
     if (x[j] == given[j])
     {
-      continue; // untouched points keep their exact input (not renormalised)
+      continue;
     }
     for (int c = 0; c < 3; ++c)
     {
-      sphere[3 * j + c] = static_cast<float>(x[j][c]);
+      sphere[3 * j + c] = x[j][c];
     }
   }
   return reflected;
 }
 
-FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<float>& sphere)
+FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<double>& sphere)
 {
   const std::size_t count = sphere.size() / 3;
   auto at = [&](std::int64_t i, std::size_t f) {
@@ -1445,7 +1451,7 @@ FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<float>& sphere)
     {
       throw Error(std::string(Who) + ": face " + std::to_string(f) + " refers to a point id out of range.");
     }
-    return spherePointOf(&sphere[3 * std::size_t(i)]);
+    return coordinatesOf(sphere, std::size_t(i));
   };
   std::vector<signed char> sign(faces.FaceCount, 0);
   FaceFolds out;
@@ -1526,11 +1532,11 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   // but fold-free parts (measured, Bijective, seed 1: bunny00 6.7 % of the surfels
   // flagged with no face folded; camel 25.7 % with 0.62 % of the faces folded, 1.4 % of
   // the surfels on them).
-  const auto foldedOf = [&](const std::vector<float>& sphere) {
+  const auto foldedOf = [&](const std::vector<double>& sphere) {
     return checkedMesh ? foldedFaces(*faces, sphere).OnFoldedFace : foldedSurfels(graph, surfels, sphere);
   };
   const auto foldedShare = [&](const std::vector<SpherePoint>& points) {
-    const std::vector<std::uint8_t> folded = foldedOf(toFloats(points));
+    const std::vector<std::uint8_t> folded = foldedOf(flatten(points));
     return double(std::count(folded.begin(), folded.end(), std::uint8_t(1))) / double(points.size());
   };
   const std::size_t boundary = checkedMesh ? 0 : countBoundarySurfels(graph, surfels, o.BoundaryGapDegrees);
@@ -1725,10 +1731,6 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       bo.Seed = o.Seed * 0x100000001b3ull;
       BijectiveResult mapped = bijectiveSphericalMap(problem, bo, report(0.62, 0.99));
       x.swap(mapped.X);
-      for (auto& p : x)
-      {
-        p = SpherePoint(p.cast<float>().cast<double>());
-      }
       result.Bijective = true;
       result.InvertedTriangles = countInvertedTriangles(problem, x);
       result.ValidationError = refine.validationError();
@@ -1774,14 +1776,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     }
   }
 
-  result.SphereCoordinates.resize(3 * N);
-  for (std::size_t j = 0; j < N; ++j)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      result.SphereCoordinates[3 * j + c] = static_cast<float>(x[j][c]);
-    }
-  }
+  result.SphereCoordinates = flatten(x);
   mappingErrors(data, x, result);
   result.Folded = foldedOf(result.SphereCoordinates);
   std::size_t folded = 0;

@@ -165,7 +165,9 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
 
 struct SphericalMappingResult
 {
-  std::vector<float> SphereCoordinates; // 3 * N, unit vectors, input order
+  // 3 * N, unit vectors, input order. Double: a fold-free map can hold triangles too
+  // small for float (rounding to float turned 116 more of camel's Bijective faces over).
+  std::vector<double> SphereCoordinates;
   std::vector<float> MappingError;      // N, eps_i of eq. 3.3
   double RMSMappingError = 0;
   std::vector<std::uint32_t> References;     // input ids, in sampling order
@@ -186,7 +188,7 @@ struct SphericalMappingResult
   double FoldedFractionBeforeRepair = 0; // folded surfels before it (= FoldedFraction without it)
   std::size_t PatchesReflected = 0;  // mirrored patches it turned back
   bool Bijective = false;            // the bijective mode ran
-  std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way in the float output (crushed faces can flip when rounded: camel 94 of 19,536)
+  std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way (crushed ones; camel 6 of 19,536)
   std::size_t BijectiveJointAttempts = 0; // bijective mode: guarded joint-move attempts, all rounds
   std::size_t BijectiveCrushedVisits = 0; // bijective mode: vertices given crushed sweeps, summed over the rounds
   // Wall-clock seconds per stage, in order ("graph", "distances", "steps1and2", ...).
@@ -206,7 +208,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
 // its sign differs from that of most surfels (a mirrored mapping is as good) or is 0
 // (surfels mapped onto one spot).
 std::vector<std::uint8_t> foldedSurfels(
-  const SurfelGraph& graph, const SurfelView& surfels, const std::vector<float>& sphereCoordinates);
+  const SurfelGraph& graph, const SurfelView& surfels, const std::vector<double>& sphereCoordinates);
 
 // The fold repair (not in the thesis; FoldRepair, off by default). The stress sees only
 // distances, so a patch (an ear, a limb) can come out as its mirror image, folded over
@@ -229,9 +231,9 @@ std::vector<std::uint8_t> foldedSurfels(
 // This function is that repair for a given map (both methods use it); it returns the
 // patches reflected.
 // sphereCoordinates is 3N unit vectors in input order, changed in place (points not
-// moved keep their exact values).
+// moved keep their values).
 std::size_t repairFolds(
-  const SurfelGraph& graph, const SurfelView& surfels, std::vector<float>& sphereCoordinates, int rounds = 3);
+  const SurfelGraph& graph, const SurfelView& surfels, std::vector<double>& sphereCoordinates, int rounds = 3);
 
 // The mesh check of that measure (for inputs with faces, e.g. surfels at mesh vertices):
 // each face's image on the sphere (the triangles of the fan from its first vertex) is
@@ -245,5 +247,5 @@ struct FaceFolds
   std::size_t Faces = 0, Positive = 0, Negative = 0, Folded = 0;
   std::vector<std::uint8_t> OnFoldedFace; // per surfel (sphereCoordinates.size() / 3)
 };
-FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<float>& sphereCoordinates);
+FaceFolds foldedFaces(const MeshFaces& faces, const std::vector<double>& sphereCoordinates);
 } // namespace surfelkit
