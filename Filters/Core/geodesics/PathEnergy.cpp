@@ -236,7 +236,7 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
     }
     cache.Anchor = q;
   }
-  double best = std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity(), bestLength = best;
   Vec3 closest = q;
   std::size_t bestK = 0;
   for (std::size_t k = 0; k < cache.Count; ++k)
@@ -245,10 +245,16 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
     if (best < std::numeric_limits<double>::infinity())
     {
       // A disk is no nearer than the slab of offsets from its tangent plane that it
-      // spans (the plane itself when flat): most candidates are ruled out by one dot
-      // product. The margin keeps rounding from ever skipping a disk the full test would
-      // have kept, so the answer is the same bits.
+      // spans (the plane itself when flat), nor than |q - c| - r (a cap's points lie
+      // within r of its centre too): most candidates are ruled out by a dot product. The
+      // margins keep rounding from ever skipping a disk the full test would have kept,
+      // so the answer is the same bits.
       const Vec3 w = q - d.Centre;
+      const double reach = d.Radius + bestLength;
+      if (w.squaredNorm() > reach * reach * (1 + 1e-9) + 1e-300)
+      {
+        continue;
+      }
       const double h = w.dot(d.Normal);
       double gap = std::abs(h);
       if (d.CapDepth > 0)
@@ -266,6 +272,7 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
     if (d2 < best)
     {
       best = d2;
+      bestLength = std::sqrt(d2);
       closest = p;
       bestK = k;
     }
