@@ -282,7 +282,8 @@ std::string runJson(const Model& model, const Run& run)
     onFolded += f;
   }
   // The neighbour test too, which is FoldedFraction's for point sets (r's for meshes is
-  // surfels_on_folded_faces).
+  // surfels_on_folded_faces). Its graph is built here, after the mapping, for each run:
+  // kept for the whole model it would add to the peak memory the timing rows report.
   const std::vector<std::uint8_t> neighbourFolds =
     foldedSurfels(SurfelGraph::build(model.Surfels.view()), model.Surfels.view(), r.SphereCoordinates);
   const double neighbourFolded =

@@ -1433,7 +1433,7 @@ std::size_t repairFolds(const SurfelGraph& graph, const SurfelView& surfels, std
   {
     if (x[j] == given[j])
     {
-      continue;
+      continue; // untouched points keep their input as given (not renormalised)
     }
     for (int c = 0; c < 3; ++c)
     {
