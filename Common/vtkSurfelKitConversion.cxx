@@ -79,18 +79,6 @@ vtkDataArray* ColorsOf(vtkPolyData* input)
   return scalars && scalars->GetDataType() == VTK_UNSIGNED_CHAR ? scalars : nullptr;
 }
 
-// A named point array holding a copy of values (components per tuple).
-template <class Array, class Value>
-vtkSmartPointer<Array> NewPointArray(const char* name, int components, const std::vector<Value>& values)
-{
-  auto array = vtkSmartPointer<Array>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
-  std::copy(values.begin(), values.end(), array->GetPointer(0));
-  return array;
-}
-
 // Colours as bytes by the one Core rule (surfelkit::colorByte): integer arrays hold
 // 0..255, floating-point ones 0..1; RGBA keeps RGB.
 void CopyColors(vtkDataArray* rgb, vtkIdType points, std::vector<std::uint8_t>& out)

@@ -59,6 +59,19 @@ public:
   /// as Borrow does, and for a colour array of the wrong shape.
   static void ToSurfelSet(vtkPolyData* input, surfelkit::SurfelSet& out);
 
+  /// A named point array holding a copy of values (components per tuple), converted
+  /// to the array's value type.
+  template <class Array, class Value>
+  static vtkSmartPointer<Array> NewPointArray(const char* name, int components, const std::vector<Value>& values)
+  {
+    auto array = vtkSmartPointer<Array>::New();
+    array->SetName(name);
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
+    std::copy(values.begin(), values.end(), array->GetPointer(0));
+    return array;
+  }
+
   /// One vertex cell per point, so that a point set renders.
   static void AddVertexCells(vtkPolyData* output);
 

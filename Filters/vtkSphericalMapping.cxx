@@ -31,18 +31,6 @@ namespace
 {
 const char* const Who = "Spherical Mapping";
 
-// A point array of `components` values per point, converted to the array's type.
-template <class Array, class Value>
-vtkSmartPointer<Array> pointArray(const char* name, int components, const std::vector<Value>& values)
-{
-  auto array = vtkSmartPointer<Array>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
-  std::copy(values.begin(), values.end(), array->GetPointer(0));
-  return array;
-}
-
 void addFieldValue(vtkPolyData* output, const char* name, double value)
 {
   vtkNew<vtkDoubleArray> array;
@@ -106,8 +94,9 @@ int vtkSphericalMapping::RequestData(
     return 0;
   }
 
-  auto coordinates = pointArray<vtkDoubleArray>("SphereCoordinates", 3, result.SphereCoordinates);
-  auto error = pointArray<vtkFloatArray>("MappingError", 1, result.MappingError);
+  auto coordinates =
+    vtkSurfelKitConversion::NewPointArray<vtkDoubleArray>("SphereCoordinates", 3, result.SphereCoordinates);
+  auto error = vtkSurfelKitConversion::NewPointArray<vtkFloatArray>("MappingError", 1, result.MappingError);
   vtkNew<vtkIdTypeArray> references;
   references->SetName("ReferenceIds");
   for (std::uint32_t id : result.References)
@@ -132,7 +121,7 @@ int vtkSphericalMapping::RequestData(
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
   sphereOutput->SetPoints(points);
-  auto normals = pointArray<vtkFloatArray>("Normals", 3, result.SphereCoordinates);
+  auto normals = vtkSurfelKitConversion::NewPointArray<vtkFloatArray>("Normals", 3, result.SphereCoordinates);
   sphereOutput->GetPointData()->SetNormals(normals);
   if (vtkDataArray* radius = input->GetPointData()->GetArray("Radius"))
   {

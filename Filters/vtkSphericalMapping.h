@@ -31,7 +31,7 @@
  *
  * Input: a surfel set (points with `Normals` and `Radius` point arrays) of one closed
  * genus-0 surface. Refused with an error that says why: an eSIG with more than one
- * connected component; when the input has polygons, a mesh that is not closed or whose
+ * connected component; when the input has polygons or triangle strips, a mesh that is not closed or whose
  * Euler characteristic V - E + F is not 2 (handles); without polygons, more than
  * max(8, N / 500) surfels on a boundary (their eSIG neighbours leave an angular gap of
  * more than 150 degrees: holes, open surfaces). Handles of a point set without polygons
@@ -123,8 +123,8 @@ public:
    * fold-free start (Tutte embedding lifted to the sphere) is fitted to the same distances
    * by Gauss-Newton targets and per-vertex barrier steps that never turn a triangle over
    * (surfelkit::bijectiveSphericalMap). Faces fold only where the start crushed them
-   * and rounding to float flips them (Dense n = 100: camel 0.50 %; bunny00, armadillo,
-   * homer, blobby 0 %), at a higher error on limbed models (bunny00 0.184 against 0.178,
+   * too small for the sign of their area to be sure (Dense n = 100: camel 6 of 19,536;
+   * bunny00, armadillo, homer 0), at a higher error on limbed models (bunny00 0.184 against 0.178,
    * homer 0.195 against 0.150, camel 0.246 against 0.172). A point set without
    * polygons is refused with an error (the start and the guard need triangles).
    * FoldRepair is ignored when this is on.
@@ -138,8 +138,8 @@ public:
   /**
    * Rounds of the bijective mode (default 30): each one Gauss-Newton target per vertex,
    * then guarded sweeps, at a cost proportional to the rounds. More rounds help where
-   * the start crushed limbs (camel: 0.246 and 0.50 % of the faces folded with 30, 0.235
-   * and 0.10 % with 60) and not elsewhere (homer: 0.195 with 30, 0.196 with 60).
+   * the start crushed limbs (camel: 0.246 with 30, 0.235 with 60) and not elsewhere
+   * (homer: 0.195 with 30, 0.196 with 60).
    */
   vtkSetMacro(BijectiveRounds, int);
   vtkGetMacro(BijectiveRounds, int);

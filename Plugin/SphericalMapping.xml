@@ -35,7 +35,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <Documentation>A surfel set of one closed genus-0 surface: points with Normals and Radius point arrays (polygons, when present, are checked for genus 0).</Documentation>
+        <Documentation>A surfel set of one closed genus-0 surface: points with Normals and Radius point arrays (polygons or triangle strips, when present, are checked for genus 0).</Documentation>
       </InputProperty>
       <OutputPort name="Surfels" index="0" />
       <OutputPort name="Sphere" index="1" />
@@ -71,7 +71,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="Bijective" command="SetBijective" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Bijective (fold-free) mapping, off by default; Dense and meshes only (an input with polygons: a point set is refused with an error, as the start and the guard need triangles). Instead of steps 3-6, the Tutte embedding of the mesh lifted to the sphere (fold-free) is fitted to the same distances: Gauss-Newton targets, then per-vertex Newton steps with a barrier on the signed area of the incident triangles, each limited so that no triangle turns over; only triangles that the start crushed may come out turned over, where their signed area is too small for its sign to be sure (camel: 6 of 19,536). Measured with Dense n = 100 (faces folded, mapping error; without it -> with it): bunny00 19.5 % / 0.178 -> 0 % / 0.184, camel 49.9 % / 0.172 -> 0.03 % / 0.246, armadillo 40.9 % / 0.197 -> 0 % / 0.284, homer 41.8 % / 0.150 -> 0 % / 0.195, blobby 0 % / 0.143 -> 0 % / 0.143; bunny00 takes about 1.3 times as long (18.7 s against 14.0 s on a loaded 2-core machine). FoldRepair is ignored when this is on.</Documentation>
+        <Documentation>Bijective (fold-free) mapping, off by default; Dense and meshes only (an input with polygons or triangle strips: a point set is refused with an error, as the start and the guard need triangles). Instead of steps 3-6, the Tutte embedding of the mesh lifted to the sphere (fold-free) is fitted to the same distances: Gauss-Newton targets, then per-vertex Newton steps with a barrier on the signed area of the incident triangles, each limited so that no triangle turns over; only triangles that the start crushed may come out turned over, where their signed area is too small for its sign to be sure (camel: 6 of 19,536). Measured with Dense n = 100 (faces folded, mapping error; without it -> with it): bunny00 19.5 % / 0.178 -> 0 % / 0.184, camel 49.9 % / 0.172 -> 0.03 % / 0.246, armadillo 40.9 % / 0.197 -> 0 % / 0.284, homer 41.8 % / 0.150 -> 0 % / 0.195, blobby 0 % / 0.143 -> 0 % / 0.143; bunny00 takes about 1.3 times as long (18.7 s against 14.0 s on a loaded 2-core machine). FoldRepair is ignored when this is on.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
       </IntVectorProperty>
       <IntVectorProperty name="BijectiveRounds" command="SetBijectiveRounds" number_of_elements="1" default_values="30"

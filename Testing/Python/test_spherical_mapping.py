@@ -67,8 +67,8 @@ a, b, c = mapped[tri[:, 0]], mapped[tri[:, 1]], mapped[tri[:, 2]]
 turn = np.einsum("ij,ij->i", a, np.cross(b, c))
 assert np.all(turn > 0) or np.all(turn < 0), (np.sum(turn > 0), np.sum(turn < 0))
 assert field(bijective, "RMSMappingError") < 0.05, field(bijective, "RMSMappingError")
-# For a mesh FoldedFraction counts the surfels on turned faces (none here), and the
-# coordinates are doubles, so that faces too small for float keep their turn.
+# No surfel of the fold-free mesh map is counted folded, and the coordinates are
+# doubles, so that faces too small for float keep their turn.
 assert field(bijective, "FoldedFraction") == 0.0
 assert bijective.GetPointData().GetArray("SphereCoordinates").GetDataTypeAsString() == "double"
 # A point set has no triangles for it: refused, with the reason.

@@ -14,7 +14,7 @@
 //      projection, then Moebius-centred (the vertex mean moved to the centre), the
 //      centring redone with a guard if it turned any triangle (see moebiusCentre).
 //      The start is fold-free but, being nearly conformal, crushes limbs: camel has
-//      3,135 of its 19,536 triangles under the float floor below.
+//      3,135 of its 19,536 triangles under the floor below.
 //   2. Rounds. Each vertex gets a target: one damped Gauss-Newton step from its
 //      position on its share of the stress (non-reference vertices: their n reference
 //      distances plus PartnerCount partners whose distances are estimated through the
@@ -101,7 +101,7 @@ struct BijectiveOptions
   int SmoothingPasses = 3;  // averaging of the moves over mesh neighbours
   double BarrierStart = 0.3;  // mu factor of the first round ...
   double BarrierEnd = 1e-3;   // ... and of the last (geometric in between)
-  double MinimumArea = 2e-6;  // det floor per unit longest edge (float safety: rounding moves a point by 6e-8)
+  double MinimumArea = 2e-6;  // det floor per unit longest edge (safe for callers that round to float: it moves a point by 6e-8)
   std::uint64_t Seed = 0;     // partners
 };
 

@@ -1531,7 +1531,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   // neighbour test of foldedSurfels, all a point set has, misreads strongly compressed
   // but fold-free parts (measured, Bijective, seed 1: bunny00 6.7 % of the surfels
   // flagged with no face folded; camel 25.7 % with 0.62 % of the faces folded, 1.4 % of
-  // the surfels on them).
+  // the surfels on them, when the output was still float: 0.03 % in double).
   const auto foldedOf = [&](const std::vector<double>& sphere) {
     return checkedMesh ? foldedFaces(*faces, sphere).OnFoldedFace : foldedSurfels(graph, surfels, sphere);
   };

@@ -55,7 +55,7 @@
 // Tutte embedding and fits the same distances without ever turning a triangle over, so
 // ears and limbs are not mirrored; the error is higher on limbed models (Dense n = 100:
 // bunny00 0.184 against 0.178, homer 0.195 against 0.150, camel 0.246 against 0.172,
-// with 0-0.50 % folded faces against 19-50 %). A
+// with 0-0.03 % folded faces against 19-50 %). A
 // point set is refused (the start and the guard need triangles); FoldRepair is skipped.
 // The folds are the stress's own optimum on elongated parts, not a failure to find a
 // fold-free one. A fold-free map covers the sphere once, so the girth loop whose image
@@ -201,7 +201,8 @@ struct SphericalMappingResult
 SphericalMappingResult sphericalMapping(const SurfelView& surfels, const SphericalMappingOptions& options = {},
   const std::function<void(double)>& progress = {}, const MeshFaces* faces = nullptr);
 
-// The fold check used for Folded: for surfel i, M = sum_k v_k u_k^T over its eSIG
+// The fold check of Folded for point sets (and of the fold repair; meshes report
+// foldedFaces): for surfel i, M = sum_k v_k u_k^T over its eSIG
 // neighbours k, u_k the offset p_k - p_i in the surfel's tangent plane (basis oriented by
 // its normal) and v_k the offset x_k - x_i in the sphere's tangent plane at x_i (oriented
 // by x_i). det M > 0 where the mapping keeps the orientation; a surfel is folded when
@@ -224,7 +225,8 @@ std::vector<std::uint8_t> foldedSurfels(
 //      drop them). So no pass folds a fan triangle that was not folded. (Stress moves,
 //      step 4's fits, under the same guard gained nothing in eq. 3.3 and left more
 //      folds: the stress prefers the mirrored patch.)
-// A map with no folded surfel is left as it is. Measured (Dense n = 100, faces folded,
+// A map with no surfel folded by that test is left as it is (a mesh's FoldedFraction,
+// from its faces, can differ). Measured (Dense n = 100, faces folded,
 // eq. 3.3): bunny00 20.5 % -> 2.4 %, 0.180 -> 0.226; camel 48.5 -> 13.2 %, 0.170 -> 0.331;
 // armadillo 41.5 -> 4.9 %, 0.196 -> 0.379; homer 43.0 -> 6.7 %, 0.151 -> 0.290: short of
 // 1 % and at a high cost in error, hence off by default.
