@@ -288,6 +288,10 @@ TEST(SphericalMapping, PartnerRoundsLowerTheHeldOutError)
   EXPECT_LT(foldedFaces(faces, unchecked.SphereCoordinates).Folded, faces.FaceCount / 500);
   EXPECT_GT(unchecked.FoldedFraction, 0.0);
   EXPECT_LT(unchecked.FoldedFraction, 0.01);
+  const std::vector<std::uint8_t> onFolded = foldedFaces(faces, unchecked.SphereCoordinates).OnFoldedFace;
+  EXPECT_EQ(unchecked.Folded, onFolded);
+  EXPECT_EQ(unchecked.FoldedFraction,
+    double(std::count(onFolded.begin(), onFolded.end(), std::uint8_t(1))) / double(ellipsoid.size()));
 }
 
 // The weights of steps 3-6 aim at the expectation of eq. 3.3 over its random partners, so

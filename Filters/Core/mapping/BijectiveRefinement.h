@@ -101,7 +101,7 @@ struct BijectiveOptions
   int SmoothingPasses = 3;  // averaging of the moves over mesh neighbours
   double BarrierStart = 0.3;  // mu factor of the first round ...
   double BarrierEnd = 1e-3;   // ... and of the last (geometric in between)
-  double MinimumArea = 2e-6;  // det floor per unit longest edge (safe for callers that round to float: it moves a point by 6e-8)
+  double MinimumArea = 2e-6;  // det floor per unit longest edge (float rounding moves a point by 6e-8)
   std::uint64_t Seed = 0;     // partners
 };
 
