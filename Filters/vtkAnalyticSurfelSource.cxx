@@ -21,7 +21,7 @@ int vtkAnalyticSurfelSource::RequestData(vtkInformation*, vtkInformationVector**
   perturbation.NoiseLevel = this->NoiseLevel;
   perturbation.NormalJitter = this->NormalJitter;
   perturbation.OutlierFraction = this->OutlierFraction;
-  perturbation.Seed = static_cast<std::uint64_t>(this->Seed);
+  perturbation.Seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed));
   surfelkit::SurfelSet surfels;
   try
   {

@@ -43,7 +43,7 @@ public:
    * Noise along the normals in percent of each surfel's radius: 50 shifts by up to r / 2
    * (thesis: 0, 50, 100). Default 0.
    */
-  vtkSetClampMacro(NoiseLevel, double, 0.0, 1000.0);
+  vtkSetMacro(NoiseLevel, double);
   vtkGetMacro(NoiseLevel, double);
   ///@}
 
@@ -51,7 +51,7 @@ public:
   /**
    * Largest tilt of the normals in degrees (thesis: 10). Default 0.
    */
-  vtkSetClampMacro(NormalJitter, double, 0.0, 180.0);
+  vtkSetMacro(NormalJitter, double);
   vtkGetMacro(NormalJitter, double);
   ///@}
 
@@ -59,7 +59,7 @@ public:
   /**
    * Extra outlier surfels as a fraction of the surfel count (0.05 adds 5 %). Default 0.
    */
-  vtkSetClampMacro(OutlierFraction, double, 0.0, 10.0);
+  vtkSetMacro(OutlierFraction, double);
   vtkGetMacro(OutlierFraction, double);
   ///@}
 
@@ -67,7 +67,7 @@ public:
   /**
    * Seed of all random perturbations. Default 0.
    */
-  vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
+  vtkSetMacro(Seed, int);
   vtkGetMacro(Seed, int);
   ///@}
 

@@ -99,12 +99,17 @@ int vtkGeodesicDistanceMatrix::RequestData(
     this->Sampling == DART_THROWING ? surfelkit::ReferenceSampling::DartThrowing : surfelkit::ReferenceSampling::FarthestPoint;
   options.PoissonRadius = this->PoissonRadius;
   options.HistogramRange = this->HistogramRange;
-  options.GraphSurfelLimit = static_cast<std::size_t>(this->GraphSurfelLimit);
+  options.GraphSurfelLimit = static_cast<std::size_t>(this->GraphSurfelLimit); // checked below
   options.Graph.NeighborCount = this->NeighborCount;
   options.LargestComponentOnly = this->LargestComponentOnly;
   try
   {
     vtkSurfelKitConversion::RequireChoice("Sampling", this->Sampling, { "Farthest Point", "Dart Throwing" });
+    if (this->GraphSurfelLimit < 0)
+    {
+      throw surfelkit::Error("GraphSurfelLimit must be 0 (never thin) or a surfel count, got " +
+        std::to_string(this->GraphSurfelLimit));
+    }
     const surfelkit::GdmResult result =
       vtkGDMDescriptorBridge::Compute(input, options, [this](double f) { this->UpdateProgress(0.99 * f); });
     const int m = static_cast<int>(result.ReferenceIds.size());

@@ -89,7 +89,7 @@ public:
    * G_min of dart throwing, in model units; 0 (default) estimates it from the geodesic
    * diameter and M. It shrinks by 10 % per pass until M points fit.
    */
-  vtkSetClampMacro(PoissonRadius, double, 0.0, 1e30);
+  vtkSetMacro(PoissonRadius, double);
   vtkGetMacro(PoissonRadius, double);
   ///@}
 
@@ -107,15 +107,15 @@ public:
    * Larger inputs are thinned on a voxel grid to about this many surfels before the
    * eSIG is built (default 20000; 0 = never).
    */
-  vtkSetClampMacro(GraphSurfelLimit, int, 0, 2000000000);
+  vtkSetMacro(GraphSurfelLimit, int);
   vtkGetMacro(GraphSurfelLimit, int);
   ///@}
 
   ///@{
   /**
-   * k of the eSIG (default 4).
+   * k of the eSIG, 1 to 64 (default 4).
    */
-  vtkSetClampMacro(NeighborCount, int, 1, 64);
+  vtkSetMacro(NeighborCount, int);
   vtkGetMacro(NeighborCount, int);
   ///@}
 

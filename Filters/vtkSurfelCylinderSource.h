@@ -27,7 +27,7 @@ public:
   /**
    * Surfels around each ring, at least 3. Default 122.
    */
-  vtkSetClampMacro(ResolutionAround, int, 3, VTK_INT_MAX);
+  vtkSetMacro(ResolutionAround, int);
   vtkGetMacro(ResolutionAround, int);
   ///@}
 
@@ -35,7 +35,7 @@ public:
   /**
    * Rings along the axis, at least 2. Default 41.
    */
-  vtkSetClampMacro(ResolutionAlong, int, 2, VTK_INT_MAX);
+  vtkSetMacro(ResolutionAlong, int);
   vtkGetMacro(ResolutionAlong, int);
   ///@}
 
@@ -43,7 +43,7 @@ public:
   /**
    * Cylinder diameter. Default 50.
    */
-  vtkSetClampMacro(Diameter, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkSetMacro(Diameter, double);
   vtkGetMacro(Diameter, double);
   ///@}
 
@@ -51,7 +51,7 @@ public:
   /**
    * Cylinder height. Default 50.
    */
-  vtkSetClampMacro(Height, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkSetMacro(Height, double);
   vtkGetMacro(Height, double);
   ///@}
 

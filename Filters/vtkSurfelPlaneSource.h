@@ -34,7 +34,7 @@ public:
   /**
    * Length of the longer side. Default 1.
    */
-  vtkSetClampMacro(Size, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkSetMacro(Size, double);
   vtkGetMacro(Size, double);
   ///@}
 

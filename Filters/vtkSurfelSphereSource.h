@@ -27,7 +27,7 @@ public:
    * Number of subdivisions of the octahedron, 0 to 9. Default 5 (4,098 surfels, the
    * thesis' Table 2.2 sphere); 9 gives 1,048,578.
    */
-  vtkSetClampMacro(SubdivisionLevel, int, 0, 9);
+  vtkSetMacro(SubdivisionLevel, int);
   vtkGetMacro(SubdivisionLevel, int);
   ///@}
 
@@ -35,7 +35,7 @@ public:
   /**
    * Sphere radius. Default 1.
    */
-  vtkSetClampMacro(Radius, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkSetMacro(Radius, double);
   vtkGetMacro(Radius, double);
   ///@}
 

@@ -53,6 +53,13 @@ void vtkSurfelPLYWriter::WriteData()
     this->SetErrorCode(vtkErrorCode::UserError);
     return;
   }
+  if (this->FileType != VTK_ASCII && this->FileType != VTK_BINARY)
+  {
+    vtkErrorMacro(<< "FileType must be " << VTK_ASCII << " (ASCII) or " << VTK_BINARY << " (binary), got "
+                  << this->FileType << ": nothing written to " << this->FileName);
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
   try
   {
     surfelkit::SurfelSet surfels;

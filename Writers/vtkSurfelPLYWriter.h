@@ -41,7 +41,7 @@ public:
    * VTK_ASCII (1) for a text file, VTK_BINARY (2, default) for binary little endian,
    * which is smaller and exact.
    */
-  vtkSetClampMacro(FileType, int, VTK_ASCII, VTK_BINARY);
+  vtkSetMacro(FileType, int);
   vtkGetMacro(FileType, int);
   void SetFileTypeToASCII() { this->SetFileType(VTK_ASCII); }
   void SetFileTypeToBinary() { this->SetFileType(VTK_BINARY); }

@@ -161,4 +161,10 @@ text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, Sampling=-1
 assert "Sampling must be 0 (Farthest Point) or 1 (Dart Throwing), got -1" in text, text
 text = skt.expect_error(lambda: RetrievalScores(Input=pairs).UpdatePipeline())
 assert "ClassificationFile" in text, text
+for name, value, expected in [
+        ("PoissonRadius", -1, "PoissonRadius must be 0 (estimated) or a positive length, got -1"),
+        ("GraphSurfelLimit", -5, "GraphSurfelLimit must be 0 (never thin) or a surfel count, got -5"),
+        ("NeighborCount", 65, "NeighborCount must lie in 1..64, got 65")]:
+    text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, **{name: value}).UpdatePipeline())
+    assert expected in text, (name, text)
 print("test_gdm: ok (near %.4g, far %.4g)" % (near, far))

@@ -168,4 +168,11 @@ expect_in("temporary file", text, "writer into a missing folder")
 if os.path.exists(os.path.dirname(nowhere)):
     raise AssertionError("the writer created the missing folder")
 
+# A FileType other than 1 (ASCII) or 2 (binary) is refused, not clamped, and writes nothing.
+bad_type = os.path.join(OUT, "bad-type.ply")
+text = skt.expect_error(lambda: SurfelPLYWriter(Input=reader, FileName=bad_type, FileType=3).UpdatePipeline())
+expect_in("FileType must be 1 (ASCII) or 2 (binary), got 3", text, "writer FileType")
+if os.path.exists(bad_type):
+    raise AssertionError("the writer wrote a file with a bad FileType")
+
 print("test_io: all checks passed")

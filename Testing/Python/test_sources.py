@@ -114,4 +114,22 @@ assert "fewer than" in text, text
 dup = AppendDatasets(Input=[few, few])
 text = skt.expect_error(lambda: EstimateSurfels(Input=dup, NeighborCount=3, RadiusNeighbor=2).UpdatePipeline())
 assert "same position" in text and "points 0 and 6" in text, text
+# Out-of-range generator properties are refused with the value given, not clamped to a
+# neighbouring valid one (level 12 used to give level 9's million surfels silently).
+for make, expected in [
+        (lambda: SurfelSphere(SubdivisionLevel=12), "subdivision level must be between 0 and 9, got 12"),
+        (lambda: SurfelSphere(Radius=0), "radius must be a positive finite number, got 0"),
+        (lambda: SurfelSphere(NoiseLevel=-5), "NoiseLevel must be a non-negative percentage, got -5"),
+        (lambda: SurfelSphere(NormalJitter=200), "NormalJitter must be between 0 and 180 degrees, got 200"),
+        (lambda: SurfelPlane(OutlierFraction=-0.5), "OutlierFraction must be a non-negative fraction, got -0.5"),
+        (lambda: SurfelPlane(Size=-1), "size must be a positive finite number, got -1"),
+        (lambda: SurfelCylinder(ResolutionAround=2), "at least 3 samples around"),
+        (lambda: SurfelCylinder(Height=0), "height must be a positive finite number, got 0")]:
+    text = skt.expect_error(lambda: make().UpdatePipeline())
+    assert expected in text, (expected, text)
+# A negative Seed is a seed like any other (its 32-bit pattern, as in the other filters).
+_, negative, _, _ = surfels(SurfelSphere(SubdivisionLevel=3, NoiseLevel=50, Seed=-1))
+_, zero, _, _ = surfels(SurfelSphere(SubdivisionLevel=3, NoiseLevel=50, Seed=0))
+_, again, _, _ = surfels(SurfelSphere(SubdivisionLevel=3, NoiseLevel=50, Seed=-1))
+assert np.array_equal(negative, again) and not np.array_equal(negative, zero)
 print("test_sources: ok")

@@ -39,6 +39,11 @@ void checkOptions(const GdmOptions& o)
   {
     throw Error(std::string(Who) + ": HistogramRange must be a positive number.");
   }
+  if (!(o.PoissonRadius >= 0) || !std::isfinite(o.PoissonRadius))
+  {
+    throw Error(std::string(Who) + ": PoissonRadius must be 0 (estimated) or a positive length, got " +
+      std::to_string(o.PoissonRadius) + ".");
+  }
 }
 
 // The surfels of the largest connected component of the graph, with their input ids.
