@@ -6,6 +6,7 @@
 #include "common/Error.h"
 #include "common/Validate.h"
 #include "geodesics/GeodesicSolver.h"
+#include "graph/SurfelGraph.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -176,6 +177,11 @@ int vtkEnergyGeodesic::RequestData(
     // The eSIG, kd-tree and MLS surface depend only on the input and the options,
     // which are fixed during this update: build them once for all pairs.
     surfelkit::GeodesicSolver solver(surfels.View, options);
+    const std::string orientation = surfelkit::normalOrientationWarning(solver.graph());
+    if (!orientation.empty())
+    {
+      vtkWarningMacro(<< orientation);
+    }
     const double setupShare = 0.1;
     this->UpdateProgress(setupShare);
 

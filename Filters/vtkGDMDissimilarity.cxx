@@ -27,8 +27,9 @@ namespace
 const char* const Who = "GDM Dissimilarity";
 
 // The descriptor of a port's data: a descriptor table as it is, a surfel set or mesh
-// described with the given options.
-surfelkit::GdmDescriptor describe(vtkDataObject* data, const surfelkit::GdmOptions& options, const char* port)
+// described with the given options (the filter reports warnings).
+surfelkit::GdmDescriptor describe(
+  vtkAlgorithm* filter, vtkDataObject* data, const surfelkit::GdmOptions& options, const char* port)
 {
   if (!data)
   {
@@ -38,7 +39,12 @@ surfelkit::GdmDescriptor describe(vtkDataObject* data, const surfelkit::GdmOptio
   {
     return vtkGDMDescriptorBridge::FromTable(table);
   }
-  return vtkGDMDescriptorBridge::Compute(data, options).Descriptor;
+  surfelkit::GdmResult result = vtkGDMDescriptorBridge::Compute(data, options);
+  if (!result.NormalOrientationWarning.empty())
+  {
+    vtkWarningWithObjectMacro(filter, << port << " input: " << result.NormalOrientationWarning);
+  }
+  return std::move(result.Descriptor);
 }
 
 void fillMatching(const surfelkit::GdmMatch& match, vtkTable* table)
@@ -106,9 +112,9 @@ int vtkGDMDissimilarity::RequestData(
     dissimilarity->SetName("Dissimilarity");
     if (!this->DatabaseDirectory || !*this->DatabaseDirectory)
     {
-      const surfelkit::GdmDescriptor a = describe(input, options, "Input");
+      const surfelkit::GdmDescriptor a = describe(this, input, options, "Input");
       this->UpdateProgress(0.45);
-      const surfelkit::GdmDescriptor b = describe(source, options, "Source");
+      const surfelkit::GdmDescriptor b = describe(this, source, options, "Source");
       this->UpdateProgress(0.9);
       const surfelkit::GdmMatch match = surfelkit::matchGdmDescriptors(a, b, distance);
       dissimilarity->InsertNextValue(match.Dissimilarity);
@@ -149,7 +155,7 @@ int vtkGDMDissimilarity::RequestData(
         options.ReferenceCount = first.ReferenceCount;
         options.BinCount = first.BinCount;
         options.HistogramRange = first.HistogramRange;
-        const surfelkit::GdmDescriptor query = describe(input, options, "Input");
+        const surfelkit::GdmDescriptor query = describe(this, input, options, "Input");
         this->UpdateProgress(0.5);
         const std::vector<surfelkit::RankedModel> ranked = surfelkit::rankDatabase(query, db, distance);
         vtkNew<vtkIntArray> rank;

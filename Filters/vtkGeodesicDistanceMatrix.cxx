@@ -112,6 +112,10 @@ int vtkGeodesicDistanceMatrix::RequestData(
     }
     const surfelkit::GdmResult result =
       vtkGDMDescriptorBridge::Compute(input, options, [this](double f) { this->UpdateProgress(0.99 * f); });
+    if (!result.NormalOrientationWarning.empty())
+    {
+      vtkWarningMacro(<< result.NormalOrientationWarning);
+    }
     const int m = static_cast<int>(result.ReferenceIds.size());
 
     vtkNew<vtkPoints> refPoints;

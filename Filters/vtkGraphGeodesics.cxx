@@ -111,6 +111,11 @@ int vtkGraphGeodesics::RequestData(
         surfelkit::requireRadii(surfels.View, "the input", hint);
         this->Graph = std::make_unique<surfelkit::SurfelGraph>(surfelkit::SurfelGraph::build(
           surfels.View, {}, [this](double f) { this->UpdateProgress(0.5 * f); }));
+        const std::string orientation = surfelkit::normalOrientationWarning(*this->Graph);
+        if (!orientation.empty())
+        {
+          vtkWarningMacro(<< orientation); // once per graph, which is kept while the input lasts
+        }
       }
       this->Search = std::make_unique<surfelkit::PointToPointSearch>(*this->Graph);
       this->GraphInput = input;

@@ -94,6 +94,10 @@ int vtkSphericalMapping::RequestData(
     return 0;
   }
 
+  if (!result.NormalOrientationWarning.empty())
+  {
+    vtkWarningMacro(<< result.NormalOrientationWarning);
+  }
   auto coordinates =
     vtkSurfelKitConversion::NewPointArray<vtkDoubleArray>("SphereCoordinates", 3, result.SphereCoordinates);
   auto error = vtkSurfelKitConversion::NewPointArray<vtkFloatArray>("MappingError", 1, result.MappingError);

@@ -78,6 +78,11 @@ int vtkSurfelGraph::RequestData(vtkInformation*, vtkInformationVector** inputVec
       vtkWarningMacro(<< "The graph has " << graph.componentCount()
                       << " connected components: no geodesic joins surfels of different components.");
     }
+    const std::string orientation = surfelkit::normalOrientationWarning(graph);
+    if (!orientation.empty())
+    {
+      vtkWarningMacro(<< orientation);
+    }
   }
   catch (const surfelkit::Error& error)
   {

@@ -92,6 +92,17 @@ text = skt.expect_error(lambda: GraphGeodesics(Input=ExtractSurface(Input=two), 
                                                TargetId=half + 3).UpdatePipeline())
 assert "not reachable" in text, text
 
+# Half the normals turned inward (a pseudo-random pattern): the filters that build the
+# eSIG say so, and say it for no consistent input.
+flipped = Calculator(Input=sphere, ResultNormals=1, ResultArrayName="Normals",
+                     Function="Normals*sign(sin(997*coordsX+991*coordsY+983*coordsZ))")
+for make in (lambda source: SurfelGraph(Input=source),
+             lambda source: GraphGeodesics(Input=source, SourceIds=[0]),
+             lambda source: EnergyGeodesic(Input=source, StartId=0, EndId=1)):
+    text = skt.messages(lambda: make(flipped).UpdatePipeline())
+    assert "The normals look inconsistently oriented" in text, text
+    assert "inconsistently" not in skt.messages(lambda: make(sphere).UpdatePipeline())
+
 # Surfels show as disks of their own radius; outputs without radii (the path) do not.
 shown = Show(sphere)
 assert shown.Representation == "Point Gaussian", shown.Representation

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -341,6 +342,62 @@ TEST(SurfelGraph, FromEdgesKeepsExactlyThoseEdges)
   EXPECT_EQ(edgesOf(g), (std::set<Edge>{ { 0, 1 }, { 2, 3 } }));
   EXPECT_EQ(g.componentCount(), 2u);
   EXPECT_THROW(SurfelGraph::fromEdges(s.view(), { 0, 4 }), surfelkit::Error);
+}
+
+TEST(SurfelGraph, FlippedNormalsAreCountedAndReported)
+{
+  // A 20 x 20 grid of spacing 1: spheres of influence of radius 1 inside, so an interior
+  // surfel meets the 12 others within 2 (4 at 1, 4 at sqrt 2, 4 at 2).
+  std::vector<std::array<float, 3>> points;
+  for (int i = 0; i < 20; ++i)
+  {
+    for (int j = 0; j < 20; ++j)
+    {
+      points.push_back({ float(i), float(j), 0.f });
+    }
+  }
+  SurfelSet s = flatSet(points, 0.8f);
+  auto g = SurfelGraph::build(s.view());
+  EXPECT_EQ(g.oppositeSideBySidePairs(), 0u);
+  EXPECT_GT(g.meetingPairs(), 6u * 300); // each pair once
+  EXPECT_EQ(surfelkit::normalOrientationWarning(g), "");
+
+  const std::size_t centre = 10 * 20 + 10;
+  s.normals[3 * centre + 2] = -1.f;
+  g = SurfelGraph::build(s.view());
+  EXPECT_EQ(g.oppositeSideBySidePairs(), 12u);
+  EXPECT_EQ(surfelkit::normalOrientationWarning(g), ""); // one surfel in 400 is no pattern
+
+  for (std::size_t k = 0; k < s.size(); ++k)
+  {
+    s.normals[3 * k + 2] = (k / 20 + k % 20) % 2 ? -1.f : 1.f; // a checkerboard
+  }
+  g = SurfelGraph::build(s.view());
+  EXPECT_GT(g.oppositeSideBySidePairs(), g.meetingPairs() / 3);
+  const std::string warning = surfelkit::normalOrientationWarning(g);
+  EXPECT_NE(warning.find("inconsistently oriented: " + std::to_string(g.oppositeSideBySidePairs()) + " of " +
+              std::to_string(g.meetingPairs())),
+    std::string::npos)
+    << warning;
+
+  // The two sides of a plate half a spacing thick, back to back and facing each other,
+  // are no flipped normals, though their chords lie within 30 degrees of both planes.
+  for (const float outward : { 1.f, -1.f })
+  {
+    SurfelSet plate;
+    for (int side = 0; side < 2; ++side)
+    {
+      for (const auto& p : points)
+      {
+        plate.points.insert(plate.points.end(), { p[0], p[1], side * 0.5f });
+        plate.normals.insert(plate.normals.end(), { 0.f, 0.f, (side ? 1.f : -1.f) * outward });
+        plate.radii.push_back(0.8f);
+      }
+    }
+    g = SurfelGraph::build(plate.view());
+    EXPECT_EQ(g.componentCount(), 2u);
+    EXPECT_EQ(g.oppositeSideBySidePairs(), 0u) << "outward " << outward;
+  }
 }
 
 TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)

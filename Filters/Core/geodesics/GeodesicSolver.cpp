@@ -544,6 +544,11 @@ bool GeodesicSolver::noiseAveraged() const
   return P->Averaging != nullptr;
 }
 
+const SurfelGraph& GeodesicSolver::graph() const
+{
+  return P->Graph;
+}
+
 GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
 {
   const SurfelView& s = P->Surfels;

@@ -22,6 +22,8 @@
 
 namespace surfelkit
 {
+class SurfelGraph;
+
 enum class SurfaceModel
 {
   Surfels, // distance to the nearest surfel disk
@@ -105,6 +107,9 @@ public:
   // NoiseThreshold < 0) and whether the disks were noise-averaged.
   double noiseLevel() const;
   bool noiseAveraged() const;
+
+  // The eSIG it built (for its diagnostics, e.g. normalOrientationWarning).
+  const SurfelGraph& graph() const;
 
 private:
   struct Impl;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -224,9 +225,20 @@ SurfelGraph SurfelGraph::build(
     const double sinLimit = sinHalf * cosMargin + cosHalf * sinMargin;
     return along * along > sinLimit * sinLimit * mean2;
   };
+  // Pairs whose spheres meet, and among them the ones side by side on one sheet with
+  // opposite normals: normals more than 150 degrees apart, and the chord within 30
+  // degrees of both tangent planes. Two sheets of a thin plate, back to back or facing
+  // each other, pass that too when the plate is thinner than the spacing; they are told
+  // apart by each surfel lying off the other's plane (more than 10 degrees), on the side
+  // its normal says is the plate's inside (back to back) or the gap (facing), so that the
+  // two offsets along the normals have opposite signs. A flipped normal on one curved
+  // sheet gives offsets of the same sign, noise either sign.
+  const double cosOpposite = std::cos(150.0 * M_PI / 180.0), sinInPlane = std::sin(30.0 * M_PI / 180.0), sinPlate = std::sin(10.0 * M_PI / 180.0);
+  std::vector<std::array<std::size_t, 2>> pairCounts(workerCount(n), { 0, 0 });
   std::vector<std::vector<Candidate>> perThread(workerCount(n));
   parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned t) {
     auto& out = perThread[t];
+    auto& counts = pairCounts[t];
     out.reserve((e - b) * 8);
     for (std::size_t i = b; i < e; ++i)
     {
@@ -243,11 +255,27 @@ SurfelGraph SurfelGraph::build(
         {
           return;
         }
+        ++counts[0];
         if (opt.UseNormals)
         {
           const float* a = &normals[3 * i];
           const float* c = &normals[3 * std::size_t(j)];
           const double cosNormals = a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
+          if (cosNormals < cosOpposite)
+          {
+            const float* pj = &g.Points[3 * std::size_t(j)];
+            double alongA = 0, alongC = 0;
+            for (int d = 0; d < 3; ++d)
+            {
+              const double step = double(pj[d]) - pi[d];
+              alongA += a[d] * step;
+              alongC += c[d] * step;
+            }
+            const double limit2 = sinInPlane * sinInPlane * double(d2);
+            const double plate2 = sinPlate * sinPlate * double(d2);
+            const bool plate = alongA * alongC < 0 && alongA * alongA > plate2 && alongC * alongC > plate2;
+            counts[1] += alongA * alongA <= limit2 && alongC * alongC <= limit2 && !plate;
+          }
           if (cosNormals < cosMax || (checkTilt && tooTilted(a, c, cosNormals, pi, &g.Points[3 * std::size_t(j)])))
           {
             return;
@@ -258,6 +286,11 @@ SurfelGraph SurfelGraph::build(
     }
   });
   report(0.7);
+  for (const auto& counts : pairCounts)
+  {
+    g.MeetingPairs += counts[0];
+    g.OppositeSideBySidePairs += counts[1];
+  }
 
   std::vector<Index> offsets, targets;
   std::vector<float> lengths;
@@ -308,6 +341,21 @@ SurfelGraph SurfelGraph::build(
   g.finish(std::move(offsets), std::move(targets), shortest, longest);
   report(1.0);
   return g;
+}
+
+std::string normalOrientationWarning(const SurfelGraph& graph)
+{
+  const std::size_t opposite = graph.oppositeSideBySidePairs(), pairs = graph.meetingPairs();
+  if (opposite * 50 <= pairs)
+  {
+    return {};
+  }
+  char share[32];
+  std::snprintf(share, sizeof share, "%.1f", 100.0 * double(opposite) / double(pairs));
+  return "The normals look inconsistently oriented: " + std::to_string(opposite) + " of " + std::to_string(pairs) +
+    " neighbouring surfel pairs (" + share + " %, consistent input stays under 1 %) lie side by side with opposite "
+    "normals. The surfel graph drops those pairs, so geodesics detour or cannot cross; orient the normals "
+    "consistently ('Estimate Surfels' recomputes and orients them).";
 }
 
 SurfelGraph SurfelGraph::fromEdges(const SurfelView& s, const std::vector<std::uint32_t>& ends)

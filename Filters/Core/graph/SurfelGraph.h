@@ -30,6 +30,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace surfelkit
@@ -65,6 +66,14 @@ public:
 
   // Connected components (computed once at build time).
   std::size_t componentCount() const { return ComponentCount; }
+
+  // Of build()'s candidate pairs (spheres of influence meet; meetingPairs), those lying
+  // side by side within both tangent planes with normals over 150 degrees apart, and not
+  // the two sides of a thin plate (SurfelGraph.cpp says how they differ): the trace of
+  // inconsistently oriented normals, whose edges the normal test drops.
+  // Both 0 for fromEdges(); the second also when UseNormals is off.
+  std::size_t meetingPairs() const { return MeetingPairs; }
+  std::size_t oppositeSideBySidePairs() const { return OppositeSideBySidePairs; }
 
   // Calls visit(i, j, length) once per undirected edge, i < j, in input ids.
   template <class Visit>
@@ -116,6 +125,17 @@ private:
   std::vector<Index> Targets;    // both directions of every edge
   std::vector<Index> Component;  // internal -> component id
   std::size_t ComponentCount = 0;
+  std::size_t MeetingPairs = 0, OppositeSideBySidePairs = 0;
   float ShortestEdge = 0, LongestEdge = 0;
 };
+
+// What to tell the user when the graph's input looks inconsistently oriented: more than
+// 2 % of its candidate pairs are oppositeSideBySidePairs. Otherwise empty. Measured on
+// consistent input, the share stays under 0.8 % (libcgal-demo's man.off at its vertices
+// 0.74 %, camel 0.39 %, surfelized cow 0.33 %; noisy analytic surfaces and two sheets
+// half a spacing apart 0). With 5 % of the normals flipped at random it is 2.5-8 %, and
+// with half of them flipped 14-50 %. (With 1 % flipped it is 0.6-1.8 %, but the graph
+// then falls into dozens of components, which the filters report.) Such input splits
+// the graph or makes its paths detour, since the normal test drops the flipped pairs.
+std::string normalOrientationWarning(const SurfelGraph& graph);
 } // namespace surfelkit

@@ -1518,10 +1518,13 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       "start and its orientation guard work on triangles, and a point set has none. Switch Bijective off for point sets.");
   }
   const SurfelGraph graph = SurfelGraph::build(surfels, o.Graph, report(0.0, 0.05));
+  result.NormalOrientationWarning = normalOrientationWarning(graph);
   if (graph.componentCount() != 1)
   {
+    const std::string& orientation = result.NormalOrientationWarning;
     throw Error(std::string(Who) + ": the eSIG of the surfels has " + std::to_string(graph.componentCount()) +
-      " connected components; spherical mapping needs one closed genus-0 surface (map each piece apart).");
+      " connected components; spherical mapping needs one closed genus-0 surface (map each piece apart)." +
+      (orientation.empty() ? "" : " " + orientation));
   }
   // The boundary-gap test is for point sets; a mesh that passed the exact check above is
   // closed, and thin or sharp parts of it can show gaps (39 of 17,495 surfels of

@@ -189,6 +189,7 @@ struct SphericalMappingResult
   std::size_t PatchesReflected = 0;  // mirrored patches it turned back
   bool Bijective = false;            // the bijective mode ran
   std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way (crushed ones; camel 6 of 19,536)
+  std::string NormalOrientationWarning; // normalOrientationWarning of the eSIG (empty: none)
   std::size_t BijectiveJointAttempts = 0; // bijective mode: guarded joint-move attempts, all rounds
   std::size_t BijectiveCrushedVisits = 0; // bijective mode: vertices given crushed sweeps, summed over the rounds
   // Wall-clock seconds per stage, in order ("graph", "distances", "steps1and2", ...).

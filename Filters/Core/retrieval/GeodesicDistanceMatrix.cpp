@@ -250,14 +250,17 @@ GdmResult computeGeodesicDistanceMatrix(
       std::to_string(working.count) + " surfels left after thinning; raise GraphSurfelLimit.");
   }
   SurfelGraph graph = SurfelGraph::build(working, options.Graph);
+  result.NormalOrientationWarning = normalOrientationWarning(graph);
   if (graph.componentCount() > 1)
   {
     if (!options.LargestComponentOnly)
     {
+      const std::string& orientation = result.NormalOrientationWarning;
       throw Error(std::string(Who) + ": the surfel graph (eSIG) of the input has " +
         std::to_string(graph.componentCount()) +
         " connected components, so some geodesic distances are undefined; turn on LargestComponentOnly "
-        "or fill the gaps (larger radii or NeighborCount).");
+        "or fill the gaps (larger radii or NeighborCount)." +
+        (orientation.empty() ? "" : " " + orientation));
     }
     std::vector<std::uint32_t> componentIds;
     kept = largestComponent(working, graph, componentIds);

@@ -64,6 +64,7 @@ struct GdmResult
   std::vector<double> Matrix;              // M * M normalised GDM (entries sum to 1)
   GdmDescriptor Descriptor;
   std::size_t SurfelsUsed = 0;             // graph vertices (after thinning / component cut)
+  std::string NormalOrientationWarning;    // normalOrientationWarning of the eSIG (empty: none)
 };
 
 // The whole pipeline on one surfel set (points, normals, radii required). Throws
