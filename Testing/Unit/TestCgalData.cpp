@@ -6,15 +6,19 @@
 #include "io/OffIO.h"
 #include "io/PlyIO.h"
 #include "io/PwnIO.h"
+#include "surfelize/SurfelQuality.h"
+#include "surfelize/Surfelizer.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -125,5 +129,38 @@ TEST(CgalData, SamePointsInDifferentFormats)
       worst = std::max(worst, std::abs(double(a.points[i]) - double(b.points[i])));
     }
     EXPECT_LT(worst, 1e-5);
+  }
+}
+
+TEST(CgalData, SurfelizedMeshesPutNoTwoSurfelsOnOnePoint)
+{
+  // The eSIG refuses two surfels at one point. On elephant at 100,000 surfels, two rows
+  // meeting on a corner's bisector (depths a few 1e-6 apart) gave two each time; the
+  // coverage must stay whole without them.
+  const std::string root = cgalData();
+  if (root.empty())
+  {
+    GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
+  }
+  for (const char* name : { "elephant", "camel", "bull" })
+  {
+    const SurfelSet mesh = readOff(root + "/meshes/" + name + ".off");
+    SurfelizeOptions options;
+    options.UseTargetCount = true;
+    options.TargetCount = 100000;
+    const SurfelizeResult result = surfelize(meshView(mesh), options);
+    std::set<std::array<float, 3>> seen;
+    std::size_t repeated = 0;
+    for (std::size_t i = 0; i < result.surfels.size(); ++i)
+    {
+      const float* p = result.surfels.points.data() + 3 * i;
+      repeated += !seen.insert({ p[0], p[1], p[2] }).second;
+    }
+    EXPECT_EQ(repeated, 0u) << name;
+    QualityOptions quality;
+    quality.Samples = 20000;
+    quality.FeatureSamples = 5000;
+    EXPECT_EQ(measureQuality(prepareMesh(meshView(mesh), options.CreaseAngle), result.surfels, quality).coverage, 1.0)
+      << name;
   }
 }
