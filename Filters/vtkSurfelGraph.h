@@ -13,7 +13,11 @@
  * The output keeps the input points and point arrays and replaces the cells by one line
  * per edge, with the cell array `EdgeLength`. Field data `VertexCount`, `EdgeCount` and
  * `ComponentCount` describe the graph; more than one component means geodesics between
- * components do not exist (a warning says so).
+ * components do not exist (a warning says so). The normal test needs consistently
+ * oriented normals: when more than 2 % of the surfel pairs whose spheres meet lie side by
+ * side with opposite normals, a warning says the normals look flipped (consistent input
+ * measures under 1 %; see surfelkit::normalOrientationWarning). The filters that build
+ * the graph inside (Graph Geodesics, Energy Geodesic, Spherical Mapping, GDM) warn alike.
  *
  * Input: a surfel set (points with `Normals` and `Radius` point arrays, as made by the
  * SurfelKit readers, sources or vtkEstimateSurfels).

@@ -10,7 +10,10 @@
         than the maximum normal angle; every surfel then drops its edges longer than
         Q3 + f * IQR of its own edge lengths. The output shows the graph as lines with the
         cell array EdgeLength, and field data VertexCount, EdgeCount and ComponentCount.
-        Feed it to Graph Geodesics to compute distances on exactly this graph.
+        Feed it to Graph Geodesics to compute distances on exactly this graph. The normal
+        test needs consistently oriented normals: when more than 2 % of the neighbouring
+        pairs lie side by side with opposite normals, a warning says the normals look
+        flipped (Estimate Surfels recomputes and orients them).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
