@@ -448,4 +448,33 @@ TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)
   SurfelGraphOptions many;
   many.NeighborCount = 65;
   EXPECT_NE(message(s, many).find("NeighborCount must lie in 1..64, got 65"), std::string::npos);
+
+  // Scales whose squared distances leave single precision: refused with the extent,
+  // not a graph that lost edges (x 1e20) or "duplicates" (x 1e-25).
+  for (const float scale : { 1e20f, 1e-25f })
+  {
+    bad = s;
+    for (float& x : bad.points)
+    {
+      x *= scale;
+    }
+    for (float& r : bad.radii)
+    {
+      r *= scale;
+    }
+    EXPECT_NE(message(bad).find("bounding-box diagonal of 5e"), std::string::npos) << message(bad);
+  }
+  for (const float scale : { 1e16f, 1e-16f })
+  {
+    bad = s;
+    for (float& x : bad.points)
+    {
+      x *= scale;
+    }
+    for (float& r : bad.radii)
+    {
+      r *= scale;
+    }
+    EXPECT_EQ(SurfelGraph::build(bad.view()).edgeCount(), SurfelGraph::build(s.view()).edgeCount()) << scale;
+  }
 }

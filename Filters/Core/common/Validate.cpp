@@ -3,7 +3,9 @@
 
 #include "Error.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace surfelkit
 {
@@ -13,12 +15,25 @@ void requirePoints(const SurfelView& s, const std::string& who)
   {
     throw Error(who + ": the input has no points.");
   }
+  double low[3] = { s.points[0], s.points[1], s.points[2] }, high[3] = { low[0], low[1], low[2] };
   for (std::size_t i = 0; i < 3 * s.count; ++i)
   {
     if (!std::isfinite(s.points[i]))
     {
       throw Error(who + ": point " + std::to_string(i / 3) + " has a NaN or infinite coordinate.");
     }
+    low[i % 3] = std::min(low[i % 3], double(s.points[i]));
+    high[i % 3] = std::max(high[i % 3], double(s.points[i]));
+  }
+  const double diagonal = std::sqrt((high[0] - low[0]) * (high[0] - low[0]) + (high[1] - low[1]) * (high[1] - low[1]) +
+    (high[2] - low[2]) * (high[2] - low[2]));
+  if (diagonal > 1e18 || (diagonal > 0.0 && diagonal < 1e-18))
+  {
+    char size[32];
+    std::snprintf(size, sizeof size, "%.3g", diagonal);
+    throw Error(who + ": the points span a bounding-box diagonal of " + size +
+      ", outside 1e-18 .. 1e18, where squared distances in single precision overflow or underflow; "
+      "rescale the input (a Transform filter).");
   }
 }
 

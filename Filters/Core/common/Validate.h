@@ -8,7 +8,11 @@
 
 namespace surfelkit
 {
-// Non-empty and every coordinate finite.
+// Non-empty, every coordinate finite, and a bounding-box diagonal of 0 or within
+// [1e-18, 1e18]: the kd-trees and the surfel graph compare squared distances in single
+// precision, which overflow or underflow beyond that (measured on a scaled sphere: at
+// 1e20 the eSIG silently lost 60 % of its edges, at 1e-25 it called neighbours
+// duplicates).
 void requirePoints(const SurfelView& surfels, const std::string& who);
 
 // Normals present, finite and of non-zero length. hint names a filter that makes them.
