@@ -451,30 +451,24 @@ TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)
 
   // Scales whose squared distances leave single precision: refused with the extent,
   // not a graph that lost edges (x 1e20) or "duplicates" (x 1e-25).
-  for (const float scale : { 1e20f, 1e-25f })
-  {
-    bad = s;
-    for (float& x : bad.points)
+  auto scaled = [&](float scale) {
+    SurfelSet out = s;
+    for (float& x : out.points)
     {
       x *= scale;
     }
-    for (float& r : bad.radii)
+    for (float& r : out.radii)
     {
       r *= scale;
     }
-    EXPECT_NE(message(bad).find("bounding-box diagonal of 5e"), std::string::npos) << message(bad);
+    return out;
+  };
+  for (const float scale : { 1e20f, 1e-25f })
+  {
+    EXPECT_NE(message(scaled(scale)).find("bounding-box diagonal of 5e"), std::string::npos) << message(scaled(scale));
   }
   for (const float scale : { 1e16f, 1e-16f })
   {
-    bad = s;
-    for (float& x : bad.points)
-    {
-      x *= scale;
-    }
-    for (float& r : bad.radii)
-    {
-      r *= scale;
-    }
-    EXPECT_EQ(SurfelGraph::build(bad.view()).edgeCount(), SurfelGraph::build(s.view()).edgeCount()) << scale;
+    EXPECT_EQ(SurfelGraph::build(scaled(scale).view()).edgeCount(), SurfelGraph::build(s.view()).edgeCount()) << scale;
   }
 }
