@@ -233,7 +233,8 @@ SurfelGraph SurfelGraph::build(
   // its normal says is the plate's inside (back to back) or the gap (facing), so that the
   // two offsets along the normals have opposite signs. A flipped normal on one curved
   // sheet gives offsets of the same sign, noise either sign.
-  const double cosOpposite = std::cos(150.0 * M_PI / 180.0), sinInPlane = std::sin(30.0 * M_PI / 180.0), sinPlate = std::sin(10.0 * M_PI / 180.0);
+  const double cosOpposite = std::cos(150.0 * M_PI / 180.0), sinInPlane = std::sin(30.0 * M_PI / 180.0),
+               sinPlate = std::sin(10.0 * M_PI / 180.0);
   std::vector<std::array<std::size_t, 2>> pairCounts(workerCount(n), { 0, 0 });
   std::vector<std::vector<Candidate>> perThread(workerCount(n));
   parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned t) {

@@ -69,15 +69,18 @@ void checkPerturbation(const SurfacePerturbation& p, const char* who)
 {
   if (!(p.NoiseLevel >= 0.0) || !std::isfinite(p.NoiseLevel))
   {
-    throw Error(std::string(who) + ": NoiseLevel must be a non-negative percentage, got " + std::to_string(p.NoiseLevel) + ".");
+    throw Error(
+      std::string(who) + ": NoiseLevel must be a non-negative percentage, got " + std::to_string(p.NoiseLevel) + ".");
   }
   if (!(p.NormalJitter >= 0.0 && p.NormalJitter <= 180.0))
   {
-    throw Error(std::string(who) + ": NormalJitter must be between 0 and 180 degrees, got " + std::to_string(p.NormalJitter) + ".");
+    throw Error(
+      std::string(who) + ": NormalJitter must be between 0 and 180 degrees, got " + std::to_string(p.NormalJitter) + ".");
   }
   if (!(p.OutlierFraction >= 0.0) || !std::isfinite(p.OutlierFraction))
   {
-    throw Error(std::string(who) + ": OutlierFraction must be a non-negative fraction, got " + std::to_string(p.OutlierFraction) + ".");
+    throw Error(
+      std::string(who) + ": OutlierFraction must be a non-negative fraction, got " + std::to_string(p.OutlierFraction) + ".");
   }
 }
 
