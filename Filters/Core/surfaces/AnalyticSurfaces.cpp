@@ -75,12 +75,14 @@ void checkPerturbation(const SurfacePerturbation& p, const char* who)
   if (!(p.NormalJitter >= 0.0 && p.NormalJitter <= 180.0))
   {
     throw Error(
-      std::string(who) + ": NormalJitter must be between 0 and 180 degrees, got " + std::to_string(p.NormalJitter) + ".");
+      std::string(who) + ": NormalJitter must be between 0 and 180 degrees, got " +
+      std::to_string(p.NormalJitter) + ".");
   }
   if (!(p.OutlierFraction >= 0.0) || !std::isfinite(p.OutlierFraction))
   {
     throw Error(
-      std::string(who) + ": OutlierFraction must be a non-negative fraction, got " + std::to_string(p.OutlierFraction) + ".");
+      std::string(who) + ": OutlierFraction must be a non-negative fraction, got " +
+      std::to_string(p.OutlierFraction) + ".");
   }
 }
 
