@@ -11,6 +11,17 @@ if (SURFELKIT_BUILD_TESTING)
       COMMAND "${SURFELKIT_X_LAUNCHER}" "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering "${example}"
               --plugin "$<TARGET_FILE:SurfelKit>" --output "${CMAKE_BINARY_DIR}/Testing/Temporary/${example_name}.png")
     set_tests_properties("Example.${example_name}" PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_display)
+    # An example with a baseline picture is an image regression test too: its output is
+    # compared as VTK's C++ image tests compare theirs.
+    set(baseline "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${example_name}.png")
+    if (EXISTS "${baseline}")
+      set_tests_properties("Example.${example_name}" PROPERTIES FIXTURES_SETUP "picture_${example_name}")
+      add_test(NAME "Example.${example_name}.image"
+        COMMAND "${SURFELKIT_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Testing/Python/compare_image.py"
+                "${CMAKE_BINARY_DIR}/Testing/Temporary/${example_name}.png" "${baseline}")
+      set_tests_properties("Example.${example_name}.image" PROPERTIES TIMEOUT 120
+        FIXTURES_REQUIRED "picture_${example_name}")
+    endif ()
   endforeach ()
 
   # surfelize_folder.py on a folder of three small meshes in three formats: the OFF
