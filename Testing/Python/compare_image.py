@@ -20,6 +20,8 @@ parser.add_argument("baseline")
 parser.add_argument("--threshold", type=float, default=10.0, help="vtkTesting threshold (default 10)")
 parser.add_argument("--temp", help="folder for the difference image")
 args = parser.parse_args()
+# vtkTesting reads a relative baseline path below VTK's data root.
+args.image, args.baseline = os.path.abspath(args.image), os.path.abspath(args.baseline)
 
 for path, what in ((args.image, "rendered image"), (args.baseline, "baseline")):
     if not os.path.isfile(path):
@@ -30,7 +32,7 @@ reader = vtkPNGReader()
 reader.SetFileName(args.image)
 reader.Update()
 testing = vtkTesting()
-for flag, value in (("-V", args.baseline), ("-T", args.temp or os.path.dirname(os.path.abspath(args.image)))):
+for flag, value in (("-V", args.baseline), ("-T", args.temp or os.path.dirname(args.image))):
     testing.AddArgument(flag)
     testing.AddArgument(value)
 result = testing.RegressionTest(reader, args.threshold)
