@@ -22,6 +22,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,17 @@ int vtkSphericalMapping::RequestData(
   auto coordinates =
     vtkSurfelKitConversion::NewPointArray<vtkDoubleArray>("SphereCoordinates", 3, result.SphereCoordinates);
   auto error = vtkSurfelKitConversion::NewPointArray<vtkFloatArray>("MappingError", 1, result.MappingError);
+  auto folded = vtkSurfelKitConversion::NewPointArray<vtkUnsignedCharArray>("Folded", 1, result.Folded);
+  if (result.FoldedFraction > 0.01)
+  {
+    // The figure is the bar for smooth closed models; a folded map cannot be
+    // resampled on the sphere as it stands (compression), so the user hears of it.
+    char percent[32];
+    std::snprintf(percent, sizeof percent, "%.1f", 100.0 * result.FoldedFraction);
+    vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them). The stress optimum folds elongated "
+                       "parts (limbs, ears, spheroids from an axis ratio of about 3); for a fold-free map of a "
+                       "mesh, turn Bijective on.");
+  }
   vtkNew<vtkIdTypeArray> references;
   references->SetName("ReferenceIds");
   for (std::uint32_t id : result.References)
@@ -112,6 +124,7 @@ int vtkSphericalMapping::RequestData(
     out->ShallowCopy(input);
     out->GetPointData()->AddArray(coordinates);
     out->GetPointData()->AddArray(error);
+    out->GetPointData()->AddArray(folded);
     addFieldValue(out, "RMSMappingError", result.RMSMappingError);
     addFieldValue(out, "Stress", result.Stress);
     addFieldValue(out, "FoldedFraction", result.FoldedFraction);

@@ -18,9 +18,10 @@
  * the interpolation of step 2 as the answer.
  *
  * Output port 0: the input with the point arrays `SphereCoordinates` (3 components, unit
- * vectors, double: the faces of a fold-free map can be too small for float) and
+ * vectors, double: the faces of a fold-free map can be too small for float),
  * `MappingError` (eq. 3.3: per surfel, the relative RMS mismatch of arc and geodesic
- * distance to 100 random surfels), and the field arrays `RMSMappingError`,
+ * distance to 100 random surfels) and `Folded` (1 on the folded surfels that
+ * FoldedFraction counts; over 1 % of them, a warning), and the field arrays `RMSMappingError`,
  * `Stress` (S_D of eq. 3.2, or S_C of the references for the baseline),
  * `FoldedFraction` (the share of surfels on a face turned over on the sphere when the
  * input has polygons, else the share whose eSIG neighbourhood comes out mirrored),

@@ -18,8 +18,9 @@
         on held-out surfels). Method
         Square Interpolated is the Elad-Kimmel baseline: the references alone, the rest
         interpolated. The first output is the input with the point arrays
-        SphereCoordinates (unit vectors, in double) and MappingError (eq. 3.3: per surfel,
+        SphereCoordinates (unit vectors, in double), MappingError (eq. 3.3: per surfel,
         the relative RMS mismatch of arc and geodesic distances to 100 random surfels) and
+        Folded (1 on the folded surfels; over 1 % of them, a warning), and
         the field arrays RMSMappingError, Stress, FoldedFraction (the share of surfels on
         faces turned over on the sphere for a mesh; for a point set, of surfels whose
         neighbourhood comes out mirrored), DistanceScale and ReferenceIds; the second output holds the same surfels placed on the unit sphere.

@@ -79,6 +79,22 @@ assert "Bijective needs a mesh" in text, text
 square = skt.fetch(SphericalMapping(Input=sphere, Method="Square Interpolated", ReferenceCount=200), 0)
 assert field(square, "RMSMappingError") < 0.03, field(square, "RMSMappingError")
 
+# A 3:1:1 spheroid folds under the stress (Core's ElongatedSpheroidsFoldUnderTheStress):
+# the Folded array marks exactly what FoldedFraction counts, and a warning says so; the
+# sphere above warns of nothing.
+spheroid = Transform(Input=SurfelSphere(SubdivisionLevel=4))
+spheroid.Transform.Scale = [3.0, 1.0, 1.0]
+long_map = SphericalMapping(Input=spheroid)
+text = skt.messages(lambda: long_map.UpdatePipeline())
+mapped = skt.fetch(long_map, 0)
+marks = np.asarray(skt.point_array(mapped, "Folded"))
+assert marks.shape == (1026,) and set(np.unique(marks)) <= {0, 1}
+assert field(mapped, "FoldedFraction") > 0.3 and abs(marks.mean() - field(mapped, "FoldedFraction")) < 1e-9
+assert "The map folds %.1f %% of the surfels" % (100 * marks.mean()) in text, text
+assert "Bijective" in text, text
+assert not np.asarray(skt.point_array(surfels, "Folded")).any()
+assert "folds" not in skt.messages(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Seed=2).UpdatePipeline())
+
 # Not one closed surface: refused, with the reason.
 text = skt.expect_error(lambda: SphericalMapping(Input=SurfelPlane(), ReferenceCount=10).UpdatePipeline())
 assert "boundary" in text, text
