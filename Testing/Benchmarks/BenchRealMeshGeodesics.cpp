@@ -221,51 +221,6 @@ double creaseAngle = SurfelizeOptions().CreaseAngle; // --crease-angle (degrees)
 int splitTimes = 0;                  // --split-triangles: vertex surfels of the split mesh
 bool unitSphere = false;             // --unit-sphere: also score against great-circle distances
 
-// The eSIG rejects two surfels at exactly one place; the surfelizer no longer makes them
-// on CGAL's meshes but for 2 on elephant (rounding at a corner of one triangle, same
-// normal), so each place keeps its first surfel. Returns how many went and
-// the largest angle (degrees) between the normals of a dropped surfel and the kept one.
-std::pair<std::size_t, double> dropDuplicateCentres(SurfelSet& s)
-{
-  std::vector<std::uint32_t> order(s.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i)
-  {
-    order[i] = i;
-  }
-  auto key = [&](std::uint32_t i) { return std::make_tuple(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]); };
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
-  std::vector<char> drop(s.size(), 0);
-  double largestAngle = 0;
-  for (std::size_t k = 1; k < order.size(); ++k)
-  {
-    std::size_t keep = k - 1;
-    while (drop[order[keep]])
-    {
-      --keep; // the run's first surfel is never dropped
-    }
-    if (key(order[k]) == key(order[keep]))
-    {
-      drop[order[k]] = 1;
-      const Eigen::Map<const Eigen::Vector3f> a(&s.normals[3 * order[k]]), b(&s.normals[3 * order[keep]]);
-      largestAngle = std::max(largestAngle, std::acos(std::clamp(double(a.dot(b)), -1.0, 1.0)) * 180.0 / M_PI);
-    }
-  }
-  SurfelSet kept;
-  for (std::size_t i = 0; i < s.size(); ++i)
-  {
-    if (drop[i])
-    {
-      continue;
-    }
-    kept.points.insert(kept.points.end(), &s.points[3 * i], &s.points[3 * i] + 3);
-    kept.normals.insert(kept.normals.end(), &s.normals[3 * i], &s.normals[3 * i] + 3);
-    kept.radii.push_back(s.radii[i]);
-  }
-  const std::size_t dropped = s.size() - kept.size();
-  s = std::move(kept);
-  return { dropped, largestAngle };
-}
-
 // Pass 1 of --surfelize: the surfels nearest to each vertex pair's two vertices, as
 // `source target sx sy sz tx ty tz` for ExactMeshGeodesics --points.
 void writeSurfelPairs(const SurfelSet& mesh, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
@@ -591,7 +546,6 @@ int main(int argc, char* argv[])
       }
       const std::string base = meshFile.substr(meshFile.find_last_of('/') + 1);
       SurfelizeResult surfelized;
-      std::pair<std::size_t, double> duplicates{ 0, 0.0 };
       if (surfelizeMode)
       {
         SurfelizeOptions so;
@@ -599,10 +553,10 @@ int main(int argc, char* argv[])
         so.TargetCount = targetCount;
         so.CreaseAngle = creaseAngle;
         surfelized = surfelize(meshView(mesh), so);
-        duplicates = dropDuplicateCentres(surfelized.surfels);
-        std::fprintf(stderr, "  surfelized: %zu surfels (%zu feature, %zu vertex, %zu lattice; %zu duplicate centres dropped), "
+        std::fprintf(stderr, "  surfelized: %zu surfels (%zu feature, %zu vertex, %zu lattice; %zu repeated centres dropped), "
           "lattice spacing %.3g of the diagonal, feature relaxation %.3g\n", surfelized.surfels.size(), surfelized.featureSurfels,
-          surfelized.vertexSurfels, surfelized.latticeSurfels, duplicates.first, surfelized.latticeSpacing / box.diagonal().norm(),
+          surfelized.vertexSurfels, surfelized.latticeSurfels, surfelized.repeatedCentresDropped,
+          surfelized.latticeSpacing / box.diagonal().norm(),
           surfelized.featureRelaxation);
       }
       const SurfelSet& set = surfelizeMode ? surfelized.surfels : mesh;
@@ -639,8 +593,8 @@ int main(int argc, char* argv[])
         std::ostringstream o;
         o << "{\"mesh\": \"" << base << "\", \"vertices\": " << mesh.size() << ", \"faces\": " << mesh.faceCount()
           << ", \"bbox_diagonal\": " << box.diagonal().norm() << ", \"target_count\": " << targetCount << ", \"crease_angle_deg\": " << creaseAngle
-          << ", \"surfels\": " << set.size() << ", \"duplicate_centres_dropped\": " << duplicates.first
-          << ", \"duplicate_largest_normal_angle_deg\": " << duplicates.second << ", \"lattice_spacing\": " << surfelized.latticeSpacing
+          << ", \"surfels\": " << set.size() << ", \"repeated_centres_dropped\": " << surfelized.repeatedCentresDropped
+          << ", \"lattice_spacing\": " << surfelized.latticeSpacing
           << ", \"feature_surfels\": " << surfelized.featureSurfels << ", \"vertex_surfels\": " << surfelized.vertexSurfels
           << ", \"mean_radius\": " << meanRadius(set.view()) << ",\n      " << scoreSet("surfelized", set, pairs) << "}";
         rows.push_back(o.str());

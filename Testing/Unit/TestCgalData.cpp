@@ -135,18 +135,19 @@ TEST(CgalData, SamePointsInDifferentFormats)
 TEST(CgalData, SurfelizedMeshesPutNoTwoSurfelsOnOnePoint)
 {
   // The eSIG refuses two surfels at one point. On elephant at 100,000 surfels, two rows
-  // meeting on a corner's bisector (depths a few 1e-6 apart) gave two each time; the
-  // coverage must stay whole without them.
+  // meeting on a corner's bisector (depths a few 1e-6 apart) gave two each time; on
+  // man.off at the default spacing, rows of two triangles beside a 1e-4 long edge gave a
+  // pair too. The coverage must stay whole without them.
   const std::string root = cgalData();
   if (root.empty())
   {
     GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
   }
-  for (const char* name : { "elephant", "camel", "bull" })
+  for (const char* name : { "elephant", "camel", "bull", "man" })
   {
     const SurfelSet mesh = readOff(root + "/meshes/" + name + ".off");
     SurfelizeOptions options;
-    options.UseTargetCount = true;
+    options.UseTargetCount = std::string(name) != "man";
     options.TargetCount = 100000;
     const SurfelizeResult result = surfelize(meshView(mesh), options);
     std::set<std::array<float, 3>> seen;
@@ -157,6 +158,8 @@ TEST(CgalData, SurfelizedMeshesPutNoTwoSurfelsOnOnePoint)
       repeated += !seen.insert({ p[0], p[1], p[2] }).second;
     }
     EXPECT_EQ(repeated, 0u) << name;
+    EXPECT_EQ(result.featureSurfels + result.vertexSurfels + result.latticeSurfels, result.surfels.size()) << name;
+    EXPECT_EQ(result.surfels.radii.size(), result.surfels.size()) << name;
     QualityOptions quality;
     quality.Samples = 20000;
     quality.FeatureSamples = 5000;

@@ -699,6 +699,7 @@ struct alignas(64) Sink
   std::vector<Surfel> surfels;
   std::vector<float> points, normals, radii;
   std::vector<std::uint8_t> colors;
+  std::vector<std::uint32_t> featureAt; // which of them are feature surfels (rows, corners)
 
   void add(const Vec3& p, const Vec3& n, double r, const std::uint8_t* rgb)
   {
@@ -1067,6 +1068,10 @@ private:
   {
     emit(P2[edge] + t * Dir[edge] + depth * Inward[edge], depth + S.overEdge);
     ++Sink_.feature;
+    if (!Sink_.countOnly)
+    {
+      Sink_.featureAt.push_back(static_cast<std::uint32_t>(Sink_.surfels.size() - 1));
+    }
   }
 
   // [t0, t1] x [0, 2 depth] along edge is covered; kept while there is room (a
@@ -1599,6 +1604,7 @@ void emitInOrder(std::size_t begin, std::size_t end, std::size_t grain, std::siz
     l.feature = l.vertex = l.lattice = 0;
     l.surfels.clear(); // the capacity stays for the next call
     l.colors.clear();
+    l.featureAt.clear();
     if (!l.countOnly)
     {
       l.surfels.reserve(reserve); // the expected count: few growths
@@ -1629,11 +1635,76 @@ void emitInOrder(std::size_t begin, std::size_t end, std::size_t grain, std::siz
       radii[i] = x.radius;
     }
     out.colors.insert(out.colors.end(), l.colors.begin(), l.colors.end());
+    for (const std::uint32_t k : l.featureAt)
+    {
+      out.featureAt.push_back(static_cast<std::uint32_t>(at + k));
+    }
   }
 }
 
-// Vertex disks larger than a lattice pixel, then every triangle; in batches so that
-// progress is reported from the calling thread.
+// Feature surfels near a short edge that is not preserved can land on one float position
+// from both of its triangles, each disk inside its own triangle by less than the float
+// spacing there (libcgal-demo's man.off: two corner rows 1e-8 from the shared edge of two
+// 1e-4-long triangles). The eSIG refuses two surfels at one point, so of such a pair the
+// larger disk stays. Only feature surfels are compared (the lattice keeps its centres a
+// pixel fraction inside, far above the float spacing): sorting them costs about 1 % of
+// the conversion, all of them about 40 %. Returns how many went.
+std::size_t dropRepeatedFeatureCentres(Sink& out, bool colored)
+{
+  using Key = std::array<float, 3>;
+  const auto key = [&](std::uint32_t i) {
+    return Key{ out.points[3 * i], out.points[3 * i + 1], out.points[3 * i + 2] };
+  };
+  std::vector<std::uint32_t>& order = out.featureAt;
+  std::sort(order.begin(), order.end(),
+    [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b) || (key(a) == key(b) && a < b); });
+  std::vector<std::uint32_t> dropped;
+  for (std::size_t k = 1; k < order.size(); ++k)
+  {
+    if (key(order[k]) == key(order[k - 1]))
+    {
+      // The larger disk moves to the later slot of the run, which stays in the sort.
+      if (out.radii[order[k - 1]] > out.radii[order[k]])
+      {
+        std::swap(order[k - 1], order[k]);
+      }
+      dropped.push_back(order[k - 1]);
+    }
+  }
+  if (dropped.empty())
+  {
+    return 0;
+  }
+  std::sort(dropped.begin(), dropped.end());
+  std::size_t kept = 0, next = 0;
+  const std::size_t n = out.radii.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (next < dropped.size() && dropped[next] == i)
+    {
+      ++next;
+      continue;
+    }
+    std::copy_n(&out.points[3 * i], 3, &out.points[3 * kept]);
+    std::copy_n(&out.normals[3 * i], 3, &out.normals[3 * kept]);
+    out.radii[kept] = out.radii[i];
+    if (colored)
+    {
+      std::copy_n(&out.colors[3 * i], 3, &out.colors[3 * kept]);
+    }
+    ++kept;
+  }
+  out.points.resize(3 * kept);
+  out.normals.resize(3 * kept);
+  out.radii.resize(kept);
+  if (colored)
+  {
+    out.colors.resize(3 * kept);
+  }
+  out.feature -= dropped.size();
+  return dropped.size();
+}
+
 // Vertex disks larger than a lattice pixel, then every triangle; in batches so that
 // progress is reported from the calling thread.
 void run(const Setup& s, double h, Sink& out, const std::function<void(double)>& progress, double from, double to)
@@ -1867,6 +1938,7 @@ SurfelizeResult surfelize(const PreparedMesh& mesh, const MeshView& source, cons
 
   Sink out;
   run(*s, h, out, progress, o.UseTargetCount ? 0.6 : 0.1, 1.0);
+  const std::size_t repeated = dropRepeatedFeatureCentres(out, s->colored());
   if (out.points.empty())
   {
     // Measured: a lone triangle 1e-9 high on a base of 1 (area 5e-10 of the diagonal
@@ -1885,6 +1957,7 @@ SurfelizeResult surfelize(const PreparedMesh& mesh, const MeshView& source, cons
   result.featureSurfels = out.feature;
   result.vertexSurfels = out.vertex;
   result.latticeSurfels = out.lattice;
+  result.repeatedCentresDropped = repeated;
   result.creaseEdges = mesh.creaseEdges;
   result.boundaryEdges = mesh.boundaryEdges;
   result.nonManifoldEdges = mesh.nonManifoldEdges;

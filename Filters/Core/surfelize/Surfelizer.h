@@ -124,6 +124,7 @@ struct SurfelizeResult
   // (featureRelaxation = k > 1, see above).
   double overEdgeError = 0.0, maxRadius = 0.0, featureRelaxation = 1.0;
   std::size_t featureSurfels = 0, vertexSurfels = 0, latticeSurfels = 0;
+  std::size_t repeatedCentresDropped = 0; // feature surfels dropped on another's centre (see Surfelizer.cpp)
   std::size_t creaseEdges = 0, boundaryEdges = 0, nonManifoldEdges = 0; // of the mesh
 };
 
