@@ -22,6 +22,7 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -198,6 +199,14 @@ int vtkEnergyGeodesic::RequestData(
     startIds->SetName("StartId");
     endIds->SetName("EndId");
 
+    // The eSIG path runs on the surfels, within a few percent of the geodesic, or shorter
+    // where it cuts across a gap; a minimised path far longer than it has been led off the
+    // surface (measured: 15 times on libcgal-demo's blobby.xyz with SurfaceModel MLS, the
+    // surfels' and HP's paths 1.2 and 1.3 times).
+    constexpr double SuspectRatio = 1.5;
+    std::size_t suspect = 0;
+    double worstRatio = 0;
+    vtkIdType worstStart = 0, worstEnd = 0;
     for (std::size_t k = 0; k < pairs.size(); ++k)
     {
       // ParaView's abort button stops a long batch; the paths done so far are kept.
@@ -209,6 +218,17 @@ int vtkEnergyGeodesic::RequestData(
       const surfelkit::GeodesicResult result =
         solver.solve(static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(end));
       geodesics.add(result.Path, result.Length);
+      const double ratio = result.InitialLength > 0 ? result.Length / result.InitialLength : 1.0;
+      if (ratio > SuspectRatio)
+      {
+        ++suspect;
+        if (ratio > worstRatio)
+        {
+          worstRatio = ratio;
+          worstStart = start;
+          worstEnd = end;
+        }
+      }
       initial.add(result.InitialPath, result.InitialLength);
       initialLength->InsertNextValue(result.InitialLength);
       iterations->InsertNextValue(result.Iterations);
@@ -219,6 +239,15 @@ int vtkEnergyGeodesic::RequestData(
       this->UpdateProgress(setupShare + (1.0 - setupShare) * double(k + 1) / double(pairs.size()));
     }
 
+    if (suspect > 0)
+    {
+      char worst[32];
+      std::snprintf(worst, sizeof worst, "%.2f", worstRatio);
+      vtkWarningMacro(<< suspect << " of " << pairs.size() << " paths came out more than " << SuspectRatio
+                      << " times as long as their eSIG initial path (the worst " << worst << " times, between "
+                      << worstStart << " and " << worstEnd << "): the surface model led the minimisation away "
+                      << "from the surfels. Compare with another SurfaceModel or Method.");
+    }
     geodesics.fill(output);
     output->GetFieldData()->AddArray(initialLength);
     output->GetCellData()->AddArray(initialLength);

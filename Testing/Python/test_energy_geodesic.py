@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the Energy Geodesic proxy: every SurfaceModel x Method against the
 exact great-circle distance, batches of id pairs, the trivial path and bad input."""
+import os
+
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403
 
@@ -153,4 +155,15 @@ assert "normals" in text.lower(), text
 no_radii = PassArrays(Input=sphere, PointDataArrays=["Normals"])
 text = skt.expect_error(lambda: EnergyGeodesic(Input=no_radii, StartId=0, EndId=1).UpdatePipeline())
 assert "radi" in text.lower(), text
+
+# A path far longer than its eSIG path is reported (real data, when scripts/test.sh has
+# fetched libcgal-demo's): on blobby.xyz the MLS model led one 2.7 times as long, where
+# the surfel disks give 1.19 times (that eSIG path cuts across a gap).
+cgal = os.environ.get("SURFELKIT_CGAL_DATA")
+if cgal:
+    blobby = EstimateSurfels(Input=PWNReader(FileName=os.path.join(cgal, "points_3", "blobby.xyz")))
+    text = skt.messages(lambda: EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel="MLS").UpdatePipeline())
+    assert "1 of 1 paths came out more than 1.5 times as long as their eSIG initial path" in text, text
+    text = skt.messages(lambda: EnergyGeodesic(Input=blobby, StartId=0, EndId=3287).UpdatePipeline())
+    assert "times as long" not in text, text
 print("ok")

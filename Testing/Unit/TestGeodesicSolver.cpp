@@ -207,6 +207,24 @@ TEST(GeodesicSolver, MlsEnergyGradientMatchesFiniteDifferences)
   expectGradientMatchesFiniteDifferences(model, 2e-3);
 }
 
+TEST(GeodesicSolver, MlsDistanceOutsideTheSupportPullsTowardsTheNearestSurfel)
+{
+  // Beyond 3 h of every surfel the MLS surface has no support. A point there used to feel
+  // no pull (distance 0), and paths drifted away: 15 times the graph path on
+  // libcgal-demo's blobby.xyz. Now it is drawn to the nearest surfel centre.
+  const SurfelSet plane = makePlane(11, 11, 1.0); // centres on a 0.1 grid in [-0.5, 0.5]^2
+  MlsSurface mls(plane.view());
+  MlsDistance model(mls);
+  CandidateCache cache;
+  const Vec3 q(0.52, 0.31, 4 * mls.bandwidth());
+  Vec3 p, gradient, normal;
+  ASSERT_FALSE(mls.project(q, p));
+  const Vec3 nearest(0.5, 0.3, 0.0);
+  EXPECT_NEAR(model.squared(q, &gradient, &normal, cache), (q - nearest).squaredNorm(), 1e-6);
+  EXPECT_LT((gradient - 2.0 * (q - nearest)).norm(), 1e-6);
+  EXPECT_NEAR(normal.z(), 1.0, 1e-12);
+}
+
 TEST(GeodesicSolver, PlanePathIsTheStraightSegment)
 {
   const SurfelSet s = makePlane(60, 60, 1.0);

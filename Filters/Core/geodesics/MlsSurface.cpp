@@ -33,6 +33,18 @@ MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options)
   Bandwidth = Options.BandwidthFactor * meanRadius(Surfels);
 }
 
+void MlsSurface::nearestSurfel(const Eigen::Vector3d& q, Eigen::Vector3d& centre, Eigen::Vector3d& normal) const
+{
+  const float qf[3] = { static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()) };
+  std::uint32_t id = 0;
+  float d2 = 0;
+  Tree.knn(qf, 1, &id, &d2);
+  const float* p = Surfels.points + 3 * std::size_t(id);
+  const float* n = Surfels.normals + 3 * std::size_t(id);
+  centre = Eigen::Vector3d(p[0], p[1], p[2]);
+  normal = Eigen::Vector3d(n[0], n[1], n[2]).normalized();
+}
+
 bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, Eigen::Vector3d* normal) const
 {
   // The candidates within 3 h + margin of a gather centre are collected once into a

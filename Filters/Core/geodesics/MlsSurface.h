@@ -49,6 +49,9 @@ public:
   // there. Returns false when no surfel lies within 3 h of q (q is left unchanged).
   bool project(const Eigen::Vector3d& q, Eigen::Vector3d& projected, Eigen::Vector3d* normal = nullptr) const;
 
+  // The centre and unit normal of the surfel nearest to q.
+  void nearestSurfel(const Eigen::Vector3d& q, Eigen::Vector3d& centre, Eigen::Vector3d& normal) const;
+
   double bandwidth() const { return Bandwidth; }
 
 private:

@@ -294,8 +294,7 @@ double MlsDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candida
   Vec3 p, n;
   if (!Mls.project(q, p, &n))
   {
-    p = q; // no support: no pull (the path runs near the surfels, so this is rare)
-    n = Vec3::UnitZ();
+    Mls.nearestSurfel(q, p, n);
   }
   if (gradient)
   {
