@@ -26,6 +26,11 @@
 #include <cmath>
 #include <limits>
 
+namespace
+{
+const char* const Who = "Graph Geodesics";
+}
+
 vtkStandardNewMacro(vtkGraphGeodesics);
 
 vtkGraphGeodesics::vtkGraphGeodesics()
@@ -106,9 +111,9 @@ int vtkGraphGeodesics::RequestData(
       {
         // The graph's own checks suggest its properties; this filter has none of them.
         const char* hint = "run 'Estimate Surfels' first, or put a 'Surfel Graph' without them before this filter";
-        surfelkit::requirePoints(surfels.View, "the input");
-        surfelkit::requireNormals(surfels.View, "the input", hint);
-        surfelkit::requireRadii(surfels.View, "the input", hint);
+        surfelkit::requirePoints(surfels.View, Who);
+        surfelkit::requireNormals(surfels.View, Who, hint);
+        surfelkit::requireRadii(surfels.View, Who, hint);
         this->Graph = std::make_unique<surfelkit::SurfelGraph>(surfelkit::SurfelGraph::build(
           surfels.View, {}, [this](double f) { this->UpdateProgress(0.5 * f); }));
         const std::string orientation = surfelkit::normalOrientationWarning(*this->Graph);
@@ -167,7 +172,10 @@ int vtkGraphGeodesics::RequestData(
       {
         vtkWarningMacro(<< unreachable << " of " << n
                         << " surfels are not reachable from the sources on the graph (distance NaN, Reachable 0); "
-                        << "the graph has " << graph.componentCount() << " components.");
+                        << "the graph has " << graph.componentCount()
+                        << " components. (One surface also comes apart where its normals turn by more than 100 degrees "
+                           "between neighbours, as at sharp creases: then pass a Surfel Graph with a larger "
+                           "MaxNormalAngle as the input.)");
       }
     }
 
@@ -209,7 +217,7 @@ int vtkGraphGeodesics::RequestData(
   }
   catch (const surfelkit::Error& error)
   {
-    vtkErrorMacro(<< "Graph Geodesics: " << error.what());
+    vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;
   }
   this->UpdateProgress(1.0);

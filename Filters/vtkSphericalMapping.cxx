@@ -109,9 +109,17 @@ int vtkSphericalMapping::RequestData(
     // resampled on the sphere as it stands (compression), so the user hears of it.
     char percent[32];
     std::snprintf(percent, sizeof percent, "%.1f", 100.0 * result.FoldedFraction);
-    vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them). The stress optimum folds elongated "
-                       "parts (limbs, ears, spheroids from an axis ratio of about 3); for a fold-free map of a "
-                       "mesh, turn Bijective on.");
+    if (result.Bijective)
+    {
+      vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them) although "
+                      << "Bijective was on: " << result.InvertedTriangles << " faces stayed turned over.");
+    }
+    else
+    {
+      vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them). The "
+                      << "stress optimum folds elongated parts (limbs, ears, spheroids from an axis ratio of about "
+                      << "3); for a fold-free map, give a mesh (surfels with their polygons) and turn Bijective on.");
+    }
   }
   vtkNew<vtkIdTypeArray> references;
   references->SetName("ReferenceIds");

@@ -76,7 +76,9 @@ int vtkSurfelGraph::RequestData(vtkInformation*, vtkInformationVector** inputVec
     if (graph.componentCount() > 1)
     {
       vtkWarningMacro(<< "The graph has " << graph.componentCount()
-                      << " connected components: no geodesic joins surfels of different components.");
+                      << " connected components: no geodesic joins surfels of different components. One surface "
+                         "also comes apart where its normals turn by more than MaxNormalAngle ("
+                      << this->MaxNormalAngle << " degrees) between neighbours, as at sharp creases; raise it then.");
     }
     const std::string orientation = surfelkit::normalOrientationWarning(graph);
     if (!orientation.empty())
