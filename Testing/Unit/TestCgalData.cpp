@@ -135,19 +135,21 @@ TEST(CgalData, SamePointsInDifferentFormats)
 TEST(CgalData, SurfelizedMeshesPutNoTwoSurfelsOnOnePoint)
 {
   // The eSIG refuses two surfels at one point. On elephant at 100,000 surfels, two rows
-  // meeting on a corner's bisector (depths a few 1e-6 apart) gave two each time; on
-  // man.off at the default spacing, rows of two triangles beside a 1e-4 long edge gave a
-  // pair too. The coverage must stay whole without them.
+  // meeting on a corner's bisector (depths a few 1e-6 apart) gave two each time; at the
+  // default spacing 22 of the 137 meshes had such pairs, among them man.off (rows of two
+  // triangles beside a 1e-4 long edge), cube-meshed (168) and mpi (67). The coverage
+  // must stay whole without them.
   const std::string root = cgalData();
   if (root.empty())
   {
     GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
   }
-  for (const char* name : { "elephant", "camel", "bull", "man" })
+  for (const char* name : { "elephant", "camel", "bull", "man", "cube-meshed", "mpi" })
   {
     const SurfelSet mesh = readOff(root + "/meshes/" + name + ".off");
     SurfelizeOptions options;
-    options.UseTargetCount = std::string(name) != "man";
+    options.UseTargetCount = std::string(name) == "elephant" || std::string(name) == "camel" ||
+      std::string(name) == "bull"; // the others at the default spacing
     options.TargetCount = 100000;
     const SurfelizeResult result = surfelize(meshView(mesh), options);
     std::set<std::array<float, 3>> seen;

@@ -1642,64 +1642,84 @@ void emitInOrder(std::size_t begin, std::size_t end, std::size_t grain, std::siz
   }
 }
 
-// Feature surfels near a short edge that is not preserved can land on one float position
-// from both of its triangles, each disk inside its own triangle by less than the float
-// spacing there (libcgal-demo's man.off: two corner rows 1e-8 from the shared edge of two
-// 1e-4-long triangles). The eSIG refuses two surfels at one point, so of such a pair the
+// Feature surfels (rows, corner runs) can land on the float position of another, from
+// the triangle across an edge (each inside its own triangle by less than the float
+// spacing there) or from an overlapping face: at the default options 22 of
+// libcgal-demo's 137 meshes had such pairs, 420 in all (cube-meshed 168, boeing 69, mpi
+// 67; man.off's two rows 1e-8 from the shared edge of two 1e-4 long triangles; mpi's are
+// not all near an edge). The eSIG refuses two surfels at one point, so of each pair the
 // larger disk stays. Only feature surfels are compared (the lattice keeps its centres a
-// pixel fraction inside, far above the float spacing): sorting them costs about 1 % of
-// the conversion, all of them about 40 %. Returns how many went.
+// pixel fraction inside), in an open-addressing table on their coordinates' bits, and the
+// dropped ones are replaced by the last surfels: a sort of them and a compaction of the
+// arrays cost 15-40 % of the conversion (cheese, man, cube-meshed), this no more than the
+// timing noise. Returns how many went.
 std::size_t dropRepeatedFeatureCentres(Sink& out, bool colored)
 {
-  using Key = std::array<float, 3>;
-  const auto key = [&](std::uint32_t i) {
-    return Key{ out.points[3 * i], out.points[3 * i + 1], out.points[3 * i + 2] };
-  };
-  std::vector<std::uint32_t>& order = out.featureAt;
-  std::sort(order.begin(), order.end(),
-    [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b) || (key(a) == key(b) && a < b); });
-  std::vector<std::uint32_t> dropped;
-  for (std::size_t k = 1; k < order.size(); ++k)
+  const std::vector<std::uint32_t>& features = out.featureAt;
+  std::size_t capacity = 16;
+  while (capacity < 2 * features.size())
   {
-    if (key(order[k]) == key(order[k - 1]))
+    capacity *= 2;
+  }
+  std::vector<std::uint32_t> slots(capacity, 0); // surfel index + 1; 0: empty
+  const float* p = out.points.data();
+  const auto same = [&](std::uint32_t a, std::uint32_t b) {
+    return p[3 * a] == p[3 * b] && p[3 * a + 1] == p[3 * b + 1] && p[3 * a + 2] == p[3 * b + 2];
+  };
+  std::vector<std::uint32_t> dropped;
+  for (const std::uint32_t i : features)
+  {
+    std::uint32_t bits[3];
+    std::memcpy(bits, p + 3 * std::size_t(i), sizeof bits);
+    for (std::uint32_t& b : bits)
     {
-      // The larger disk moves to the later slot of the run, which stays in the sort.
-      if (out.radii[order[k - 1]] > out.radii[order[k]])
+      b = b == 0x80000000u ? 0u : b; // -0 is +0's position
+    }
+    std::uint64_t hash = (bits[0] * 0x9E3779B97F4A7C15ull) ^ (bits[1] * 0xC2B2AE3D27D4EB4Full) ^
+      (bits[2] * 0x165667B19E3779F9ull);
+    hash ^= hash >> 29;
+    for (std::size_t slot = hash & (capacity - 1);; slot = (slot + 1) & (capacity - 1))
+    {
+      if (slots[slot] == 0)
       {
-        std::swap(order[k - 1], order[k]);
+        slots[slot] = i + 1;
+        break;
       }
-      dropped.push_back(order[k - 1]);
+      const std::uint32_t other = slots[slot] - 1;
+      if (same(i, other))
+      {
+        // The larger disk stays in the table (ties: the earlier one).
+        const bool keepNew = out.radii[i] > out.radii[other];
+        dropped.push_back(keepNew ? other : i);
+        if (keepNew)
+        {
+          slots[slot] = i + 1;
+        }
+        break;
+      }
     }
   }
   if (dropped.empty())
   {
     return 0;
   }
-  std::sort(dropped.begin(), dropped.end());
-  std::size_t kept = 0, next = 0;
-  const std::size_t n = out.radii.size();
-  for (std::size_t i = 0; i < n; ++i)
+  // Each goes by moving the last surfel into its place (from the highest index down, so
+  // that the last one is never one still to go): no pass over all of them.
+  std::sort(dropped.begin(), dropped.end(), std::greater<>());
+  for (const std::uint32_t i : dropped)
   {
-    if (next < dropped.size() && dropped[next] == i)
-    {
-      ++next;
-      continue;
-    }
-    std::copy_n(&out.points[3 * i], 3, &out.points[3 * kept]);
-    std::copy_n(&out.normals[3 * i], 3, &out.normals[3 * kept]);
-    out.radii[kept] = out.radii[i];
+    const std::size_t last = out.radii.size() - 1;
+    std::copy_n(&out.points[3 * last], 3, &out.points[3 * std::size_t(i)]);
+    std::copy_n(&out.normals[3 * last], 3, &out.normals[3 * std::size_t(i)]);
+    out.radii[i] = out.radii[last];
+    out.points.resize(3 * last);
+    out.normals.resize(3 * last);
+    out.radii.resize(last);
     if (colored)
     {
-      std::copy_n(&out.colors[3 * i], 3, &out.colors[3 * kept]);
+      std::copy_n(&out.colors[3 * last], 3, &out.colors[3 * std::size_t(i)]);
+      out.colors.resize(3 * last);
     }
-    ++kept;
-  }
-  out.points.resize(3 * kept);
-  out.normals.resize(3 * kept);
-  out.radii.resize(kept);
-  if (colored)
-  {
-    out.colors.resize(3 * kept);
   }
   out.feature -= dropped.size();
   return dropped.size();
