@@ -373,6 +373,43 @@ TEST(Surfelizer, FlatSquareHasNoCreasesAndStaysInside)
   EXPECT_GT(result.vertexSurfels, 0u);
 }
 
+TEST(Surfelizer, ConcavePolygonsAreTriangulatedInsideThemselves)
+{
+  // An L-shaped hexagon (the unit square without its upper right quarter), its corner
+  // list starting at each of four corners: a fan from a corner beside the notch covers
+  // part of it (libcgal-demo's corner_poly.off got 40,499 surfels there). Ear clipping
+  // gives 4 triangles of total area 3/4, and no surfel lies in the notch.
+  const double corners[6][2] = { { 0.5, 0.5 }, { 0.5, 1 }, { 0, 1 }, { 0, 0 }, { 1, 0 }, { 1, 0.5 } };
+  for (int start : { 0, 1, 3, 5 })
+  {
+    Mesh m;
+    for (int k = 0; k < 6; ++k)
+    {
+      m.point(corners[(start + k) % 6][0], corners[(start + k) % 6][1], 0.0);
+    }
+    m.face({ 0, 1, 2, 3, 4, 5 });
+    const PreparedMesh prepared = prepareMesh(m.view(), 30.0);
+    ASSERT_EQ(prepared.triangles.size(), 4u) << start;
+    double area = 0.0;
+    for (double a : prepared.areas)
+    {
+      area += a;
+    }
+    EXPECT_NEAR(area, 0.75, 1e-9) << start;
+    SurfelizeOptions options;
+    options.LatticeSpacing = 0.01;
+    const SurfelizeResult result = surfelize(m.view(), options);
+    std::size_t inNotch = 0;
+    for (std::size_t i = 0; i < result.surfels.size(); ++i)
+    {
+      const Vector3d p = at(result.surfels.points, i);
+      inNotch += p.x() > 0.5 + 1e-6 && p.y() > 0.5 + 1e-6;
+    }
+    EXPECT_EQ(inNotch, 0u) << start;
+    EXPECT_EQ(measureQuality(prepared, result.surfels, quickQuality()).coverage, 1.0) << start;
+  }
+}
+
 TEST(Surfelizer, OpenCylinderHasTwoBoundaryLoops)
 {
   const Mesh m = cylinder(32, 4);

@@ -130,6 +130,78 @@ Incidence incidence(const PreparedMesh& mesh)
 {
   return Incidence{ mesh.vertexTriangleOffsets, mesh.vertexTriangles };
 }
+
+// The n - 2 triangles of a polygon (corners ids[0..n-1] in order), as positions in it:
+// a fan from corner 0 when it is convex, as nearly every face is; else ear clipping in
+// the plane of its Newell normal, since a concave polygon's fan covers its notch
+// (libcgal-demo's corner_poly.off, L-shaped hexagons: 40,499 surfels where there is no
+// surface). A polygon with no ear left (self-intersecting, or degenerate) is fanned from
+// there on; its zero-area triangles are dropped later.
+void polygonTriangles(const float* points, const std::int64_t* ids, int n, std::vector<std::array<int, 3>>& out)
+{
+  out.clear();
+  const auto corner = [&](int k) { return pointAt(points, static_cast<std::uint32_t>(ids[k])); };
+  Vec3 normal = Vec3::Zero();
+  for (int k = 0; k < n; ++k)
+  {
+    normal += corner(k).cross(corner((k + 1) % n));
+  }
+  bool convex = true;
+  for (int k = 0; k < n && convex && n > 3; ++k)
+  {
+    const Vec3 a = corner(k), b = corner((k + 1) % n), c = corner((k + 2) % n);
+    convex = (b - a).cross(c - b).dot(normal) >= 0.0;
+  }
+  std::vector<int> left(n);
+  for (int k = 0; k < n; ++k)
+  {
+    left[k] = k;
+  }
+  if (!convex)
+  {
+    const Vec3 u = (std::abs(normal.x()) < 0.6 * normal.norm() ? Vec3::UnitX() : Vec3::UnitY()).cross(normal);
+    const Vec3 w = normal.cross(u);
+    std::vector<Vec2> flat(n);
+    for (int k = 0; k < n; ++k)
+    {
+      flat[k] = Vec2(corner(k).dot(u), corner(k).dot(w)); // counter-clockwise about the normal
+    }
+    const auto turn = [&](int a, int b, int c) {
+      const Vec2 ab = flat[b] - flat[a], bc = flat[c] - flat[b];
+      return ab.x() * bc.y() - ab.y() * bc.x();
+    };
+    bool clipped = true;
+    while (left.size() > 3 && clipped)
+    {
+      clipped = false;
+      const int m = static_cast<int>(left.size());
+      for (int k = 0; k < m && !clipped; ++k)
+      {
+        const int a = left[(k + m - 1) % m], b = left[k], c = left[(k + 1) % m];
+        if (!(turn(a, b, c) > 0.0))
+        {
+          continue; // a reflex or flat corner is no ear
+        }
+        bool empty = true;
+        for (int j = 0; j < m && empty; ++j)
+        {
+          const int p = left[j];
+          empty = p == a || p == b || p == c || turn(a, b, p) < 0.0 || turn(b, c, p) < 0.0 || turn(c, a, p) < 0.0;
+        }
+        if (empty)
+        {
+          out.push_back({ a, b, c });
+          left.erase(left.begin() + k);
+          clipped = true;
+        }
+      }
+    }
+  }
+  for (std::size_t k = 1; k + 1 < left.size(); ++k)
+  {
+    out.push_back({ left[0], left[k], left[k + 1] });
+  }
+}
 } // namespace
 
 MeshView meshView(const SurfelSet& mesh)
@@ -279,10 +351,10 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     throw Error("surfelize: all vertices of the mesh are at one position");
   }
 
-  // Fan triangulation; drop triangles with a repeated (welded) vertex or zero area. One
-  // pass over chunks of faces, each writing its kept triangles from where its fan
-  // triangles start (known from the face sizes), then the chunks closed up in order
-  // (nothing to move unless something was dropped).
+  // Triangulation (polygonTriangles: n - 2 triangles a polygon); drop triangles with a
+  // repeated (welded) vertex or zero area. One pass over chunks of faces, each writing its
+  // kept triangles from where its triangles start (known from the face sizes), then the
+  // chunks closed up in order (nothing to move unless something was dropped).
   const double minDoubleArea = 1e-14 * mesh.diagonal * mesh.diagonal;
   {
     const std::size_t chunks = prepareChunks(F, PrepareGrain);
@@ -299,13 +371,15 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     std::vector<std::size_t> kept(chunks, 0);
     forChunks(chunks, F, [&](std::size_t c, std::size_t begin, std::size_t end) {
       std::size_t t = fanBefore(begin);
+      std::vector<std::array<int, 3>> local;
       for (std::size_t f = begin; f < end; ++f)
       {
-        const std::int64_t b = m.faceOffsets[f];
-        for (std::int64_t k = b + 1; k + 1 < m.faceOffsets[f + 1]; ++k)
+        const std::int64_t* ids = m.faceIndices + m.faceOffsets[f];
+        polygonTriangles(m.points, ids, static_cast<int>(m.faceOffsets[f + 1] - m.faceOffsets[f]), local);
+        for (const std::array<int, 3>& l : local)
         {
-          const std::array<std::uint32_t, 3> corners = { static_cast<std::uint32_t>(m.faceIndices[b]),
-            static_cast<std::uint32_t>(m.faceIndices[k]), static_cast<std::uint32_t>(m.faceIndices[k + 1]) };
+          const std::array<std::uint32_t, 3> corners = { static_cast<std::uint32_t>(ids[l[0]]),
+            static_cast<std::uint32_t>(ids[l[1]]), static_cast<std::uint32_t>(ids[l[2]]) };
           const std::array<std::uint32_t, 3> tri = { weld[corners[0]], weld[corners[1]], weld[corners[2]] };
           const Vec3 a = pointAt(P, tri[0]);
           const Vec3 cross = (pointAt(P, tri[1]) - a).cross(pointAt(P, tri[2]) - a);

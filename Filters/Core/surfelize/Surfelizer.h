@@ -2,7 +2,8 @@
 #pragma once
 // Triangle mesh -> surfels (thesis 4.3), feature preserving.
 //
-// 1. The mesh is cleaned: polygons are fan-triangulated, vertices at exactly the same
+// 1. The mesh is cleaned: polygons are triangulated (a fan when convex, else by ear
+//    clipping, so concave ones stay inside themselves), vertices at exactly the same
 //    position are welded (triangle soups such as STL files share no vertex ids),
 //    triangles with a repeated vertex or zero area are dropped, and face orientation is
 //    made consistent by propagation across manifold edges; each connected component is
