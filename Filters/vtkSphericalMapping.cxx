@@ -5,6 +5,7 @@
 
 #include "common/Error.h"
 #include "mapping/SphericalMapping.h"
+#include "surfaces/MeshSurfels.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -77,6 +78,7 @@ int vtkSphericalMapping::RequestData(
   options.BijectiveRounds = this->BijectiveRounds;
 
   surfelkit::SphericalMappingResult result;
+  surfelkit::SurfelSet derived; // the vertex surfels of a mesh without Normals or Radius
   try
   {
     vtkSurfelKitConversion::RequireChoice("Method", this->Method, { "Dense", "Square Interpolated" });
@@ -85,6 +87,15 @@ int vtkSphericalMapping::RequestData(
     std::vector<std::int64_t> offsets, indices;
     vtkSurfelKitConversion::CollectFaces(input, offsets, indices);
     surfelkit::MeshFaces faces{ offsets.data(), indices.data(), offsets.empty() ? 0 : offsets.size() - 1 };
+    if (faces.FaceCount > 0 && (!surfels.View.normals || !surfels.View.radii))
+    {
+      // A bare mesh (an OFF file as read): surfels at its vertices, from its faces, so
+      // that it can be mapped as it is, with the exact mesh checks and Bijective.
+      surfelkit::SurfelSet mesh;
+      vtkSurfelKitConversion::ToSurfelSet(input, mesh);
+      derived = surfelkit::surfelsFromMesh(mesh);
+      surfels.View = derived.view();
+    }
     result = surfelkit::sphericalMapping(
       surfels.View, options, [this](double f) { this->UpdateProgress(0.98 * f); }, faces.FaceCount ? &faces : nullptr);
   }
@@ -139,6 +150,13 @@ int vtkSphericalMapping::RequestData(
     addFieldValue(out, "DistanceScale", result.DistanceScale);
     out->GetFieldData()->AddArray(references);
   }
+  if (derived.size() > 0)
+  {
+    // The surfels that were mapped, for showing the mesh as surfels too.
+    using Conversion = vtkSurfelKitConversion;
+    output->GetPointData()->SetNormals(Conversion::NewPointArray<vtkFloatArray>("Normals", 3, derived.normals));
+    output->GetPointData()->AddArray(Conversion::NewPointArray<vtkFloatArray>("Radius", 1, derived.radii));
+  }
   output->GetPointData()->SetActiveScalars("MappingError");
 
   // The sphere view: centres on the sphere, radial normals, radii in sphere units
@@ -148,7 +166,7 @@ int vtkSphericalMapping::RequestData(
   sphereOutput->SetPoints(points);
   auto normals = vtkSurfelKitConversion::NewPointArray<vtkFloatArray>("Normals", 3, result.SphereCoordinates);
   sphereOutput->GetPointData()->SetNormals(normals);
-  if (vtkDataArray* radius = input->GetPointData()->GetArray("Radius"))
+  if (vtkDataArray* radius = output->GetPointData()->GetArray("Radius"))
   {
     vtkNew<vtkFloatArray> scaled;
     scaled->SetName("Radius");

@@ -31,7 +31,9 @@
  * by pi / DistanceScale, the same point arrays), to look at the mapping.
  *
  * Input: a surfel set (points with `Normals` and `Radius` point arrays) of one closed
- * genus-0 surface. Refused with an error that says why: an eSIG with more than one
+ * genus-0 surface, or a mesh of one; a mesh without those arrays (an OFF file as read)
+ * gets surfels at its vertices from its faces (surfelkit::surfelsFromMesh), which output 0
+ * then carries. Refused with an error that says why: an eSIG with more than one
  * connected component; when the input has polygons or triangle strips, a mesh that is not closed or whose
  * Euler characteristic V - E + F is not 2 (handles); without polygons, more than
  * max(8, N / 500) surfels on a boundary (their eSIG neighbours leave an angular gap of

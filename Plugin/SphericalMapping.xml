@@ -36,7 +36,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <Documentation>A surfel set of one closed genus-0 surface: points with Normals and Radius point arrays (polygons or triangle strips, when present, are checked for genus 0).</Documentation>
+        <Documentation>A surfel set of one closed genus-0 surface: points with Normals and Radius point arrays (polygons or triangle strips, when present, are checked for genus 0). A mesh without Normals or Radius (an OFF file as read) gets surfels at its vertices from its faces.</Documentation>
       </InputProperty>
       <OutputPort name="Surfels" index="0" />
       <OutputPort name="Sphere" index="1" />

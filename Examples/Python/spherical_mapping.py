@@ -3,12 +3,13 @@
 model and on the sphere, as in the thesis' figures 3.1 and 3.2.
 
     pvpython --force-offscreen-rendering spherical_mapping.py --plugin <build>/lib/paraview-plugins/SurfelKit/SurfelKit.so \
-        [--mesh bunny00.off] [--references 100] [--method Dense] [--output spherical_mapping.png]
+        [--mesh bunny00.off [--bijective]] [--references 100] [--method Dense] [--output spherical_mapping.png]
 
 Without --mesh the model is a generated 3:2:1 ellipsoid of 4,098 surfels (a sphere
 scaled by a Transform), so the example runs in seconds. With --mesh, a closed genus-0 OFF
-mesh (e.g. libcgal-demo's data/meshes/bunny00.off) is read and turned into surfels at
-its vertices by Estimate Surfels. Prints the RMS mapping error, the folded fraction and
+mesh (e.g. libcgal-demo's data/meshes/bunny00.off) is read and mapped as it is: Spherical
+Mapping puts surfels at its vertices from its faces, checks that it is closed and of
+genus 0, and with --bijective makes a fold-free map. Prints the RMS mapping error, the folded fraction and
 the time, then renders the model (left, seen from two sides) and its image on the unit
 sphere (right), coloured by MappingError on the thesis' scale 0 .. 0.25."""
 import argparse
@@ -21,6 +22,7 @@ from paraview.simple import *  # noqa: F401,F403 (the pvpython idiom)
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("--plugin", required=True, help="path of SurfelKit.so")
 parser.add_argument("--mesh", help="closed genus-0 OFF mesh (default: a generated ellipsoid)")
+parser.add_argument("--bijective", action="store_true", help="Bijective mode (meshes only)")
 parser.add_argument("--references", type=int, default=100, help="ReferenceCount n")
 parser.add_argument("--method", default="Dense", choices=["Dense", "Square Interpolated"])
 parser.add_argument("--output", default="spherical_mapping.png", help="PNG picture to write")
@@ -31,12 +33,13 @@ from paraview import servermanager  # noqa: E402
 import numpy as np  # noqa: E402
 
 if args.mesh:
-    model = EstimateSurfels(Input=OFFReader(FileName=args.mesh))
+    model = OFFReader(FileName=args.mesh)
 else:
     model = Transform(Input=SurfelSphere(SubdivisionLevel=5))
     model.Transform.Scale = [1.5, 1.0, 0.5]
 
-mapping = SphericalMapping(Input=model, ReferenceCount=args.references, Method=args.method)
+mapping = SphericalMapping(Input=model, ReferenceCount=args.references, Method=args.method,
+                           Bijective=int(args.bijective))
 start = time.perf_counter()
 mapping.UpdatePipeline()
 seconds = time.perf_counter() - start

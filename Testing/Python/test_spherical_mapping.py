@@ -71,6 +71,14 @@ assert field(bijective, "RMSMappingError") < 0.05, field(bijective, "RMSMappingE
 # doubles, so that faces too small for float keep their turn.
 assert field(bijective, "FoldedFraction") == 0.0
 assert bijective.GetPointData().GetArray("SphereCoordinates").GetDataTypeAsString() == "double"
+# A bare mesh (no Normals or Radius, as an OFF file reads) is mapped as it is: surfels at
+# its vertices from its faces, which the output carries; the same fold-free map.
+bare = PassArrays(Input=Sphere(Radius=1.0, ThetaResolution=32, PhiResolution=17), PointDataArrays=[])
+bare_map = skt.fetch(SphericalMapping(Input=bare, ReferenceCount=30, Seed=2, Bijective=1, BijectiveRounds=20), 0)
+assert skt.fetch(bare).GetPointData().GetArray("Normals") is None
+assert bare_map.GetPointData().GetArray("Radius") is not None and bare_map.GetPointData().GetNormals() is not None
+assert field(bare_map, "FoldedFraction") == 0.0
+assert field(bare_map, "RMSMappingError") < 0.05, field(bare_map, "RMSMappingError")
 # A point set has no triangles for it: refused, with the reason.
 text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Bijective=1).UpdatePipeline())
 assert "Bijective needs a mesh" in text, text
