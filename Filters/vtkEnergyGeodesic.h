@@ -23,7 +23,9 @@
  * `Iterations`, `Converged`, `LeftSurface`, `StartId` and `EndId`. `LeftSurface` is 1
  * where the minimised path crossed a gap between two sheets whose disks overlap (lips,
  * a flap lying on the surface) and was minimised again in pieces between eSIG path
- * vertices (Surfels model only).
+ * vertices (Surfels model only). A path more than 1.5 times as long as its eSIG path has
+ * been led off the surface (the MLS model on sparse input did so); a warning names how
+ * many and the worst pair.
  * Output port 1: the eSIG initial paths as polylines, with `Length` as field and cell
  * array.
  *

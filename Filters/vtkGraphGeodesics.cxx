@@ -170,12 +170,15 @@ int vtkGraphGeodesics::RequestData(
       output->GetPointData()->SetScalars(field);
       if (unreachable > 0)
       {
+        const bool given = input->GetLines() && input->GetLines()->GetNumberOfCells() > 0;
+        std::string creases = " (One surface also comes apart where its normals turn by more than ";
+        creases += given ? std::string("the MaxNormalAngle the Surfel Graph was built with")
+                         : std::to_string(int(surfelkit::SurfelGraphOptions().MaxNormalAngle)) + " degrees";
+        creases += " between neighbours, as at sharp creases: then ";
+        creases += given ? "raise it.)" : "pass a Surfel Graph with a larger MaxNormalAngle as the input.)";
         vtkWarningMacro(<< unreachable << " of " << n
                         << " surfels are not reachable from the sources on the graph (distance NaN, Reachable 0); "
-                        << "the graph has " << graph.componentCount()
-                        << " components. (One surface also comes apart where its normals turn by more than 100 degrees "
-                           "between neighbours, as at sharp creases: then pass a Surfel Graph with a larger "
-                           "MaxNormalAngle as the input.)");
+                        << "the graph has " << graph.componentCount() << " components." << creases);
       }
     }
 

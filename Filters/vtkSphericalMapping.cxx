@@ -79,6 +79,7 @@ int vtkSphericalMapping::RequestData(
 
   surfelkit::SphericalMappingResult result;
   surfelkit::SurfelSet derived; // the vertex surfels of a mesh without Normals or Radius
+  bool mesh = false;
   try
   {
     vtkSurfelKitConversion::RequireChoice("Method", this->Method, { "Dense", "Square Interpolated" });
@@ -87,13 +88,14 @@ int vtkSphericalMapping::RequestData(
     std::vector<std::int64_t> offsets, indices;
     vtkSurfelKitConversion::CollectFaces(input, offsets, indices);
     surfelkit::MeshFaces faces{ offsets.data(), indices.data(), offsets.empty() ? 0 : offsets.size() - 1 };
-    if (faces.FaceCount > 0 && (!surfels.View.normals || !surfels.View.radii))
+    mesh = faces.FaceCount > 0;
+    if (mesh && (!surfels.View.normals || !surfels.View.radii))
     {
       // A bare mesh (an OFF file as read): surfels at its vertices, from its faces, so
       // that it can be mapped as it is, with the exact mesh checks and Bijective.
-      surfelkit::SurfelSet mesh;
-      vtkSurfelKitConversion::ToSurfelSet(input, mesh);
-      derived = surfelkit::surfelsFromMesh(mesh);
+      surfelkit::SurfelSet faced;
+      vtkSurfelKitConversion::ToSurfelSet(input, faced);
+      derived = surfelkit::surfelsFromMesh(faced);
       surfels.View = derived.view();
     }
     result = surfelkit::sphericalMapping(
@@ -127,9 +129,11 @@ int vtkSphericalMapping::RequestData(
     }
     else
     {
+      const char* remedy = mesh ? (this->Method == DENSE ? "turn Bijective on" : "use Method Dense with Bijective on")
+                                : "give a mesh (surfels with their polygons), Method Dense, Bijective on";
       vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them). The "
                       << "stress optimum folds elongated parts (limbs, ears, spheroids from an axis ratio of about "
-                      << "3); for a fold-free map, give a mesh (surfels with their polygons) and turn Bijective on.");
+                      << "3); for a fold-free map, " << remedy << ".");
     }
   }
   vtkNew<vtkIdTypeArray> references;

@@ -16,7 +16,7 @@
         Length, InitialLength, Iterations, Converged, LeftSurface, StartId and EndId
         (LeftSurface is 1 where the minimised path crossed a gap between two sheets whose
         disks overlap and was minimised again in pieces between eSIG path vertices; Surfels model
-        only); the second output holds the eSIG initial paths with Length, so both can be
+        only; paths more than 1.5 times as long as their eSIG path are warned of); the second output holds the eSIG initial paths with Length, so both can be
         shown together.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">

@@ -467,7 +467,7 @@ TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)
   {
     EXPECT_NE(message(scaled(scale)).find("bounding-box diagonal of 5e"), std::string::npos) << message(scaled(scale));
   }
-  for (const float scale : { 1e16f, 1e-16f })
+  for (const float scale : { 1e16f, 1e-14f })
   {
     EXPECT_EQ(SurfelGraph::build(scaled(scale).view()).edgeCount(), SurfelGraph::build(s.view()).edgeCount()) << scale;
   }

@@ -377,7 +377,7 @@ TEST(Surfelizer, ConcavePolygonsAreTriangulatedInsideThemselves)
 {
   // An L-shaped hexagon (the unit square without its upper right quarter), its corner
   // list starting at each of four corners: a fan from a corner beside the notch covers
-  // part of it (libcgal-demo's corner_poly.off got 40,499 surfels there). Ear clipping
+  // part of it (libcgal-demo's corner_poly.off came out with area 24 instead of 22). Ear clipping
   // gives 4 triangles of total area 3/4, and no surfel lies in the notch.
   const double corners[6][2] = { { 0.5, 0.5 }, { 0.5, 1 }, { 0, 1 }, { 0, 0 }, { 1, 0 }, { 1, 0.5 } };
   for (int start : { 0, 1, 3, 5 })

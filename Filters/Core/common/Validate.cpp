@@ -27,12 +27,12 @@ void requirePoints(const SurfelView& s, const std::string& who)
   }
   const double diagonal = std::sqrt((high[0] - low[0]) * (high[0] - low[0]) + (high[1] - low[1]) * (high[1] - low[1]) +
     (high[2] - low[2]) * (high[2] - low[2]));
-  if (diagonal > 1e18 || (diagonal > 0.0 && diagonal < 1e-18))
+  if (diagonal > 1e18 || (diagonal > 0.0 && diagonal < 1e-15))
   {
     char size[32];
     std::snprintf(size, sizeof size, "%.3g", diagonal);
     throw Error(who + ": the points span a bounding-box diagonal of " + size +
-      ", outside 1e-18 .. 1e18, where squared distances in single precision overflow or underflow; "
+      ", outside 1e-15 .. 1e18, where squared distances in single precision overflow or underflow; "
       "rescale the input (a Transform filter).");
   }
 }

@@ -9,10 +9,11 @@
 namespace surfelkit
 {
 // Non-empty, every coordinate finite, and a bounding-box diagonal of 0 or within
-// [1e-18, 1e18]: the kd-trees and the surfel graph compare squared distances in single
-// precision, which overflow or underflow beyond that (measured on a scaled sphere: at
-// 1e20 the eSIG silently lost 60 % of its edges, at 1e-25 it called neighbours
-// duplicates).
+// [1e-15, 1e18]: the kd-trees and the surfel graph compare squared distances in single
+// precision, which overflow above (measured on a scaled sphere: at 1e20 the eSIG silently
+// lost 60 % of its edges) and lose precision below (at 1e-25 it called neighbours
+// duplicates; at 1e-15 a hundred million surfels are still about 1e-19 apart, squared
+// 1e-38, the smallest normal float).
 void requirePoints(const SurfelView& surfels, const std::string& who);
 
 // Normals present, finite and of non-zero length. hint names a filter that makes them.

@@ -121,7 +121,9 @@ private:
 };
 
 // Distance to the MLS projection; the projection is the nearest surface point to first
-// order, so the gradient of the squared distance is 2 (q - projection).
+// order, so the gradient of the squared distance is 2 (q - projection). Beyond the MLS
+// support (3 h from every surfel) the nearest surfel centre stands in for the projection,
+// so that a point that stepped out is drawn back.
 class MlsDistance final : public SurfaceDistance
 {
 public:

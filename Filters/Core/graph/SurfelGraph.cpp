@@ -232,14 +232,16 @@ SurfelGraph SurfelGraph::build(
   // apart by each surfel lying off the other's plane (more than 10 degrees), on the side
   // its normal says is the plate's inside (back to back) or the gap (facing), so that the
   // two offsets along the normals have opposite signs. A flipped normal on one curved
-  // sheet gives offsets of the same sign, noise either sign.
+  // sheet gives offsets of the same sign, noise either sign. Sheets closer than about a
+  // quarter of their spacing fail the 10 degrees on diagonal pairs and count: there a
+  // plate and a noisy sheet with flipped normals look alike.
   const double cosOpposite = std::cos(150.0 * M_PI / 180.0), sinInPlane = std::sin(30.0 * M_PI / 180.0),
                sinPlate = std::sin(10.0 * M_PI / 180.0);
   std::vector<std::array<std::size_t, 2>> pairCounts(workerCount(n), { 0, 0 });
   std::vector<std::vector<Candidate>> perThread(workerCount(n));
   parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned t) {
     auto& out = perThread[t];
-    auto& counts = pairCounts[t];
+    std::size_t meeting = 0, opposite = 0; // stored once per chunk: no shared cache line in the loop
     out.reserve((e - b) * 8);
     for (std::size_t i = b; i < e; ++i)
     {
@@ -256,13 +258,13 @@ SurfelGraph SurfelGraph::build(
         {
           return;
         }
-        ++counts[0];
+        ++meeting;
         if (opt.UseNormals)
         {
           const float* a = &normals[3 * i];
           const float* c = &normals[3 * std::size_t(j)];
           const double cosNormals = a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
-          if (cosNormals < cosOpposite)
+          if (cosNormals < cosOpposite && cosNormals < cosMax) // only pairs the normal test drops
           {
             const float* pj = &g.Points[3 * std::size_t(j)];
             double alongA = 0, alongC = 0;
@@ -275,7 +277,7 @@ SurfelGraph SurfelGraph::build(
             const double limit2 = sinInPlane * sinInPlane * double(d2);
             const double plate2 = sinPlate * sinPlate * double(d2);
             const bool plate = alongA * alongC < 0 && alongA * alongA > plate2 && alongC * alongC > plate2;
-            counts[1] += alongA * alongA <= limit2 && alongC * alongC <= limit2 && !plate;
+            opposite += alongA * alongA <= limit2 && alongC * alongC <= limit2 && !plate;
           }
           if (cosNormals < cosMax || (checkTilt && tooTilted(a, c, cosNormals, pi, &g.Points[3 * std::size_t(j)])))
           {
@@ -285,6 +287,8 @@ SurfelGraph SurfelGraph::build(
         out.push_back({ static_cast<Index>(i), j, std::sqrt(d2) });
       });
     }
+    pairCounts[t][0] += meeting;
+    pairCounts[t][1] += opposite;
   });
   report(0.7);
   for (const auto& counts : pairCounts)
@@ -356,7 +360,8 @@ std::string normalOrientationWarning(const SurfelGraph& graph)
   return "The normals look inconsistently oriented: " + std::to_string(opposite) + " of " + std::to_string(pairs) +
     " neighbouring surfel pairs (" + share + " %, consistent input stays under 1 %) lie side by side with opposite "
     "normals. The surfel graph drops those pairs, so geodesics detour or cannot cross; orient the normals "
-    "consistently ('Estimate Surfels' recomputes and orients them).";
+    "consistently ('Estimate Surfels' recomputes and orients those of a point set; for a mesh, orient its faces). "
+    "Two sheets closer than about a quarter of their spacing read like this too.";
 }
 
 SurfelGraph SurfelGraph::fromEdges(const SurfelView& s, const std::vector<std::uint32_t>& ends)

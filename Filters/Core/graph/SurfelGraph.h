@@ -68,9 +68,10 @@ public:
   std::size_t componentCount() const { return ComponentCount; }
 
   // Of build()'s candidate pairs (spheres of influence meet; meetingPairs), those lying
-  // side by side within both tangent planes with normals over 150 degrees apart, and not
-  // the two sides of a thin plate (SurfelGraph.cpp says how they differ): the trace of
-  // inconsistently oriented normals, whose edges the normal test drops.
+  // side by side within both tangent planes with normals over 150 degrees apart (and
+  // beyond MaxNormalAngle, so that the normal test drops them), and not the two sides of
+  // a thin plate (SurfelGraph.cpp says how they differ): the trace of inconsistently
+  // oriented normals.
   // Both 0 for fromEdges(); the second also when UseNormals is off.
   std::size_t meetingPairs() const { return MeetingPairs; }
   std::size_t oppositeSideBySidePairs() const { return OppositeSideBySidePairs; }
@@ -133,7 +134,8 @@ private:
 // 2 % of its candidate pairs are oppositeSideBySidePairs. Otherwise empty. Measured on
 // consistent input, the share stays under 0.8 % (libcgal-demo's man.off at its vertices
 // 0.74 %, camel 0.39 %, surfelized cow 0.33 %; noisy analytic surfaces and two sheets
-// half a spacing apart 0). With 5 % of the normals flipped at random it is 2.5-8 %, and
+// half a spacing apart 0; sheets closer than about a quarter spacing count, see the .cpp).
+// With 5 % of the normals flipped at random it is 2.5-8 %, and
 // with half of them flipped 14-50 %. (With 1 % flipped it is 0.6-1.8 %, but the graph
 // then falls into dozens of components, which the filters report.) Such input splits
 // the graph or makes its paths detour, since the normal test drops the flipped pairs.

@@ -134,9 +134,11 @@ Incidence incidence(const PreparedMesh& mesh)
 // The n - 2 triangles of a polygon (corners ids[0..n-1] in order), as positions in it:
 // a fan from corner 0 when it is convex, as nearly every face is; else ear clipping in
 // the plane of its Newell normal, since a concave polygon's fan covers its notch
-// (libcgal-demo's corner_poly.off, L-shaped hexagons: 40,499 surfels where there is no
-// surface). A polygon with no ear left (self-intersecting, or degenerate) is fanned from
-// there on; its zero-area triangles are dropped later.
+// (libcgal-demo's corner_poly.off, L-shaped hexagons, came out with area 24 instead of
+// 22). A polygon with no ear left (self-intersecting, or touching itself along a line as
+// two of mpi.off's faces do) is fanned from there on. The scan for an ear starts over
+// after each one, O(n^3) for n corners: faces have few. (Going on from the last ear
+// instead left one of mpi.off's self-touching faces with a zero-area triangle.)
 void polygonTriangles(const float* points, const std::int64_t* ids, int n, std::vector<std::array<int, 3>>& out)
 {
   out.clear();
@@ -165,8 +167,9 @@ void polygonTriangles(const float* points, const std::int64_t* ids, int n, std::
     }
     return;
   }
-  const Vec3 u = (std::abs(normal.x()) < 0.6 * normal.norm() ? Vec3::UnitX() : Vec3::UnitY()).cross(normal);
-  const Vec3 w = normal.cross(u);
+  const Vec3 axis = normal.normalized(); // unit, so that turns stay in range at any scale
+  const Vec3 u = (std::abs(axis.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY()).cross(axis).normalized();
+  const Vec3 w = axis.cross(u);
   std::vector<Vec2> flat(n);
   std::vector<int> left(n);
   for (int k = 0; k < n; ++k)
