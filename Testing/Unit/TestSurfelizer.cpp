@@ -217,6 +217,18 @@ Vector3d at(const std::vector<float>& a, std::size_t i)
   return Vector3d(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
 }
 
+// How many surfels satisfy test(centre, normal).
+template <class Test>
+std::size_t countSurfels(const SurfelSet& s, Test&& test)
+{
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+  {
+    count += test(at(s.points, i), at(s.normals, i));
+  }
+  return count;
+}
+
 QualityOptions quickQuality()
 {
   QualityOptions q;
@@ -320,13 +332,9 @@ TEST(Surfelizer, RandomlyFlippedTorusComesOutOutward)
     SurfelizeOptions options;
     options.LatticeSpacing = 0.01;
     const SurfelizeResult result = surfelize(m.view(), options);
-    std::size_t inward = 0;
-    for (std::size_t i = 0; i < result.surfels.size(); ++i)
-    {
-      const Vector3d p = at(result.surfels.points, i);
-      const Vector3d ring = Vector3d(p.x(), p.y(), 0).normalized();
-      inward += at(result.surfels.normals, i).dot(p - ring) <= 0.0;
-    }
+    const std::size_t inward = countSurfels(result.surfels, [](const Vector3d& p, const Vector3d& n) {
+      return n.dot(p - Vector3d(p.x(), p.y(), 0).normalized()) <= 0.0;
+    });
     EXPECT_EQ(inward, 0u) << "seed " << seed << ", of " << result.surfels.size();
     EXPECT_EQ(measureQuality(prepared, result.surfels, quickQuality()).coverage, 1.0);
   }
@@ -399,12 +407,8 @@ TEST(Surfelizer, ConcavePolygonsAreTriangulatedInsideThemselves)
     SurfelizeOptions options;
     options.LatticeSpacing = 0.01;
     const SurfelizeResult result = surfelize(m.view(), options);
-    std::size_t inNotch = 0;
-    for (std::size_t i = 0; i < result.surfels.size(); ++i)
-    {
-      const Vector3d p = at(result.surfels.points, i);
-      inNotch += p.x() > 0.5 + 1e-6 && p.y() > 0.5 + 1e-6;
-    }
+    const std::size_t inNotch = countSurfels(
+      result.surfels, [](const Vector3d& p, const Vector3d&) { return p.x() > 0.5 + 1e-6 && p.y() > 0.5 + 1e-6; });
     EXPECT_EQ(inNotch, 0u) << start;
     EXPECT_EQ(measureQuality(prepared, result.surfels, quickQuality()).coverage, 1.0) << start;
   }
