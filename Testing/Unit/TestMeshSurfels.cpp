@@ -106,3 +106,32 @@ TEST(SplitTriangles, RefusesAFaceThatIsNotATriangle)
     EXPECT_NE(std::string(e.what()).find("face 0 is not a triangle"), std::string::npos) << e.what();
   }
 }
+
+TEST(MeshSurfels, ConcavePolygonsGiveEveryCornerItsSurfel)
+{
+  // An L-shaped hexagon in the z = 0 plane, its corner list starting at each of four
+  // corners. The fan from a corner beside the notch (start 1) has a triangle turned the
+  // wrong way, whose weight cancelled corner 4's normal (refused as "in no face"), and
+  // one across the notch, which gave radii of 0.625. Ear-clipped, every corner gets a
+  // surfel facing +z, its disk no larger than the L's largest triangle needs (half the
+  // diagonal of a 1 x 0.5 rectangle).
+  const double corners[6][2] = { { 0.5, 0.5 }, { 0.5, 1 }, { 0, 1 }, { 0, 0 }, { 1, 0 }, { 1, 0.5 } };
+  for (int start : { 0, 1, 3, 5 })
+  {
+    SurfelSet mesh;
+    for (int k = 0; k < 6; ++k)
+    {
+      mesh.points.insert(mesh.points.end(),
+        { float(corners[(start + k) % 6][0]), float(corners[(start + k) % 6][1]), 0.f });
+    }
+    mesh.faceOffsets = { 0, 6 };
+    mesh.faceIndices = { 0, 1, 2, 3, 4, 5 };
+    const SurfelSet s = surfelsFromMesh(mesh);
+    ASSERT_EQ(s.size(), 6u) << start;
+    for (std::size_t i = 0; i < 6; ++i)
+    {
+      EXPECT_NEAR(s.normals[3 * i + 2], 1.0, 1e-6) << start << ", corner " << i;
+      EXPECT_LE(s.radii[i], 0.5 * std::sqrt(1.25) + 1e-6) << start << ", corner " << i;
+    }
+  }
+}

@@ -3,6 +3,7 @@
 
 #include "common/Error.h"
 #include "surfaces/CoveringRadius.h"
+#include "surfaces/Polygons.h"
 
 #include <Eigen/Geometry>
 
@@ -24,6 +25,7 @@ SurfelSet surfelsFromMesh(const SurfelSet& mesh, std::vector<std::uint32_t>* ver
   std::vector<Vec3> normal(n, Vec3::Zero());
   std::vector<double> radius(n, 0.0);
   auto p = [&](std::int64_t i) { return Vec3(mesh.points[3 * i], mesh.points[3 * i + 1], mesh.points[3 * i + 2]); };
+  std::vector<std::array<int, 3>> triangles;
   for (std::size_t f = 0; f < mesh.faceCount(); ++f)
   {
     const std::int64_t begin = mesh.faceOffsets[f], end = mesh.faceOffsets[f + 1];
@@ -34,11 +36,13 @@ SurfelSet surfelsFromMesh(const SurfelSet& mesh, std::vector<std::uint32_t>* ver
         throw Error(std::string(who) + ": face " + std::to_string(f) + " has a vertex id out of range.");
       }
     }
-    // Fan triangles of a polygon; the cross product's length is twice the area, which
-    // is the weight.
-    for (std::int64_t k = begin + 1; k + 1 < end; ++k)
+    // The polygon's triangles (concave ones ear-clipped, so that no radius covers its
+    // notch); the cross product's length is twice the area, which is the weight.
+    const std::int64_t* ids = mesh.faceIndices.data() + begin;
+    polygonTriangles(mesh.points.data(), ids, static_cast<int>(end - begin), triangles);
+    for (const std::array<int, 3>& t : triangles)
     {
-      const std::int64_t a = mesh.faceIndices[begin], b = mesh.faceIndices[k], c = mesh.faceIndices[k + 1];
+      const std::int64_t a = ids[t[0]], b = ids[t[1]], c = ids[t[2]];
       const Vec3 w = (p(b) - p(a)).cross(p(c) - p(a));
       const double cover = triangleCoveringRadius(p(a), p(b), p(c));
       for (std::int64_t v : { a, b, c })
