@@ -8,17 +8,6 @@
 
 namespace surfelkit
 {
-namespace
-{
-using Vec3 = Eigen::Vector3d;
-using Vec2 = Eigen::Vector2d;
-
-Vec3 pointAt(const float* points, std::int64_t i)
-{
-  return Vec3(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
-}
-} // namespace
-
 void polygonTriangles(const float* points, const std::int64_t* ids, int n, std::vector<std::array<int, 3>>& out)
 {
   out.clear();
@@ -27,7 +16,12 @@ void polygonTriangles(const float* points, const std::int64_t* ids, int n, std::
     out.push_back({ 0, 1, 2 });
     return;
   }
-  const auto corner = [&](int k) { return pointAt(points, ids[k]); };
+  using Vec3 = Eigen::Vector3d;
+  using Vec2 = Eigen::Vector2d;
+  const auto corner = [&](int k) {
+    const float* p = points + 3 * ids[k];
+    return Vec3(p[0], p[1], p[2]);
+  };
   Vec3 normal = Vec3::Zero();
   for (int k = 0; k < n; ++k)
   {
