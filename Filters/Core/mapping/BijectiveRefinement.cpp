@@ -3,6 +3,7 @@
 
 #include "common/Error.h"
 #include "common/Parallel.h"
+#include "surfaces/Polygons.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
@@ -23,7 +24,7 @@ constexpr std::size_t ReferenceTerms = 4096;
 
 std::vector<Triangle> triangles(const BijectiveProblem& p)
 {
-  if (!p.FaceOffsets || !p.FaceIndices || p.FaceCount == 0)
+  if (!p.Points || !p.FaceOffsets || !p.FaceIndices || p.FaceCount == 0)
   {
     throw Error(std::string(Who) +
       ": the bijective mapping needs the faces of a mesh (its fold-free start and its orientation check are "
@@ -31,6 +32,7 @@ std::vector<Triangle> triangles(const BijectiveProblem& p)
   }
   std::vector<Triangle> t;
   t.reserve(p.FaceCount * 2);
+  std::vector<std::array<int, 3>> local;
   for (std::size_t f = 0; f < p.FaceCount; ++f)
   {
     const std::int64_t b = p.FaceOffsets[f], e = p.FaceOffsets[f + 1];
@@ -45,9 +47,13 @@ std::vector<Triangle> triangles(const BijectiveProblem& p)
         throw Error(std::string(Who) + ": face " + std::to_string(f) + " has a vertex index out of range.");
       }
     }
-    for (std::int64_t k = b + 1; k + 1 < e; ++k)
+    // A concave polygon's fan has triangles turned against the face, which no map can
+    // keep positive.
+    polygonTriangles(p.Points, p.FaceIndices + b, static_cast<int>(e - b), local);
+    for (const std::array<int, 3>& l : local)
     {
-      t.push_back({std::uint32_t(p.FaceIndices[b]), std::uint32_t(p.FaceIndices[k]), std::uint32_t(p.FaceIndices[k + 1])});
+      t.push_back({ std::uint32_t(p.FaceIndices[b + l[0]]), std::uint32_t(p.FaceIndices[b + l[1]]),
+        std::uint32_t(p.FaceIndices[b + l[2]]) });
     }
   }
   return t;

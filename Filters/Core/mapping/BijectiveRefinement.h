@@ -82,8 +82,10 @@ struct BijectiveProblem
   // W 1/2, every term 1).
   const double* ReferenceCell = nullptr;     // n
   const double* VertexWeight = nullptr;      // N
-  // Mesh faces (polygons split into fans from their first vertex), consistently
-  // oriented, closed, genus 0 (the caller checks).
+  // Mesh faces (polygons split by surfaces/Polygons.h: fans when convex, concave ones
+  // ear-clipped in the plane of Points), consistently oriented, closed, genus 0 (the
+  // caller checks).
+  const float* Points = nullptr;             // 3 * N, the mesh's vertices
   const std::int64_t* FaceOffsets = nullptr; // FaceCount + 1
   const std::int64_t* FaceIndices = nullptr;
   std::size_t FaceCount = 0;

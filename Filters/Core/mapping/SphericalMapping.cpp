@@ -1725,6 +1725,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       problem.Scale = data.Scale;
       problem.ReferenceCell = refine.cells().data();
       problem.VertexWeight = refine.weights().data();
+      problem.Points = surfels.points;
       problem.FaceOffsets = faces ? faces->Offsets : nullptr;
       problem.FaceIndices = faces ? faces->Indices : nullptr;
       problem.FaceCount = faces ? faces->FaceCount : 0;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Triangles of mesh polygons: the surfelizer's and the mesh vertex surfels'. (SphericalMapping's
-// face checks and the bijective mode still fan their polygons.)
+// Triangles of mesh polygons, for the surfelizer, the mesh vertex surfels and the bijective
+// spherical map. (SphericalMapping's fold check sums the signed turns of a fan, which is
+// the polygon's whatever its triangulation.)
 #include <array>
 #include <cstdint>
 #include <vector>
