@@ -94,7 +94,9 @@ int vtkSphericalMapping::RequestData(
       // A bare mesh (an OFF file as read): surfels at its vertices, from its faces, so
       // that it can be mapped as it is, with the exact mesh checks and Bijective.
       surfelkit::SurfelSet faced;
-      vtkSurfelKitConversion::ToSurfelSet(input, faced);
+      faced.points.assign(surfels.View.points, surfels.View.points + 3 * surfels.View.count);
+      faced.faceOffsets = offsets;
+      faced.faceIndices = indices;
       derived = surfelkit::surfelsFromMesh(faced);
       surfels.View = derived.view();
     }

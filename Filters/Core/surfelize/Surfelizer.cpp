@@ -990,18 +990,12 @@ public:
       // next row's first disk is this row's last when their depths agree, and its run
       // from the corner has the same slope, hence the same disks up to that row's start.
       // Those are emitted once, by the next edge (claimed by both). Depths that differ by
-      // rounding alone (an isosceles triangle's two legs) still give one float position;
-      // so do depths a few 1e-6 apart (small nearly isosceles triangles, whose depths come
-      // from their heights: libcgal-demo's elephant at 100,000 surfels), whose last and
-      // first disks would then be two surfels at one point, which the eSIG refuses.
+      // rounding alone (an isosceles triangle's two legs) still give one float position.
+      // (Depths a few 1e-6 apart can too, on small nearly isosceles triangles: the pair
+      // goes in dropRepeatedFeatureCentres.)
       const int next = (i + 1) % 3;
       const bool meets = Preserved[next] && depth[next] > 0.0;
-      const auto samePoint = [&]() {
-        const double tNext = k0[next] < infinity ? depth[next] / k0[next] : 0.0;
-        return toFloats(worldPoint(P2[i] + (t0 + (n - 1) * step) * Dir[i] + d * Inward[i])) ==
-          toFloats(worldPoint(P2[next] + tNext * Dir[next] + depth[next] * Inward[next]));
-      };
-      const int last = meets && (std::abs(depth[next] - d) <= 1e-9 * d || samePoint()) ? n - 1 : n;
+      const int last = meets && std::abs(depth[next] - d) <= 1e-9 * d ? n - 1 : n;
       for (int k = 0; k < last; ++k)
       {
         rowSurfel(i, t0 + k * step, d);
@@ -1535,11 +1529,8 @@ private:
     {
       rgb = S.source.faceColors + 3 * S.mesh.triangleFace[Triangle];
     }
-    Sink_.add(worldPoint(p), N, radius, rgb);
+    Sink_.add(Q[0] + p.x() * U + p.y() * W, N, radius, rgb);
   }
-
-  Vec3 worldPoint(const Vec2& p) const { return Q[0] + p.x() * U + p.y() * W; }
-  static std::array<float, 3> toFloats(const Vec3& p) { return { float(p[0]), float(p[1]), float(p[2]) }; }
 
   const Setup& S;
   Sink& Sink_;
