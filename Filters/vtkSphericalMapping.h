@@ -36,8 +36,9 @@
  * then carries. Refused with an error that says why: an eSIG with more than one
  * connected component; when the input has polygons or triangle strips, a mesh that is not closed or whose
  * Euler characteristic V - E + F is not 2 (handles); without polygons, more than
- * max(8, N / 500) surfels on a boundary (their eSIG neighbours leave an angular gap of
- * more than 150 degrees: holes, open surfaces). Handles of a point set without polygons
+ * max(8, N / 500) surfels on a boundary (both their eSIG neighbours and the disks reaching
+ * theirs leave an angular gap of more than 150 degrees: holes, open surfaces, and also
+ * spikes sharper than a total angle of about 210 degrees). Handles of a point set without polygons
  * are not detected; they show as folded surfels.
  *
  * @sa vtkSurfelGraph vtkGraphGeodesics

@@ -11,12 +11,14 @@
 #include "mapping/SphericalStress.h"
 #include "surfaces/AnalyticSurfaces.h"
 #include "surfaces/MeshSurfels.h"
+#include "surfelize/Surfelizer.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <cmath>
 #include <functional>
@@ -388,6 +390,54 @@ TEST(SphericalMapping, RefusesOpenSurfaces)
   {
     EXPECT_NE(std::string(e.what()).find("116 boundary edges"), std::string::npos) << e.what();
   }
+}
+
+// A triangular prism of side 1 and length 2 (120-degree bends along its long edges),
+// closed or without its top cap.
+SurfelSet trianglePrism(bool closed)
+{
+  SurfelSet prism;
+  const float apex = 0.5f * std::sqrt(3.f);
+  prism.points = { 0, 0, 0, 1, 0, 0, 0.5f, apex, 0, 0, 0, 2, 1, 0, 2, 0.5f, apex, 2 };
+  std::vector<std::array<std::int64_t, 3>> triangles = { { 0, 2, 1 } };
+  if (closed)
+  {
+    triangles.push_back({ 3, 4, 5 });
+  }
+  for (std::int64_t i = 0; i < 3; ++i)
+  {
+    const std::int64_t j = (i + 1) % 3;
+    triangles.push_back({ i, j, j + 3 });
+    triangles.push_back({ i, j + 3, i + 3 });
+  }
+  prism.faceOffsets = { 0 };
+  for (const auto& t : triangles)
+  {
+    prism.faceIndices.insert(prism.faceIndices.end(), t.begin(), t.end());
+    prism.faceOffsets.push_back(std::int64_t(prism.faceIndices.size()));
+  }
+  return prism;
+}
+
+TEST(SphericalMapping, BoundaryTestSeesAcrossCreasesOverNinetyDegrees)
+{
+  // Surfelized, each face of a crease gets its own row of disks in its own plane. Seen in
+  // a row disk's plane, the other face of a 120-degree bend folds back to the near side,
+  // and the eSIG's normal test (100 degrees) drops it: the graph-only test called 1,668
+  // of 20,184 surfels of the closed prism boundary surfels. What is left are its six
+  // corners (total angle 240 degrees, a few surfels each).
+  SurfelizeOptions options;
+  options.UseTargetCount = true;
+  options.TargetCount = 10000;
+  const SurfelSet closed = surfelize(meshView(trianglePrism(true)), options).surfels;
+  const SurfelSet open = surfelize(meshView(trianglePrism(false)), options).surfels;
+  const std::size_t closedBoundary = countBoundarySurfels(SurfelGraph::build(closed.view()), closed.view(), 150);
+  const std::size_t openBoundary = countBoundarySurfels(SurfelGraph::build(open.view()), open.view(), 150);
+  EXPECT_LE(closedBoundary, closed.size() / 500) << "of " << closed.size();
+  // The open end's rim: 3 edges of length 1 at about the lattice spacing (0.02).
+  EXPECT_GT(openBoundary, 100u) << "of " << open.size();
+  EXPECT_NO_THROW(sphericalMapping(closed.view(), denseOptions(10)));
+  EXPECT_THROW(sphericalMapping(open.view(), denseOptions(10)), Error);
 }
 
 TEST(SphericalMapping, RefusesSeveralComponents)

@@ -2,6 +2,7 @@
 #include "mapping/SphericalMapping.h"
 
 #include "common/Error.h"
+#include "common/KdTree.h"
 #include "common/Parallel.h"
 #include "common/Validate.h"
 #include "graph/ShortestPaths.h"
@@ -1346,29 +1347,110 @@ MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces)
   return t;
 }
 
+namespace
+{
+// Widest angular gap between the directions in angles (radians; sorted here); 2 pi and
+// more when there are fewer than 3, which leave no surfel surrounded.
+double widestGap(std::vector<double>& angles)
+{
+  if (angles.size() < 3)
+  {
+    return 4 * M_PI;
+  }
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * M_PI - angles.back();
+  for (std::size_t k = 1; k < angles.size(); ++k)
+  {
+    gap = std::max(gap, angles[k] - angles[k - 1]);
+  }
+  return gap;
+}
+
+// The direction in which surfel j lies from surfel i, as an angle in i's tangent plane.
+// The chord is first taken into the pair's mean tangent plane: across a crease that
+// plane is the bisector, and a chord there points over the crease, while a chord
+// projected straight onto i's plane folds back to i's own side once the faces bend by
+// more than 90 degrees (a prism's edges, a knife edge), which read as boundaries.
+// Normals nearly opposite have no mean plane; their chord is projected as it is.
+double directionFrom(const SurfelView& surfels, std::size_t i, std::size_t j, const SpherePoint& e1, const SpherePoint& e2)
+{
+  const SpherePoint ni = spherePointOf(surfels.normals + 3 * i), nj = spherePointOf(surfels.normals + 3 * j);
+  SpherePoint d = (Eigen::Map<const Eigen::Vector3f>(surfels.points + 3 * j) -
+    Eigen::Map<const Eigen::Vector3f>(surfels.points + 3 * i)).cast<double>();
+  const SpherePoint mean = ni + nj;
+  if (mean.squaredNorm() > 0.01) // normals under about 174 degrees apart
+  {
+    d -= d.dot(mean) / mean.squaredNorm() * mean;
+  }
+  return std::atan2(d.dot(e2), d.dot(e1));
+}
+} // namespace
+
 std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& surfels, double gapDegrees)
 {
+  // A surfel is on a boundary when its directions leave a gap wider than gapDegrees twice:
+  // to its eSIG neighbours, and to every disk that reaches its own (|p_i - p_j| <=
+  // r_i + r_j). The graph alone misses surface around fine sampling: the long-edge pruning
+  // drops a lattice disk beside a row of small crease disks, and the normal test drops
+  // the other face of a crease over MaxNormalAngle. Measured on libcgal-demo's meshes
+  // surfelized to 20,000 surfels: of the 49 closed genus-0 ones in one eSIG component the
+  // graph test alone refused 14 (hand 1,301 boundary surfels, oblong 1,537, part 1,080,
+  // homer 278, bull 97, against 39-63 allowed), both tests refuse 5 (cactus 161, hand
+  // 109, homer 55, oblong 48, icosahedron 40: thin pleats and spikes of coarse meshes).
+  // The meshes with holes or borders are still refused (the fewest: oblong-shuffled 57,
+  // mannequin-devil 133, lion-head 163 of 39-61 allowed), but for ChineseDragon-10kv's
+  // hole of 6 edges, which its disks cover (1 surfel; its 11 components refuse it).
   const double gapLimit = gapDegrees * M_PI / 180.0;
-  std::vector<std::size_t> counts(std::max(1u, std::thread::hardware_concurrency()), 0);
-  parallelChunks(graph.vertexCount(), [&](std::size_t begin, std::size_t end, unsigned thread) {
-    std::vector<double> angles;
-    for (std::size_t v = begin; v < end; ++v)
+  std::vector<std::size_t> suspects;
+  {
+    std::vector<std::vector<std::size_t>> found(std::max(1u, std::thread::hardware_concurrency()));
+    parallelChunks(graph.vertexCount(), [&](std::size_t begin, std::size_t end, unsigned thread) {
+      std::vector<double> angles;
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        const std::size_t i = graph.inputId(static_cast<Index>(v));
+        SpherePoint e1, e2;
+        tangentBasis(spherePointOf(surfels.normals + 3 * i), e1, e2);
+        angles.clear();
+        for (const Index* w = graph.neighborsBegin(static_cast<Index>(v)); w != graph.neighborsEnd(static_cast<Index>(v)); ++w)
+        {
+          angles.push_back(directionFrom(surfels, i, graph.inputId(*w), e1, e2));
+        }
+        if (widestGap(angles) > gapLimit)
+        {
+          found[thread].push_back(i);
+        }
+      }
+    });
+    for (const auto& f : found)
     {
+      suspects.insert(suspects.end(), f.begin(), f.end());
+    }
+  }
+  if (suspects.empty())
+  {
+    return 0;
+  }
+  const KdTree tree(surfels.points, surfels.count);
+  const float largestRadius = *std::max_element(surfels.radii, surfels.radii + surfels.count);
+  std::vector<std::size_t> counts(std::max(1u, std::thread::hardware_concurrency()), 0);
+  parallelChunks(suspects.size(), [&](std::size_t begin, std::size_t end, unsigned thread) {
+    std::vector<double> angles;
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      const std::size_t i = suspects[k];
+      SpherePoint e1, e2;
+      tangentBasis(spherePointOf(surfels.normals + 3 * i), e1, e2);
+      const float ri = surfels.radii[i];
       angles.clear();
-      forEachTangentNeighbour(graph, surfels, static_cast<Index>(v),
-        [&](Index, const Eigen::Vector2d& u) { angles.push_back(std::atan2(u.y(), u.x())); });
-      if (angles.size() < 3)
-      {
-        ++counts[thread];
-        continue;
-      }
-      std::sort(angles.begin(), angles.end());
-      double gap = angles.front() + 2 * M_PI - angles.back();
-      for (std::size_t k = 1; k < angles.size(); ++k)
-      {
-        gap = std::max(gap, angles[k] - angles[k - 1]);
-      }
-      counts[thread] += gap > gapLimit;
+      tree.forEachWithin(surfels.points + 3 * i, ri + largestRadius, [&](std::uint32_t j, float d2) {
+        const float reach = ri + surfels.radii[j];
+        if (j != i && d2 <= reach * reach)
+        {
+          angles.push_back(directionFrom(surfels, i, j, e1, e2));
+        }
+      });
+      counts[thread] += widestGap(angles) > gapLimit;
     }
   });
   std::size_t total = 0;
@@ -1547,7 +1629,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   if (boundary > allowed)
   {
     throw Error(std::string(Who) + ": " + std::to_string(boundary) + " of " + std::to_string(surfels.count) +
-      " surfels lie on a boundary (their eSIG neighbours leave an angular gap wider than " +
+      " surfels lie on a boundary (their eSIG neighbours and the disks reaching theirs leave an angular gap wider than " +
       std::to_string(int(o.BoundaryGapDegrees)) +
       " degrees around them): the surface has holes or is open; spherical mapping needs a closed genus-0 surface.");
   }

@@ -95,8 +95,10 @@
 //   no non-manifold edges (this finds handles);
 // - always: the eSIG must be one connected component;
 // - without faces (a point set): at most max(8, N / 500) surfels may have a boundary gap
-//   (eSIG neighbours leaving an angular gap wider than BoundaryGapDegrees around the
-//   surfel in its tangent plane), which finds holes and open surfaces. Handles of a
+//   (countBoundarySurfels: an angular gap wider than BoundaryGapDegrees around the
+//   surfel, both to its eSIG neighbours and to the disks that reach its own), which
+//   finds holes and open surfaces. Spikes sharper than a total angle of about 210
+//   degrees look like boundaries to it (a cube's corners do not). Handles of a
 //   point set are not detected: the Euler characteristic of the eSIG's clique complex
 //   would tell, but the eSIG is too dense for counting its cliques (measured: over 300
 //   cliques per surfel on most real models).
@@ -159,8 +161,11 @@ struct MeshTopology
 };
 MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces);
 
-// Surfels whose eSIG neighbours, projected onto the surfel's tangent plane, leave an
-// angular gap wider than gapDegrees (or that have fewer than 3 neighbours).
+// Surfels around which both their eSIG neighbours and the disks reaching theirs
+// (|p_i - p_j| <= r_i + r_j) leave an angular gap wider than gapDegrees, or that have
+// fewer than 3 of either. Directions are taken in the surfel's tangent plane after
+// removing the chord's component along the pair's mean normal, so that a crease that
+// bends by more than 90 degrees does not fold the far face onto the near side.
 std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& surfels, double gapDegrees);
 
 struct SphericalMappingResult
