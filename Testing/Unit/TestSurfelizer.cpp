@@ -612,7 +612,8 @@ TEST(Surfelizer, NoTwoSurfelsShareACentre)
 {
   // The eSIG rejects duplicate points. They came from disks on an edge that both of its
   // triangles placed (small obtuse triangles of split quads, each covered by the midpoint
-  // disk of their common longest edge: the sheared sheet on a coarse lattice; corner runs
+  // disk of their common longest edge: the sheared sheet on a coarse lattice; small right
+  // triangles, whose circumcentre lies on that edge: the split squares; corner runs
   // on an edge left unpreserved) and from the two rows meeting on a corner's bisector
   // where both edges are preserved (the cube's and the corrugated sheet's corners).
   struct Case
@@ -621,8 +622,11 @@ TEST(Surfelizer, NoTwoSurfelsShareACentre)
     Mesh M;
     double Spacing;
   };
+  // Right triangles (squares split in two, in a tilted plane): each one's circumcentre is
+  // the midpoint of its hypotenuse, which the triangle across shares.
+  const Mesh squares = grid(17, 17, [](int i, int j) { return Vector3d(i / 17.0, 0.6 * j / 17.0, 0.8 * j / 17.0); });
   const Case cases[] = { { "cube", cube(), 0.02 }, { "sheared sheet", shearedSheet(20), 0.1 },
-    { "corrugated", corrugated(20, 10), 0.005 } };
+    { "corrugated", corrugated(20, 10), 0.005 }, { "split squares", squares, 0.1 } };
   for (const Case& c : cases)
   {
     SurfelizeOptions options;

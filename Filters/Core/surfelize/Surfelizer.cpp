@@ -1373,12 +1373,13 @@ private:
       return;
     }
     const double L = P2[1].x(), x2 = P2[2].x(), y2 = P2[2].y();
-    const bool obtuse = (P2[0] - P2[2]).dot(P2[1] - P2[2]) <= 0.0;
-    // Obtuse: a hair inside rather than on the longest edge, where the triangle across it,
-    // obtuse too (a split quad), would put its disk at the same place (eSIG rejects such);
-    // the radius grows by about (InsideMargin y2)^2 / L.
-    const Vec2 centre =
-      obtuse ? Vec2(0.5 * L, InsideMargin * y2) : Vec2(0.5 * L, (x2 * x2 - L * x2 + y2 * y2) / (2.0 * y2));
+    // The circumcentre, but never nearer the longest edge than InsideMargin y2: an obtuse
+    // triangle's lies beyond that edge, and a right triangle's on it, where the triangle
+    // across it (the other half of a split quad) would put its disk at the same place,
+    // which the eSIG refuses (measured: right triangles rounded to "not obtuse" put 4 to
+    // 2,075 pairs on one point in triceratops, fandisk, bear and blade at 20,000 surfels).
+    // The radius grows by about (InsideMargin y2)^2 / L.
+    const Vec2 centre(0.5 * L, std::max((x2 * x2 - L * x2 + y2 * y2) / (2.0 * y2), InsideMargin * y2));
     double radius = 0.0;
     for (int k = 0; k < 3; ++k)
     {
