@@ -1393,7 +1393,7 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
   // r_i + r_j). The graph alone misses surface around fine sampling: the long-edge pruning
   // drops a lattice disk beside a row of small crease disks, and the normal test drops
   // the other face of a crease over MaxNormalAngle. Measured on libcgal-demo's meshes
-  // surfelized to 20,000 surfels: of the 49 closed genus-0 ones in one eSIG component the
+  // surfelized to 20,000 surfels: of the 52 closed genus-0 ones in one eSIG component the
   // graph test alone refused 14 (hand 1,301 boundary surfels, oblong 1,537, part 1,080,
   // homer 278, bull 97, against 39-63 allowed), both tests refuse 5 (cactus 161, hand
   // 109, homer 55, oblong 48, icosahedron 40: thin pleats and spikes of coarse meshes).
