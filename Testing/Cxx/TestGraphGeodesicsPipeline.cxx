@@ -113,6 +113,16 @@ int main(int, char*[])
     noNormals->GetPointData()->RemoveArray("Normals");
     const std::string text = geodesicsError(noNormals);
     CHECK(text.find("no 'Normals'") != std::string::npos && text.find("Estimate Surfels") != std::string::npos);
+    // Arrays of another width are not the ones asked for; the message says which are.
+    auto flatNormals = copyOf(surfels);
+    vtkNew<vtkFloatArray> twoComponents;
+    twoComponents->SetName("Normals");
+    twoComponents->SetNumberOfComponents(2);
+    twoComponents->SetNumberOfTuples(flatNormals->GetNumberOfPoints());
+    twoComponents->Fill(0.5);
+    flatNormals->GetPointData()->RemoveArray("Normals");
+    flatNormals->GetPointData()->AddArray(twoComponents);
+    CHECK(geodesicsError(flatNormals).find("no 'Normals' point array of 3 components") != std::string::npos);
     auto zeroNormal = copyOf(surfels);
     zeroNormal->GetPointData()->GetArray("Normals")->SetTuple3(5, 0, 0, 0);
     CHECK(geodesicsError(zeroNormal).find("normal of point 5 is zero-length") != std::string::npos);

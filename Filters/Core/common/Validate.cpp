@@ -41,7 +41,7 @@ void requireNormals(const SurfelView& s, const std::string& who, const std::stri
 {
   if (!s.normals)
   {
-    throw Error(who + ": the input has no 'Normals' point array; " + hint + ".");
+    throw Error(who + ": the input has no 'Normals' point array of 3 components; " + hint + ".");
   }
   for (std::size_t i = 0; i < s.count; ++i)
   {
@@ -59,7 +59,7 @@ void requireRadii(const SurfelView& s, const std::string& who, const std::string
 {
   if (!s.radii)
   {
-    throw Error(who + ": the input has no 'Radius' point array; " + hint + ".");
+    throw Error(who + ": the input has no 'Radius' point array of 1 component; " + hint + ".");
   }
   for (std::size_t i = 0; i < s.count; ++i)
   {
