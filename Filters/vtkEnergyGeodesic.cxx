@@ -110,6 +110,12 @@ void vtkEnergyGeodesic::AddIdPair(vtkIdType start, vtkIdType end)
   this->Modified();
 }
 
+void vtkEnergyGeodesic::AddIdPairId(vtkIdType id)
+{
+  this->IdPairs.push_back(id);
+  this->Modified();
+}
+
 void vtkEnergyGeodesic::RemoveAllIdPairs()
 {
   if (!this->IdPairs.empty())
@@ -151,6 +157,11 @@ int vtkEnergyGeodesic::RequestData(
     vtkSurfelKitConversion::RequireChoice("SurfaceModel", this->SurfaceModel, { "Surfels", "MLS" });
     vtkSurfelKitConversion::RequireChoice("Method", this->Method, { "Energy", "Hofer-Pottmann" });
     vtkSurfelKitConversion::RequireChoice("MlsFit", this->MlsFit, { "Sphere", "Plane" });
+    if (this->IdPairs.size() % 2 != 0)
+    {
+      throw surfelkit::Error("IdPairs holds " + std::to_string(this->IdPairs.size()) +
+        " ids, an odd number: give them as start, end pairs (s0 e0 s1 e1 ...).");
+    }
     std::vector<std::pair<vtkIdType, vtkIdType>> pairs;
     if (this->IdPairs.empty())
     {
@@ -276,6 +287,10 @@ void vtkEnergyGeodesic::PrintSelf(ostream& os, vtkIndent indent)
   for (std::size_t i = 0; i + 1 < this->IdPairs.size(); i += 2)
   {
     os << " (" << this->IdPairs[i] << ", " << this->IdPairs[i + 1] << ")";
+  }
+  if (this->IdPairs.size() % 2 != 0)
+  {
+    os << " " << this->IdPairs.back() << " (unpaired)";
   }
   os << "\n" << indent << "Alpha: " << this->Alpha << "\n";
   os << indent << "Beta: " << this->Beta << "\n";

@@ -85,10 +85,13 @@ public:
 
   ///@{
   /**
-   * A batch of (start, end) pairs, one output polyline each; when non-empty it
-   * replaces StartId/EndId.
+   * A batch of (start, end) pairs, one output polyline each, kept as one flat list
+   * s0 e0 s1 e1 ...; when non-empty it replaces StartId/EndId. AddIdPairId appends one
+   * id (ParaView's IdPairs property sets the list that way, so that an unpaired last id
+   * reaches the filter, which refuses a list of odd length instead of dropping it).
    */
   void AddIdPair(vtkIdType start, vtkIdType end);
+  void AddIdPairId(vtkIdType id);
   void RemoveAllIdPairs();
   int GetNumberOfIdPairs() const { return static_cast<int>(this->IdPairs.size() / 2); }
   ///@}

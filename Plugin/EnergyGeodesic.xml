@@ -37,9 +37,9 @@
       <IdTypeVectorProperty name="EndId" command="SetEndId" number_of_elements="1" default_values="1">
         <Documentation>Point id of the surfel the geodesic ends at (used when IdPairs is empty).</Documentation>
       </IdTypeVectorProperty>
-      <IdTypeVectorProperty name="IdPairs" command="AddIdPair" clean_command="RemoveAllIdPairs"
-        repeat_command="1" number_of_elements_per_command="2" number_of_elements="0">
-        <Documentation>A batch of (start, end) point-id pairs, one polyline each, as one flat list s0 e0 s1 e1 ...; when given, they replace StartId and EndId. ParaView passes the ids two at a time, so an unpaired last id is dropped before the filter sees it.</Documentation>
+      <IdTypeVectorProperty name="IdPairs" command="AddIdPairId" clean_command="RemoveAllIdPairs"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>A batch of (start, end) point-id pairs, one polyline each, as one flat list s0 e0 s1 e1 ...; when given, they replace StartId and EndId. A list of odd length is refused.</Documentation>
       </IdTypeVectorProperty>
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

@@ -129,6 +129,8 @@ text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=-1, EndId=3
 assert "start id -1 is out of range" in text, text
 text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, IdPairs=[0, 1, 2, 9999]).UpdatePipeline())
 assert "end id 9999 is out of range" in text, text
+text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, IdPairs=[0, 1, 2]).UpdatePipeline())
+assert "IdPairs holds 3 ids, an odd number" in text, text
 # Weights the filter used to clamp silently now reach the solver's checks.
 text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3, Alpha=0, Beta=0).UpdatePipeline())
 assert "Alpha and Beta are both 0" in text, text
