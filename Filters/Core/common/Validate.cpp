@@ -9,29 +9,46 @@
 
 namespace surfelkit
 {
+namespace
+{
+// Bounding-box diagonal of the points (NaN when a coordinate is not finite).
+double boundingDiagonal(const SurfelView& s)
+{
+  double low[3] = { s.points[0], s.points[1], s.points[2] }, high[3] = { low[0], low[1], low[2] };
+  for (std::size_t i = 0; i < 3 * s.count; ++i)
+  {
+    low[i % 3] = std::min(low[i % 3], double(s.points[i]));
+    high[i % 3] = std::max(high[i % 3], double(s.points[i]));
+  }
+  return std::sqrt((high[0] - low[0]) * (high[0] - low[0]) + (high[1] - low[1]) * (high[1] - low[1]) +
+    (high[2] - low[2]) * (high[2] - low[2]));
+}
+
+std::string shortNumber(double x)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+} // namespace
+
 void requirePoints(const SurfelView& s, const std::string& who)
 {
   if (s.count == 0 || !s.points)
   {
     throw Error(who + ": the input has no points.");
   }
-  double low[3] = { s.points[0], s.points[1], s.points[2] }, high[3] = { low[0], low[1], low[2] };
   for (std::size_t i = 0; i < 3 * s.count; ++i)
   {
     if (!std::isfinite(s.points[i]))
     {
       throw Error(who + ": point " + std::to_string(i / 3) + " has a NaN or infinite coordinate.");
     }
-    low[i % 3] = std::min(low[i % 3], double(s.points[i]));
-    high[i % 3] = std::max(high[i % 3], double(s.points[i]));
   }
-  const double diagonal = std::sqrt((high[0] - low[0]) * (high[0] - low[0]) + (high[1] - low[1]) * (high[1] - low[1]) +
-    (high[2] - low[2]) * (high[2] - low[2]));
+  const double diagonal = boundingDiagonal(s);
   if (diagonal > 1e18 || (diagonal > 0.0 && diagonal < 1e-15))
   {
-    char size[32];
-    std::snprintf(size, sizeof size, "%.3g", diagonal);
-    throw Error(who + ": the points span a bounding-box diagonal of " + size +
+    throw Error(who + ": the points span a bounding-box diagonal of " + shortNumber(diagonal) +
       ", outside 1e-15 .. 1e18, where squared distances in single precision overflow or underflow; "
       "rescale the input (a Transform filter).");
   }
@@ -67,6 +84,17 @@ void requireRadii(const SurfelView& s, const std::string& who, const std::string
     {
       throw Error(who + ": the radius of point " + std::to_string(i) + " is not a positive finite number.");
     }
+  }
+  // A disk wider than the whole set cannot be one of its surfels (measured: radii of 1e30
+  // on the surfels of a sphere with x > 0.999 passed every check and nearly doubled the
+  // eSIG's edges).
+  const double diagonal = s.points && s.count > 1 ? boundingDiagonal(s) : 0.0;
+  const float* widest = std::max_element(s.radii, s.radii + s.count);
+  if (diagonal > 0.0 && *widest > diagonal)
+  {
+    throw Error(who + ": the radius of point " + std::to_string(widest - s.radii) + " (" + shortNumber(*widest) +
+      ") is larger than the bounding-box diagonal of all points (" + shortNumber(diagonal) +
+      "); are the radii in other units than the points?");
   }
 }
 } // namespace surfelkit
