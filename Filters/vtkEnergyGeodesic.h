@@ -189,7 +189,8 @@ public:
 
   ///@{
   /**
-   * MLS bandwidth h as a multiple of the mean surfel radius (default 2).
+   * MLS bandwidth h as a multiple of the mean surfel radius (default 2). Energy on the
+   * MLS model widens it on input measured noisy (NoiseThreshold).
    */
   vtkSetMacro(MlsBandwidth, double);
   vtkGetMacro(MlsBandwidth, double);
@@ -207,12 +208,13 @@ public:
 
   ///@{
   /**
-   * SurfaceModel Surfels, Method Energy: the noise level of the input is measured (the
-   * median distance of the surfel centres to the MLS surface, in mean surfel radii;
-   * ~0 on clean data, up to ~0.13 on coarse meshes, ~0.24 and ~0.48 for offsets uniform
-   * in [-r/2, r/2] and [-r, r]). Above NoiseThreshold (default 0.15) the disks are moved
-   * onto an MLS surface wide enough to average the noise and the path, endpoints
-   * included, runs there. Negative: never.
+   * Method Energy: the noise level of the input is measured (the median distance of the
+   * surfel centres to the MLS surface, in mean surfel radii; ~0 on clean data, up to
+   * ~0.13 on coarse meshes, ~0.24 and ~0.48 for offsets uniform in [-r/2, r/2] and
+   * [-r, r]). Above NoiseThreshold (default 0.15), on SurfaceModel Surfels the disks are
+   * moved onto an MLS surface wide enough to average the noise and the path, endpoints
+   * included, runs there; on SurfaceModel MLS the MLS bandwidth is raised to that width.
+   * Negative: never.
    */
   vtkSetMacro(NoiseThreshold, double);
   vtkGetMacro(NoiseThreshold, double);

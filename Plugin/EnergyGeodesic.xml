@@ -100,7 +100,7 @@
       <DoubleVectorProperty name="MlsBandwidth" command="SetMlsBandwidth" number_of_elements="1" default_values="2"
         panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1000" />
-        <Documentation>Bandwidth h of the MLS surface's Gaussian weights as a multiple of the mean surfel radius (used by SurfaceModel MLS and by Hofer-Pottmann).</Documentation>
+        <Documentation>Bandwidth h of the MLS surface's Gaussian weights as a multiple of the mean surfel radius (used by SurfaceModel MLS and by Hofer-Pottmann). Energy on SurfaceModel MLS raises it on input measured noisy (see NoiseThreshold).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MlsFit" command="SetMlsFit" number_of_elements="1" default_values="0"
         panel_visibility="advanced">
@@ -113,7 +113,7 @@
       <DoubleVectorProperty name="NoiseThreshold" command="SetNoiseThreshold" number_of_elements="1"
         default_values="0.15" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="-1" max="1000" />
-        <Documentation>SurfaceModel Surfels, Method Energy: the noise level of the input is measured as the median distance of the surfel centres to the MLS surface, in mean surfel radii (about 0 on clean data, about 0.25 and 0.5 for offsets uniform in [-r/2, r/2] and [-r, r]). Above this threshold (default 0.15: clean but coarse models, whose relief at the sampling scale reads as noise, measure up to about 0.13) the disks are moved onto an MLS surface wide enough to average the noise, and the path, endpoints included, runs on them; otherwise a path over noisy disks climbs over the noise (too long) or cuts through the disks on the concave side (too short). Negative: never.</Documentation>
+        <Documentation>Method Energy: the noise level of the input is measured as the median distance of the surfel centres to the MLS surface, in mean surfel radii (about 0 on clean data, about 0.25 and 0.5 for offsets uniform in [-r/2, r/2] and [-r, r]). Above this threshold (default 0.15: clean but coarse models, whose relief at the sampling scale reads as noise, measure up to about 0.13), on SurfaceModel Surfels the disks are moved onto an MLS surface wide enough to average the noise, and the path, endpoints included, runs on them; otherwise a path over noisy disks climbs over the noise (too long) or cuts through the disks on the concave side (too short). On SurfaceModel MLS the MLS bandwidth is raised to that width (a fit over few neighbours follows the noise). Negative: never.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="NoiseBandwidth" command="SetNoiseBandwidth" number_of_elements="1"
         default_values="0" panel_visibility="advanced">

@@ -158,14 +158,21 @@ no_radii = PassArrays(Input=sphere, PointDataArrays=["Normals"])
 text = skt.expect_error(lambda: EnergyGeodesic(Input=no_radii, StartId=0, EndId=1).UpdatePipeline())
 assert "radi" in text.lower(), text
 
-# A path far longer than its eSIG path is reported (real data, when scripts/test.sh has
-# fetched libcgal-demo's): on blobby.xyz the MLS model led one 2.7 times as long, where
-# the surfel disks give 1.19 times (that eSIG path cuts across a gap).
+# Real noisy data (when scripts/test.sh has fetched libcgal-demo's): blobby.xyz measures a
+# noise level of 0.78. At the default MLS bandwidth (no noise handling) the MLS model led
+# a path 2.7 times as long as its eSIG path, which is reported; widened for the noise it
+# gives 1.3 times, and the surfel disks 1.19 times (that eSIG path cuts across a gap).
 cgal = os.environ.get("SURFELKIT_CGAL_DATA")
 if cgal:
     blobby = EstimateSurfels(Input=PWNReader(FileName=os.path.join(cgal, "points_3", "blobby.xyz")))
-    text = skt.messages(lambda: EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel="MLS").UpdatePipeline())
+    raw = EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel="MLS", NoiseThreshold=-1)
+    text = skt.messages(lambda: raw.UpdatePipeline())
     assert "1 of 1 paths came out more than 1.5 times as long as their eSIG initial path" in text, text
-    text = skt.messages(lambda: EnergyGeodesic(Input=blobby, StartId=0, EndId=3287).UpdatePipeline())
-    assert "times as long" not in text, text
+    for model in ("MLS", "Surfels"):
+        g = EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel=model)
+        text = skt.messages(lambda: g.UpdatePipeline())
+        assert "times as long" not in text, (model, text)
+        path = skt.fetch(g)
+        ratio = field(path, "Length") / field(path, "InitialLength")
+        assert 1.0 < ratio < 1.4, (model, ratio)
 print("ok")

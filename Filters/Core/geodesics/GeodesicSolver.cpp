@@ -333,6 +333,7 @@ struct GeodesicSolver::Impl
   std::unique_ptr<PointToPointSearch> Search;
   std::unique_ptr<MlsSurface> Mls;
   std::unique_ptr<MlsSurface> Averaging; // the noise-averaging surface, when the input is noisy
+  bool NoiseAveraged = false;            // NoiseLevel over NoiseThreshold: Averaging (Surfels) or a wider Mls
   std::unique_ptr<SurfaceDistance> Distance;
   double MeanRadius = 0;
   double NoiseLevel = 0;
@@ -495,29 +496,41 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   P->Options = options;
   P->Graph = SurfelGraph::build(surfels);
   P->Search = std::make_unique<PointToPointSearch>(P->Graph);
+  P->MeanRadius = meanRadius(surfels);
+  // Both surface models of the energy average noise they measure (the Hofer-Pottmann
+  // baseline keeps its operator as given, as in the thesis).
+  if (options.Method == GeodesicMethod::Energy && options.NoiseThreshold >= 0)
+  {
+    P->NoiseLevel = estimateNoiseLevel(surfels);
+    P->NoiseAveraged = P->NoiseLevel > options.NoiseThreshold;
+  }
+  const double averagingBandwidth =
+    options.DenoiseBandwidth > 0 ? options.DenoiseBandwidth : noiseAveragingBandwidth(P->NoiseLevel);
   const bool needsMls = options.Method == GeodesicMethod::HoferPottmann || options.Surface == SurfaceModel::MLS;
   if (needsMls)
   {
-    P->Mls = std::make_unique<MlsSurface>(surfels, options.Mls);
+    MlsOptions mls = options.Mls;
+    // On noise, a fit over a few neighbours follows it: at 2 mean radii libcgal-demo's
+    // blobby.xyz (level 0.78) had surfel centres 4.7 radii off the sphere-fit surface, and
+    // the path between them came out 2.7x its eSIG path, 1.3x at the averaging bandwidth.
+    if (P->NoiseAveraged && options.Surface == SurfaceModel::MLS)
+    {
+      mls.BandwidthFactor = std::max(mls.BandwidthFactor, averagingBandwidth);
+    }
+    P->Mls = std::make_unique<MlsSurface>(surfels, mls);
   }
   if (options.Surface == SurfaceModel::MLS)
   {
     P->Distance = std::make_unique<MlsDistance>(*P->Mls);
   }
-  P->MeanRadius = meanRadius(surfels);
   if (options.Surface == SurfaceModel::Surfels && options.Method == GeodesicMethod::Energy)
   {
-    if (options.NoiseThreshold >= 0)
+    if (P->NoiseAveraged)
     {
-      P->NoiseLevel = estimateNoiseLevel(surfels);
-      if (P->NoiseLevel > options.NoiseThreshold)
-      {
-        MlsOptions averaging;
-        averaging.Tolerance = 1e-4; // disk centres need no more: the averaged noise is ~1e-2 r
-        averaging.BandwidthFactor =
-          options.DenoiseBandwidth > 0 ? options.DenoiseBandwidth : noiseAveragingBandwidth(P->NoiseLevel);
-        P->Averaging = std::make_unique<MlsSurface>(surfels, averaging);
-      }
+      MlsOptions averaging;
+      averaging.Tolerance = 1e-4; // disk centres need no more: the averaged noise is ~1e-2 r
+      averaging.BandwidthFactor = averagingBandwidth;
+      P->Averaging = std::make_unique<MlsSurface>(surfels, averaging);
     }
     // Candidates are refreshed once a point has moved half a mean surfel radius. An
     // averaged disk may move up to 3 noise levels: offsets uniform in [-a r, a r] measure
@@ -541,7 +554,7 @@ double GeodesicSolver::noiseLevel() const
 
 bool GeodesicSolver::noiseAveraged() const
 {
-  return P->Averaging != nullptr;
+  return P->NoiseAveraged;
 }
 
 const SurfelGraph& GeodesicSolver::graph() const

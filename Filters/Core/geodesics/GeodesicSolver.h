@@ -51,10 +51,11 @@ struct GeodesicOptions
   double DistanceThreshold = 1.0;   // k: a midpoint farther than mean + k * sd from the surface is added
   bool MultiResolution = true;      // thesis 2.4.4: minimise, up-sample, repeat (see GeodesicSolver.cpp)
   int MaxRefinements = 6;           // up-sampling rounds of the multi-resolution scheme
-  // Noise handling of the Surfels model (see SurfelDenoising.h): the noise level is
-  // measured from the input (median distance of the centres to the MLS surface, in mean
-  // radii); above NoiseThreshold the disks are moved onto an MLS surface wide enough to
-  // average the noise, and the path runs on those. Negative: never. 0.15 lies between
+  // Noise handling of the energy (see SurfelDenoising.h): the noise level is measured
+  // from the input (median distance of the centres to the MLS surface, in mean radii);
+  // above NoiseThreshold the Surfels model moves the disks onto an MLS surface wide
+  // enough to average the noise, and the path runs on those, and the MLS model widens
+  // its bandwidth to that (Mls.BandwidthFactor at least). Negative: never. 0.15 lies between
   // what clean but coarse models read (their relief at the sampling scale: CGAL's
   // elephant, bull, camel, armadillo meshes 0.07-0.13, where averaging moved EG by
   // -0.2..+0.5 points) and what 50 % noise reads (0.23-0.24 on the test surfaces).
@@ -103,8 +104,8 @@ public:
   // solve() reuses the solver's search workspace; use one solver per thread.
   GeodesicResult solve(std::uint32_t start, std::uint32_t end);
 
-  // The noise level measured from the input (0 when not measured: other models, or
-  // NoiseThreshold < 0) and whether the disks were noise-averaged.
+  // The noise level measured from the input (0 when not measured: Hofer-Pottmann, or
+  // NoiseThreshold < 0) and whether it was averaged (disks moved, or MLS widened).
   double noiseLevel() const;
   bool noiseAveraged() const;
 
