@@ -114,6 +114,10 @@ int vtkSphericalMapping::RequestData(
   {
     vtkWarningMacro(<< result.NormalOrientationWarning);
   }
+  if (!result.HandleWarning.empty())
+  {
+    vtkWarningMacro(<< result.HandleWarning);
+  }
   auto coordinates =
     vtkSurfelKitConversion::NewPointArray<vtkDoubleArray>("SphereCoordinates", 3, result.SphereCoordinates);
   auto error = vtkSurfelKitConversion::NewPointArray<vtkFloatArray>("MappingError", 1, result.MappingError);

@@ -5,6 +5,7 @@
 #include "common/KdTree.h"
 #include "common/Parallel.h"
 #include "common/Validate.h"
+#include "graph/LevelSetHandles.h"
 #include "graph/ShortestPaths.h"
 #include "mapping/BijectiveRefinement.h"
 #include "mapping/SphericalStress.h"
@@ -15,6 +16,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <random>
@@ -1632,6 +1634,24 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       " surfels lie on a boundary (their eSIG neighbours and the disks reaching theirs leave an angular gap wider than " +
       std::to_string(int(o.BoundaryGapDegrees)) +
       " degrees around them): the surface has holes or is open; spherical mapping needs a closed genus-0 surface.");
+  }
+  if (!checkedMesh)
+  {
+    // One more shortest-path run besides the n of the references; a warning, not an
+    // error, since the test also sees bridges of the graph (LevelSetHandles.h).
+    const LevelSetHandle handle = findLevelSetHandle(graph, distanceField(graph, { 0 }));
+    if (handle.Found)
+    {
+      char text[400];
+      std::snprintf(text, sizeof text,
+        "the eSIG looks like a surface with a handle: the distance front from surfel 0 splits, at %.0f %% of its "
+        "largest distance, into two loops around one piece of the rest (near (%.3g, %.3g, %.3g) and (%.3g, %.3g, "
+        "%.3g)).", 100 * handle.Fraction, handle.Fronts[0][0], handle.Fronts[0][1], handle.Fronts[0][2],
+        handle.Fronts[1][0], handle.Fronts[1][1], handle.Fronts[1][2]);
+      result.HandleWarning = std::string(Who) + ": " + text +
+        " A genus-0 surface has none: either the surface has one, and no fold-free map exists, or the graph bridges "
+        "two parts that nearly touch, and the distances run across the bridge.";
+    }
   }
   clock.lap("graph");
 

@@ -99,9 +99,12 @@
 //   surfel, both to its eSIG neighbours and to the disks that reach its own), which
 //   finds holes and open surfaces. Spikes sharper than a total angle of about 210
 //   degrees look like boundaries to it (a cube's corners do not). Handles of a
-//   point set are not detected: the Euler characteristic of the eSIG's clique complex
-//   would tell, but the eSIG is too dense for counting its cliques (measured: over 300
-//   cliques per surfel on most real models).
+//   point set get a warning, not an error (HandleWarning, findLevelSetHandle: a
+//   distance front that meets one piece of the rest in two loops); it finds 14 of 24
+//   libcgal-demo meshes with handles, and also eSIG bridges between parts that nearly
+//   touch. (The Euler characteristic of the eSIG's clique complex would be exact, but
+//   the eSIG is too dense for counting its cliques: over 300 per surfel on most real
+//   models.)
 #include "common/SurfelSet.h"
 #include "graph/SurfelGraph.h"
 
@@ -195,6 +198,7 @@ struct SphericalMappingResult
   bool Bijective = false;            // the bijective mode ran
   std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way (crushed ones; camel 6 of 19,536)
   std::string NormalOrientationWarning; // normalOrientationWarning of the eSIG (empty: none)
+  std::string HandleWarning;            // point sets: findLevelSetHandle found one (empty: none)
   std::size_t BijectiveJointAttempts = 0; // bijective mode: guarded joint-move attempts, all rounds
   std::size_t BijectiveCrushedVisits = 0; // bijective mode: vertices given crushed sweeps, summed over the rounds
   // Wall-clock seconds per stage, in order ("graph", "distances", "steps1and2", ...).
