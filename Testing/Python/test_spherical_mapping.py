@@ -2,6 +2,9 @@
 """pvpython test of the Spherical Mapping proxy: a sphere maps onto itself up to a
 rotation, both outputs and their arrays, the baseline method, a fixed seed reproduces,
 and inputs that are not one closed surface are refused with the reason."""
+import os
+import tempfile
+
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403
 
@@ -101,7 +104,20 @@ assert field(mapped, "FoldedFraction") > 0.3 and abs(marks.mean() - field(mapped
 assert "The map folds %.1f %% of the surfels" % (100 * marks.mean()) in text, text
 assert "Bijective" in text, text
 assert not np.asarray(skt.point_array(surfels, "Folded")).any()
-assert "folds" not in skt.messages(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Seed=2).UpdatePipeline())
+text = skt.messages(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Seed=2).UpdatePipeline())
+assert "folds" not in text and "handle" not in text, text
+
+# A torus point cloud (read as points, surfels estimated) has a handle: mapped, with a
+# warning that says so.
+with tempfile.TemporaryDirectory() as folder:
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 120, endpoint=False), np.linspace(0, 2 * np.pi, 36, endpoint=False))
+    ring = 1.0 + 0.35 * np.cos(v)
+    xyz = np.column_stack([(ring * np.cos(u)).ravel(), (ring * np.sin(u)).ravel(), (0.35 * np.sin(v)).ravel()])
+    cloud = os.path.join(folder, "torus.xyz")
+    np.savetxt(cloud, xyz, fmt="%.7f")
+    torus = EstimateSurfels(Input=PWNReader(FileName=cloud))
+    text = skt.messages(lambda: SphericalMapping(Input=torus, ReferenceCount=20).UpdatePipeline())
+assert "looks like a surface with a handle" in text, text
 
 # Not one closed surface: refused, with the reason.
 text = skt.expect_error(lambda: SphericalMapping(Input=SurfelPlane(), ReferenceCount=10).UpdatePipeline())
