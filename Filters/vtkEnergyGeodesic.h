@@ -222,9 +222,9 @@ public:
 
   ///@{
   /**
-   * Bandwidth of that noise-averaging MLS surface as a multiple of the mean surfel
-   * radius; 0 (default) chooses it from the measured noise level (9 sqrt(level), at
-   * least 2).
+   * Bandwidth of that noise averaging as a multiple of the mean surfel radius (Surfels:
+   * the surface the disks move onto; MLS: the least bandwidth of the MLS surface); 0
+   * (default) chooses it from the measured noise level (9 sqrt(level), at least 2).
    */
   vtkSetMacro(NoiseBandwidth, double);
   vtkGetMacro(NoiseBandwidth, double);

@@ -37,8 +37,8 @@
  * connected component; when the input has polygons or triangle strips, a mesh that is not closed or whose
  * Euler characteristic V - E + F is not 2 (handles); without polygons, more than
  * max(8, N / 500) surfels on a boundary (both their eSIG neighbours and the disks reaching
- * theirs leave an angular gap of more than 150 degrees: holes, open surfaces, and also
- * spikes sharper than a total angle of about 210 degrees). Handles of a point set without
+ * theirs leave an angular gap of more than 150 degrees: holes, open surfaces, and a few
+ * surfels at sharp corners). Handles of a point set without
  * polygons get a warning where the test of surfelkit::findLevelSetHandle sees them (a
  * distance front meeting one piece of the rest in two loops; also an eSIG bridge between
  * parts that nearly touch); others show as folded surfels.

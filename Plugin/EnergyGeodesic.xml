@@ -118,7 +118,7 @@
       <DoubleVectorProperty name="NoiseBandwidth" command="SetNoiseBandwidth" number_of_elements="1"
         default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1000" />
-        <Documentation>Bandwidth of the noise-averaging MLS surface as a multiple of the mean surfel radius. 0 chooses it from the measured noise level: 9 sqrt(level), at least 2.</Documentation>
+        <Documentation>Bandwidth of the noise-averaging MLS surface as a multiple of the mean surfel radius (SurfaceModel Surfels: the surface the disks move onto; SurfaceModel MLS: the least bandwidth of the MLS surface itself). 0 chooses it from the measured noise level: 9 sqrt(level), at least 2.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CurvedDisks" command="SetCurvedDisks" number_of_elements="1" default_values="1"
         panel_visibility="advanced">

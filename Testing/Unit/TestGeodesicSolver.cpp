@@ -198,6 +198,30 @@ TEST(GeodesicSolver, NoisyPlanePathIsAveragedStraight)
   EXPECT_FALSE(cleanSolver.noiseAveraged());
 }
 
+TEST(GeodesicSolver, NoisyMlsModelIsWidened)
+{
+  // The MLS model on the same noise: at its 2-radii bandwidth the fit follows the noise
+  // and the path climbs over it; widened to the averaging bandwidth it climbs less.
+  SurfacePerturbation noise;
+  noise.NoiseLevel = 100;
+  noise.NormalJitter = 10;
+  noise.Seed = 5;
+  const SurfelSet s = makePlane(40, 40, 1.0, noise);
+  GeodesicOptions mls;
+  mls.Surface = SurfaceModel::MLS;
+  GeodesicSolver widened(s.view(), mls);
+  EXPECT_TRUE(widened.noiseAveraged());
+  mls.NoiseThreshold = -1;
+  GeodesicSolver narrow(s.view(), mls);
+  EXPECT_FALSE(narrow.noiseAveraged());
+  const Vec3 pa = pointOf(s, 45), pb = pointOf(s, 1554);
+  const double exact = Eigen::Vector2d(pb.x() - pa.x(), pb.y() - pa.y()).norm();
+  const double wide = widened.solve(45, 1554).Length - exact, raw = narrow.solve(45, 1554).Length - exact;
+  // Measured: 1.3 % long against 2.2 % (the Surfels model, averaged: under 0.05 %).
+  EXPECT_LT(std::abs(wide), 0.02 * exact);
+  EXPECT_LT(std::abs(wide), 0.75 * std::abs(raw)) << "raw " << raw << ", widened " << wide;
+}
+
 TEST(GeodesicSolver, MlsEnergyGradientMatchesFiniteDifferences)
 {
   const SurfelSet s = makeSphere(5);

@@ -2,6 +2,7 @@
 // The handle test of point sets (graph/LevelSetHandles.h): a torus has one, closed
 // genus-0 surfaces of several shapes have none, and the spherical mapping warns.
 #include "graph/LevelSetHandles.h"
+#include "common/Error.h"
 #include "graph/ShortestPaths.h"
 #include "graph/SurfelGraph.h"
 #include "mapping/SphericalMapping.h"
@@ -85,4 +86,19 @@ TEST(LevelSetHandles, SphericalMappingWarnsOnATorus)
   EXPECT_NE(torus.HandleWarning.find("a surface with a handle"), std::string::npos) << torus.HandleWarning;
   const SphericalMappingResult sphere = sphericalMapping(makeSphere(5).view(), o);
   EXPECT_EQ(sphere.HandleWarning, "");
+}
+
+TEST(LevelSetHandles, RefusesOptionsThatMakeNoTest)
+{
+  const SurfelSet sphere = makeSphere(3);
+  const SurfelGraph graph = SurfelGraph::build(sphere.view());
+  const std::vector<double> d = distanceField(graph, { 0 });
+  LevelSetHandleOptions o;
+  o.MinFrontSize = 0; // every surfel would be a front
+  EXPECT_THROW(findLevelSetHandle(graph, d, o), Error);
+  o = {};
+  o.Thresholds = 1;
+  EXPECT_THROW(findLevelSetHandle(graph, d, o), Error);
+  EXPECT_THROW(findLevelSetHandle(graph, std::vector<double>(3, 0.0)), Error);
+  EXPECT_FALSE(findLevelSetHandle(graph, d).Found);
 }

@@ -423,9 +423,9 @@ TEST(SphericalMapping, BoundaryTestSeesAcrossCreasesOverNinetyDegrees)
 {
   // Surfelized, each face of a crease gets its own row of disks in its own plane. Seen in
   // a row disk's plane, the other face of a 120-degree bend folds back to the near side,
-  // and the eSIG's normal test (100 degrees) drops it: the graph-only test called 1,668
-  // of 20,184 surfels of the closed prism boundary surfels. What is left are its six
-  // corners (total angle 240 degrees, a few surfels each).
+  // and the eSIG's normal test (100 degrees) drops it: the graph-only test called 1,474
+  // of these 9,972 surfels boundary surfels (measured by a helper's reimplementation),
+  // where 19 are allowed. What is left (6) sits at its six corners (total angle 240).
   SurfelizeOptions options;
   options.UseTargetCount = true;
   options.TargetCount = 10000;

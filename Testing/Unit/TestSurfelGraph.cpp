@@ -431,10 +431,10 @@ TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)
   bad.radii.clear();
   EXPECT_NE(message(bad).find("no 'Radius'"), std::string::npos);
   bad = s;
-  bad.radii[3] = 5.5f; // the points span 5
-  EXPECT_NE(message(bad).find("radius of point 3 (5.5) is larger than the bounding-box diagonal of all points (5)"),
+  bad.radii[3] = 501.f; // the points span 5
+  EXPECT_NE(message(bad).find("radius of point 3 (501) is over 100 times the bounding-box diagonal of all points (5)"),
     std::string::npos) << message(bad);
-  bad.radii[3] = 5.f;
+  bad.radii[3] = 499.f;
   EXPECT_EQ(message(bad), "no error");
   bad = s;
   std::copy_n(&bad.points[9], 3, &bad.points[12]); // point 4 := point 3

@@ -85,16 +85,18 @@ void requireRadii(const SurfelView& s, const std::string& who, const std::string
       throw Error(who + ": the radius of point " + std::to_string(i) + " is not a positive finite number.");
     }
   }
-  // A disk wider than the whole set cannot be one of its surfels (measured: radii of 1e30
-  // on the surfels of a sphere with x > 0.999 passed every check and nearly doubled the
-  // eSIG's edges).
+  // A disk far wider than the whole set cannot be one of its surfels (measured: radii of
+  // 1e30 on the surfels of a sphere with x > 0.999 passed every check and nearly doubled
+  // the eSIG's edges). Not any wider than the set: the centres of a few large disks span
+  // less than the surface (the surfelizer turns a unit square into 2 disks of radius
+  // 0.90 with centres 0.5 apart).
   const double diagonal = s.points && s.count > 1 ? boundingDiagonal(s) : 0.0;
   const float* widest = std::max_element(s.radii, s.radii + s.count);
-  if (diagonal > 0.0 && *widest > diagonal)
+  if (diagonal > 0.0 && *widest > 100.0 * diagonal)
   {
     throw Error(who + ": the radius of point " + std::to_string(widest - s.radii) + " (" + shortNumber(*widest) +
-      ") is larger than the bounding-box diagonal of all points (" + shortNumber(diagonal) +
-      "); are the radii in other units than the points?");
+      ") is over 100 times the bounding-box diagonal of all points (" + shortNumber(diagonal) +
+      "), far wider than the surface they sample: are the radii in other units than the points?");
   }
 }
 } // namespace surfelkit

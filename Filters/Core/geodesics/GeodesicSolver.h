@@ -60,7 +60,7 @@ struct GeodesicOptions
   // elephant, bull, camel, armadillo meshes 0.07-0.13, where averaging moved EG by
   // -0.2..+0.5 points) and what 50 % noise reads (0.23-0.24 on the test surfaces).
   double NoiseThreshold = 0.15;
-  double DenoiseBandwidth = 0; // MLS bandwidth factor of the noise-averaged disks; 0: from the noise level
+  double DenoiseBandwidth = 0; // MLS bandwidth factor of the noise averaging (disks; the MLS model's floor); 0: from the noise level
   // Surfels model: each disk is a spherical cap of the curvature its neighbours' normals
   // show (see DiskDistance), so paths do not ride outside curved surfaces on flat disks.
   // Off suits surfels made from a triangle mesh (the surfelizer's disks lie in its flat

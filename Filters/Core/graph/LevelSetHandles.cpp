@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "graph/LevelSetHandles.h"
 
+#include "common/Error.h"
+
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace surfelkit
 {
@@ -11,12 +12,13 @@ namespace
 {
 using Index = SurfelGraph::Index;
 
-// Union-find over internal ids, reset per threshold without reallocating.
+// Union-find over internal ids; an id joins when reset, so each threshold touches only
+// the ids it uses.
 class Partition
 {
 public:
   explicit Partition(std::size_t n) : Parent(n) {}
-  void reset() { std::iota(Parent.begin(), Parent.end(), Index(0)); }
+  void reset(Index x) { Parent[x] = x; }
   Index find(Index x)
   {
     while (Parent[x] != x)
@@ -44,8 +46,15 @@ private:
 LevelSetHandle findLevelSetHandle(
   const SurfelGraph& graph, const std::vector<double>& distances, const LevelSetHandleOptions& options)
 {
+  if (options.Thresholds < 2 || !(options.BandEdges > 0) || !std::isfinite(options.BandEdges) ||
+    options.MinFrontSize < 1 || distances.size() != graph.vertexCount())
+  {
+    throw Error("findLevelSetHandle: needs Thresholds >= 2, a finite BandEdges > 0, MinFrontSize >= 1 and one "
+                "distance per surfel");
+  }
   const std::size_t n = graph.vertexCount();
   std::vector<double> d(n);
+  std::vector<Index> order; // reachable internal ids by decreasing distance
   double largest = 0, edgeSum = 0;
   std::size_t halfEdges = 0;
   for (Index v = 0; v < n; ++v)
@@ -54,6 +63,7 @@ LevelSetHandle findLevelSetHandle(
     if (std::isfinite(d[v]))
     {
       largest = std::max(largest, d[v]);
+      order.push_back(v);
     }
     for (const Index* w = graph.neighborsBegin(v); w != graph.neighborsEnd(v); ++w)
     {
@@ -66,92 +76,98 @@ LevelSetHandle findLevelSetHandle(
   {
     return result;
   }
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return d[a] > d[b]; });
   const double band = options.BandEdges * edgeSum / double(halfEdges);
+  // Thresholds from the top down: the pieces {d > t} only grow, so one partition takes
+  // each surfel once; the fronts are partitioned anew over their band only.
   Partition piece(n), front(n);
-  std::vector<std::size_t> frontSize(n);
-  std::vector<Index> frontOfPiece(n);       // first large front seen in a piece (root), or n
-  std::vector<Index> secondFront(n);
-  for (int k = 1; k < options.Thresholds; ++k)
+  std::vector<char> present(n, 0);
+  std::vector<std::size_t> frontSize(n, 0);
+  std::vector<std::pair<Index, Index>> fronts; // (piece, front) roots of the large fronts
+  std::size_t added = 0;
+  for (int k = options.Thresholds - 1; k >= 1; --k)
   {
     const double t = largest * k / options.Thresholds;
-    piece.reset();
-    front.reset();
-    for (Index v = 0; v < n; ++v)
+    for (; added < order.size() && d[order[added]] > t; ++added)
     {
-      if (!(d[v] > t) || !std::isfinite(d[v]))
-      {
-        continue;
-      }
-      const bool inBand = d[v] <= t + band;
+      const Index v = order[added];
+      present[v] = 1;
+      piece.reset(v);
       for (const Index* w = graph.neighborsBegin(v); w != graph.neighborsEnd(v); ++w)
       {
-        if (d[*w] > t && std::isfinite(d[*w]))
+        if (present[*w])
         {
           piece.join(v, *w);
-          if (inBand && d[*w] <= t + band)
-          {
-            front.join(v, *w);
-          }
         }
       }
     }
-    std::fill(frontSize.begin(), frontSize.end(), 0);
-    for (Index v = 0; v < n; ++v)
+    // The band t < d <= t + band: the tail of the surfels added so far.
+    const auto inBand = [&](Index v) { return present[v] && d[v] <= t + band; };
+    std::size_t first = added;
+    while (first > 0 && d[order[first - 1]] <= t + band)
     {
-      frontSize[front.find(v)] += d[v] > t && d[v] <= t + band;
+      --first;
     }
-    std::fill(frontOfPiece.begin(), frontOfPiece.end(), Index(n));
-    bool found = false;
-    Index first = 0, second = 0;
-    for (Index f = 0; f < n && !found; ++f)
+    for (std::size_t q = first; q < added; ++q)
     {
-      if (frontSize[f] < options.MinFrontSize || front.find(f) != f)
+      front.reset(order[q]);
+      frontSize[order[q]] = 0;
+    }
+    for (std::size_t q = first; q < added; ++q)
+    {
+      const Index v = order[q];
+      for (const Index* w = graph.neighborsBegin(v); w != graph.neighborsEnd(v); ++w)
       {
-        continue;
-      }
-      const Index p = piece.find(f);
-      if (frontOfPiece[p] == n)
-      {
-        frontOfPiece[p] = f;
-      }
-      else
-      {
-        found = true;
-        first = frontOfPiece[p];
-        second = f;
+        if (inBand(*w))
+        {
+          front.join(v, *w);
+        }
       }
     }
-    if (!found)
+    for (std::size_t q = first; q < added; ++q)
+    {
+      ++frontSize[front.find(order[q])];
+    }
+    fronts.clear();
+    for (std::size_t q = first; q < added; ++q)
+    {
+      const Index v = order[q];
+      if (front.find(v) == v && frontSize[v] >= options.MinFrontSize)
+      {
+        fronts.emplace_back(piece.find(v), v);
+      }
+    }
+    std::sort(fronts.begin(), fronts.end());
+    std::size_t pair = fronts.size();
+    for (std::size_t q = 1; q < fronts.size() && pair == fronts.size(); ++q)
+    {
+      pair = fronts[q].first == fronts[q - 1].first ? q : pair;
+    }
+    if (pair == fronts.size())
     {
       continue;
     }
     ++result.ThresholdsShowing;
-    if (result.Found)
-    {
-      continue;
-    }
     result.Found = true;
-    result.Fraction = double(k) / options.Thresholds;
-    const Index roots[2] = { first, second };
+    result.Fraction = double(k) / options.Thresholds; // the last one found is the lowest
+    const Index roots[2] = { fronts[pair - 1].second, fronts[pair].second };
     for (int r = 0; r < 2; ++r)
     {
       double sum[3] = { 0, 0, 0 };
-      std::size_t count = 0;
-      for (Index v = 0; v < n; ++v)
+      for (std::size_t q = first; q < added; ++q)
       {
-        if (d[v] > t && d[v] <= t + band && front.find(v) == roots[r])
+        if (front.find(order[q]) == roots[r])
         {
-          const float* p = graph.internalPoint(v);
+          const float* p = graph.internalPoint(order[q]);
           for (int c = 0; c < 3; ++c)
           {
             sum[c] += p[c];
           }
-          ++count;
         }
       }
       for (int c = 0; c < 3; ++c)
       {
-        result.Fronts[r][c] = sum[c] / double(count);
+        result.Fronts[r][c] = sum[c] / double(frontSize[roots[r]]);
       }
     }
   }

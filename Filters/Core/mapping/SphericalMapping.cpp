@@ -1398,10 +1398,10 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
   // surfelized to 20,000 surfels: of the 52 closed genus-0 ones in one eSIG component the
   // graph test alone refused 14 (hand 1,301 boundary surfels, oblong 1,537, part 1,080,
   // homer 278, bull 97, against 39-63 allowed), both tests refuse 5 (cactus 161, hand
-  // 109, homer 55, oblong 48, icosahedron 40: thin pleats and spikes of coarse meshes).
-  // The meshes with holes or borders are still refused (the fewest: oblong-shuffled 57,
+  // 116, oblong 72, homer 55, icosahedron 40: thin pleats and spikes of coarse meshes).
+  // The meshes with holes or borders are still refused (the fewest: oblong-shuffled 66,
   // mannequin-devil 133, lion-head 163 of 39-61 allowed), but for ChineseDragon-10kv's
-  // hole of 6 edges, which its disks cover (1 surfel; its 11 components refuse it).
+  // hole of 6 edges, which its disks cover (2 surfels; its 11 components refuse it).
   const double gapLimit = gapDegrees * M_PI / 180.0;
   std::vector<std::size_t> suspects;
   {
@@ -1434,7 +1434,13 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
     return 0;
   }
   const KdTree tree(surfels.points, surfels.count);
-  const float largestRadius = *std::max_element(surfels.radii, surfels.radii + surfels.count);
+  // Disks wider than 99 % of the others are left out of the search, whose radius would
+  // otherwise grow with the widest one (one disk of 0.7 on a 360 K plane of diagonal
+  // 1.4 made the test 11x slower); missing a disk can only leave more gaps.
+  std::vector<float> radii(surfels.radii, surfels.radii + surfels.count);
+  const std::size_t at99 = std::size_t(0.99 * double(radii.size() - 1));
+  std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(at99), radii.end());
+  const float widest = radii[at99];
   std::vector<std::size_t> counts(std::max(1u, std::thread::hardware_concurrency()), 0);
   parallelChunks(suspects.size(), [&](std::size_t begin, std::size_t end, unsigned thread) {
     std::vector<double> angles;
@@ -1445,16 +1451,16 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
       tangentBasis(spherePointOf(surfels.normals + 3 * i), e1, e2);
       const float ri = surfels.radii[i];
       angles.clear();
-      tree.forEachWithin(surfels.points + 3 * i, ri + largestRadius, [&](std::uint32_t j, float d2) {
+      tree.forEachWithin(surfels.points + 3 * i, ri + widest, [&](std::uint32_t j, float d2) {
         const float reach = ri + surfels.radii[j];
-        if (j != i && d2 <= reach * reach)
+        if (j != i && surfels.radii[j] <= widest && d2 <= reach * reach)
         {
           angles.push_back(directionFrom(surfels, i, j, e1, e2));
         }
       });
       counts[thread] += widestGap(angles) > gapLimit;
     }
-  });
+  }, 64);
   std::size_t total = 0;
   for (std::size_t c : counts)
   {
@@ -1650,7 +1656,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
         handle.Fronts[1][0], handle.Fronts[1][1], handle.Fronts[1][2]);
       result.HandleWarning = std::string(Who) + ": " + text +
         " A genus-0 surface has none: either the surface has one, and no fold-free map exists, or the graph bridges "
-        "two parts that nearly touch, and the distances run across the bridge.";
+        "two parts that nearly touch, and the distances run across the bridge (Surfel Graph shows its edges there).";
     }
   }
   clock.lap("graph");

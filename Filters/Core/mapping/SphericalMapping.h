@@ -97,8 +97,9 @@
 // - without faces (a point set): at most max(8, N / 500) surfels may have a boundary gap
 //   (countBoundarySurfels: an angular gap wider than BoundaryGapDegrees around the
 //   surfel, both to its eSIG neighbours and to the disks that reach its own), which
-//   finds holes and open surfaces. Spikes sharper than a total angle of about 210
-//   degrees look like boundaries to it (a cube's corners do not). Handles of a
+//   finds holes and open surfaces. Sharp corners look like boundaries to it in part
+//   (of a triangular prism's, total angle 240 degrees, 1-2 surfels each; of a cube's,
+//   270, none). Handles of a
 //   point set get a warning, not an error (HandleWarning, findLevelSetHandle: a
 //   distance front that meets one piece of the rest in two loops); it finds 14 of 24
 //   libcgal-demo meshes with handles, and also eSIG bridges between parts that nearly
@@ -165,8 +166,8 @@ struct MeshTopology
 MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces);
 
 // Surfels around which both their eSIG neighbours and the disks reaching theirs
-// (|p_i - p_j| <= r_i + r_j) leave an angular gap wider than gapDegrees, or that have
-// fewer than 3 of either. Directions are taken in the surfel's tangent plane after
+// (|p_i - p_j| <= r_i + r_j, the widest 1 % of the disks left out) leave an angular gap
+// wider than gapDegrees (fewer than 3 directions count as a gap). Directions are taken in the surfel's tangent plane after
 // removing the chord's component along the pair's mean normal, so that a crease that
 // bends by more than 90 degrees does not fold the far face onto the near side.
 std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& surfels, double gapDegrees);
