@@ -162,14 +162,17 @@ assert "radi" in text.lower(), text
 # noise level of 0.78. At the default MLS bandwidth (no noise handling) the MLS model led
 # a path 2.7 times as long as its eSIG path, which is reported; widened for the noise it
 # gives 1.3 times, and the surfel disks 1.19 times (that eSIG path cuts across a gap).
+# The MLS runs skip the multi-resolution rounds (widened: 5 s instead of 155 s; 2.3 and
+# 1.14 times the eSIG path).
 cgal = os.environ.get("SURFELKIT_CGAL_DATA")
 if cgal:
     blobby = EstimateSurfels(Input=PWNReader(FileName=os.path.join(cgal, "points_3", "blobby.xyz")))
-    raw = EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel="MLS", NoiseThreshold=-1)
+    raw = EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel="MLS", NoiseThreshold=-1,
+                         MultiResolution=0)
     text = skt.messages(lambda: raw.UpdatePipeline())
     assert "1 of 1 paths came out more than 1.5 times as long as their eSIG initial path" in text, text
     for model in ("MLS", "Surfels"):
-        g = EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel=model)
+        g = EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel=model, MultiResolution=model == "Surfels")
         text = skt.messages(lambda: g.UpdatePipeline())
         assert "times as long" not in text, (model, text)
         path = skt.fetch(g)
