@@ -70,6 +70,17 @@ void expectGradientMatchesFiniteDifferences(const SurfaceDistance& model, double
     }
   }
 }
+
+// A unit plane of n x n surfels, offset uniformly in [-r, r] along the normal, normals
+// jittered by 10 degrees.
+SurfelSet noisyPlane(int n)
+{
+  SurfacePerturbation noise;
+  noise.NoiseLevel = 100;
+  noise.NormalJitter = 10;
+  noise.Seed = 5;
+  return makePlane(n, n, 1.0, noise);
+}
 } // namespace
 
 TEST(GeodesicSolver, DiskEnergyGradientMatchesFiniteDifferences)
@@ -162,15 +173,10 @@ TEST(GeodesicSolver, LargeDiskBehindNearerSmallOnesIsFound)
 
 TEST(GeodesicSolver, NoisyPlanePathIsAveragedStraight)
 {
-  // Offsets uniform in [-r, r] along the normal, normals jittered by 10 degrees. The
-  // noise level is measured (about a half), the disks are averaged, and the path between
-  // the two surfels' places on the averaged plane is straight to well below the noise;
-  // on the raw disks it climbs over the noise.
-  SurfacePerturbation noise;
-  noise.NoiseLevel = 100;
-  noise.NormalJitter = 10;
-  noise.Seed = 5;
-  const SurfelSet s = makePlane(60, 60, 1.0, noise);
+  // The noise level is measured (about a half), the disks are averaged, and the path
+  // between the two surfels' places on the averaged plane is straight to well below the
+  // noise; on the raw disks it climbs over the noise.
+  const SurfelSet s = noisyPlane(60);
   GeodesicSolver averaged(s.view());
   EXPECT_GT(averaged.noiseLevel(), 0.3);
   EXPECT_LT(averaged.noiseLevel(), 0.7);
@@ -202,11 +208,7 @@ TEST(GeodesicSolver, NoisyMlsModelIsWidened)
 {
   // The MLS model on the same noise: at its 2-radii bandwidth the fit follows the noise
   // and the path climbs over it; widened to the averaging bandwidth it climbs less.
-  SurfacePerturbation noise;
-  noise.NoiseLevel = 100;
-  noise.NormalJitter = 10;
-  noise.Seed = 5;
-  const SurfelSet s = makePlane(40, 40, 1.0, noise);
+  const SurfelSet s = noisyPlane(40);
   GeodesicOptions mls;
   mls.Surface = SurfaceModel::MLS;
   GeodesicSolver widened(s.view(), mls);
