@@ -117,10 +117,11 @@ public:
   /**
    * The surface the distance d refers to: SURFELS (nearest surfel disk, default) or
    * MLS (the moving-least-squares projection). Ignored by HOFER_POTTMANN, which always
-   * works on the MLS surface. MLS costs 10-100 times more per path, more still on input
-   * measured noisy, whose wider bandwidth makes each projection sum over more surfels
-   * (measured: 27-67 s per path on a 65 K sphere with noise, 155 s on libcgal-demo's
-   * 3,288-point blobby.xyz, 5 s there without MultiResolution).
+   * works on the MLS surface. MLS costs 10-100 times more per path than SURFELS on clean
+   * input and several hundred times more on input measured noisy, whose wider bandwidth
+   * makes each projection sum over more surfels (measured: 27-67 s per path on a 65 K
+   * sphere with noise, 155 s on libcgal-demo's 3,288-point blobby.xyz, 5 s there without
+   * MultiResolution).
    */
   vtkSetMacro(SurfaceModel, int);
   vtkGetMacro(SurfaceModel, int);

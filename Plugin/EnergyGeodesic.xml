@@ -53,7 +53,7 @@
           <Entry value="0" text="Surfels" />
           <Entry value="1" text="MLS" />
         </EnumerationDomain>
-        <Documentation>The surface the distance d refers to: Surfels (the nearest surfel disk) or MLS (the projection onto the moving-least-squares surface). Hofer-Pottmann always uses the MLS surface. MLS costs 10-100 times more per path, and more on noisy input, where its bandwidth is widened (a minute or more per path on tens of thousands of noisy surfels; turning MultiResolution off cuts that several times).</Documentation>
+        <Documentation>The surface the distance d refers to: Surfels (the nearest surfel disk) or MLS (the projection onto the moving-least-squares surface). Hofer-Pottmann always uses the MLS surface. MLS costs 10-100 times more per path than Surfels on clean input and several hundred times more on noisy input, where its bandwidth is widened (a minute or more per path on tens of thousands of noisy surfels; turning MultiResolution off cuts that several times).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.7">
