@@ -118,10 +118,11 @@ public:
    * The surface the distance d refers to: SURFELS (nearest surfel disk, default) or
    * MLS (the moving-least-squares projection). Ignored by HOFER_POTTMANN, which always
    * works on the MLS surface. MLS costs 10-100 times more per path than SURFELS on clean
-   * input and several hundred times more on input measured noisy, whose wider bandwidth
-   * makes each projection sum over more surfels (measured: 27-67 s per path on a 65 K
-   * sphere with noise, 155 s on libcgal-demo's 3,288-point blobby.xyz, 5 s there without
-   * MultiResolution).
+   * input and 3-40 times more on input measured noisy (BenchEnergyGeodesics' noise rows,
+   * 65 K surfels: 0.1-2.4 s per path, after 0.5-5 s to move the surfels onto the
+   * averaging surface; 12 s for one path on libcgal-demo's 3,288-point blobby.xyz, 1 s
+   * there without MultiResolution). On those rows it is also the more accurate model on
+   * planes and cylinders (EG 0.010-0.134 % against 0.016-0.264 %).
    */
   vtkSetMacro(SurfaceModel, int);
   vtkGetMacro(SurfaceModel, int);
@@ -194,7 +195,8 @@ public:
   ///@{
   /**
    * MLS bandwidth h as a multiple of the mean surfel radius (default 2). Energy on the
-   * MLS model widens it on input measured noisy (NoiseThreshold).
+   * MLS model fits it to the noise-averaged surfels on input measured noisy
+   * (NoiseThreshold).
    */
   vtkSetMacro(MlsBandwidth, double);
   vtkGetMacro(MlsBandwidth, double);
@@ -217,8 +219,9 @@ public:
    * ~0.13 on coarse meshes, ~0.24 and ~0.48 for offsets uniform in [-r/2, r/2] and
    * [-r, r]). Above NoiseThreshold (default 0.15), on SurfaceModel Surfels the disks are
    * moved onto an MLS surface wide enough to average the noise and the path, endpoints
-   * included, runs there; on SurfaceModel MLS the MLS bandwidth is raised to that width.
-   * Negative: never.
+   * included, runs there; on SurfaceModel MLS the MLS surface is fitted to the surfels
+   * moved onto it, those that it would move more than 3 noise levels (outliers, a second
+   * layer of a scan) left out. Negative: never.
    */
   vtkSetMacro(NoiseThreshold, double);
   vtkGetMacro(NoiseThreshold, double);
@@ -226,9 +229,9 @@ public:
 
   ///@{
   /**
-   * Bandwidth of that noise averaging as a multiple of the mean surfel radius (Surfels:
-   * the surface the disks move onto; MLS: the least bandwidth of the MLS surface); 0
-   * (default) chooses it from the measured noise level (9 sqrt(level), at least 2).
+   * Bandwidth of that noise averaging (the MLS surface the disks or surfels move onto) as
+   * a multiple of the mean surfel radius; 0 (default) chooses it from the measured noise
+   * level (9 sqrt(level), at least 2).
    */
   vtkSetMacro(NoiseBandwidth, double);
   vtkGetMacro(NoiseBandwidth, double);

@@ -53,7 +53,7 @@
           <Entry value="0" text="Surfels" />
           <Entry value="1" text="MLS" />
         </EnumerationDomain>
-        <Documentation>The surface the distance d refers to: Surfels (the nearest surfel disk) or MLS (the projection onto the moving-least-squares surface). Hofer-Pottmann always uses the MLS surface. MLS costs 10-100 times more per path than Surfels on clean input and several hundred times more on noisy input, where its bandwidth is widened (a minute or more per path on tens of thousands of noisy surfels; turning MultiResolution off cuts that several times).</Documentation>
+        <Documentation>The surface the distance d refers to: Surfels (the nearest surfel disk) or MLS (the projection onto the moving-least-squares surface). Hofer-Pottmann always uses the MLS surface. MLS costs 10-100 times more per path than Surfels on clean input and 3-40 times more on noisy input (0.1-2.4 s per path on 65,000 noisy surfels, after 0.5-5 s to move the surfels onto the noise-averaging surface; turning MultiResolution off cuts that several times); on noisy planes and cylinders it is the more accurate of the two.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.7">
@@ -100,7 +100,7 @@
       <DoubleVectorProperty name="MlsBandwidth" command="SetMlsBandwidth" number_of_elements="1" default_values="2"
         panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1000" />
-        <Documentation>Bandwidth h of the MLS surface's Gaussian weights as a multiple of the mean surfel radius (used by SurfaceModel MLS and by Hofer-Pottmann). Energy on SurfaceModel MLS raises it on input measured noisy (see NoiseThreshold).</Documentation>
+        <Documentation>Bandwidth h of the MLS surface's Gaussian weights as a multiple of the mean surfel radius (used by SurfaceModel MLS and by Hofer-Pottmann). Energy on SurfaceModel MLS fits it to the noise-averaged surfels on input measured noisy (see NoiseThreshold).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MlsFit" command="SetMlsFit" number_of_elements="1" default_values="0"
         panel_visibility="advanced">
@@ -113,12 +113,12 @@
       <DoubleVectorProperty name="NoiseThreshold" command="SetNoiseThreshold" number_of_elements="1"
         default_values="0.15" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="-1" max="1000" />
-        <Documentation>Method Energy: the noise level of the input is measured as the median distance of the surfel centres to the MLS surface, in mean surfel radii (about 0 on clean data, about 0.25 and 0.5 for offsets uniform in [-r/2, r/2] and [-r, r]). Above this threshold (default 0.15: clean but coarse models, whose relief at the sampling scale reads as noise, measure up to about 0.13), on SurfaceModel Surfels the disks are moved onto an MLS surface wide enough to average the noise, and the path, endpoints included, runs on them; otherwise a path over noisy disks climbs over the noise (too long) or cuts through the disks on the concave side (too short). On SurfaceModel MLS the MLS bandwidth is raised to that width (a fit over few neighbours follows the noise). Negative: never.</Documentation>
+        <Documentation>Method Energy: the noise level of the input is measured as the median distance of the surfel centres to the MLS surface, in mean surfel radii (about 0 on clean data, about 0.25 and 0.5 for offsets uniform in [-r/2, r/2] and [-r, r]). Above this threshold (default 0.15: clean but coarse models, whose relief at the sampling scale reads as noise, measure up to about 0.13), on SurfaceModel Surfels the disks are moved onto an MLS surface wide enough to average the noise, and the path, endpoints included, runs on them; otherwise a path over noisy disks climbs over the noise (too long) or cuts through the disks on the concave side (too short). On SurfaceModel MLS the MLS surface is fitted to the surfels moved onto that averaging surface (a fit over few noisy neighbours follows the noise), leaving out those it would move more than 3 noise levels: outliers, or a second layer of a scan. Negative: never.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="NoiseBandwidth" command="SetNoiseBandwidth" number_of_elements="1"
         default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1000" />
-        <Documentation>Bandwidth of the noise-averaging MLS surface as a multiple of the mean surfel radius (SurfaceModel Surfels: the surface the disks move onto; SurfaceModel MLS: the least bandwidth of the MLS surface itself). 0 chooses it from the measured noise level: 9 sqrt(level), at least 2.</Documentation>
+        <Documentation>Bandwidth of the noise-averaging MLS surface, which the disks (SurfaceModel Surfels) or the surfels the MLS model is fitted to (SurfaceModel MLS) move onto, as a multiple of the mean surfel radius. 0 chooses it from the measured noise level: 9 sqrt(level), at least 2.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CurvedDisks" command="SetCurvedDisks" number_of_elements="1" default_values="1"
         panel_visibility="advanced">

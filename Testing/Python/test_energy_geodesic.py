@@ -159,11 +159,10 @@ text = skt.expect_error(lambda: EnergyGeodesic(Input=no_radii, StartId=0, EndId=
 assert "radi" in text.lower(), text
 
 # Real noisy data (when scripts/test.sh has fetched libcgal-demo's): blobby.xyz measures a
-# noise level of 0.78. At the default MLS bandwidth (no noise handling) the MLS model led
-# a path 2.7 times as long as its eSIG path, which is reported; widened for the noise it
-# gives 1.3 times, and the surfel disks 1.19 times (that eSIG path cuts across a gap).
-# The MLS runs skip the multi-resolution rounds (widened: 5 s instead of 155 s; 2.3 and
-# 1.14 times the eSIG path).
+# noise level of 0.78. Without noise handling the MLS model leads a path 2.3 times as long
+# as its eSIG path, which is reported; fitted to the noise-averaged surfels it gives 1.05
+# times, and the surfel disks 1.19 times (that eSIG path cuts across a gap). The MLS runs
+# skip the multi-resolution rounds (1 s instead of 12 s; the same ratios within 0.001).
 cgal = os.environ.get("SURFELKIT_CGAL_DATA")
 if cgal:
     blobby = EstimateSurfels(Input=PWNReader(FileName=os.path.join(cgal, "points_3", "blobby.xyz")))

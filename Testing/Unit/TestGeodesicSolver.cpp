@@ -204,24 +204,26 @@ TEST(GeodesicSolver, NoisyPlanePathIsAveragedStraight)
   EXPECT_FALSE(cleanSolver.noiseAveraged());
 }
 
-TEST(GeodesicSolver, NoisyMlsModelIsWidened)
+TEST(GeodesicSolver, NoisyMlsModelFitsTheAveragedSurfels)
 {
   // The MLS model on the same noise: at its 2-radii bandwidth the fit follows the noise
-  // and the path climbs over it; widened to the averaging bandwidth it climbs less.
+  // and the path climbs over it; fitted to the surfels moved onto the averaging surface it
+  // runs flat.
   const SurfelSet s = noisyPlane(40);
   GeodesicOptions mls;
   mls.Surface = SurfaceModel::MLS;
-  GeodesicSolver widened(s.view(), mls);
-  EXPECT_TRUE(widened.noiseAveraged());
+  GeodesicSolver averaged(s.view(), mls);
+  EXPECT_TRUE(averaged.noiseAveraged());
   mls.NoiseThreshold = -1;
   GeodesicSolver narrow(s.view(), mls);
   EXPECT_FALSE(narrow.noiseAveraged());
   const Vec3 pa = pointOf(s, 45), pb = pointOf(s, 1554);
   const double exact = Eigen::Vector2d(pb.x() - pa.x(), pb.y() - pa.y()).norm();
-  const double wide = widened.solve(45, 1554).Length - exact, raw = narrow.solve(45, 1554).Length - exact;
-  // Measured: 1.3 % long against 2.2 % (the Surfels model, averaged: under 0.05 %).
-  EXPECT_LT(std::abs(wide), 0.02 * exact);
-  EXPECT_LT(std::abs(wide), 0.75 * std::abs(raw)) << "raw " << raw << ", widened " << wide;
+  const double flat = averaged.solve(45, 1554).Length - exact, raw = narrow.solve(45, 1554).Length - exact;
+  // Measured: 0.0066 % long against 2.2 % (when the model's own bandwidth was widened to
+  // the averaging one instead: 1.3 %).
+  EXPECT_LT(std::abs(flat), 1e-3 * exact);
+  EXPECT_LT(std::abs(flat), 0.1 * std::abs(raw)) << "raw " << raw << ", averaged " << flat;
 }
 
 TEST(GeodesicSolver, MlsEnergyGradientMatchesFiniteDifferences)

@@ -331,9 +331,11 @@ struct GeodesicSolver::Impl
   GeodesicOptions Options;
   SurfelGraph Graph;
   std::unique_ptr<PointToPointSearch> Search;
-  std::unique_ptr<MlsSurface> Mls;
   std::unique_ptr<MlsSurface> Averaging; // the noise-averaging surface, when the input is noisy
-  bool NoiseAveraged = false;            // NoiseLevel over NoiseThreshold: Averaging (Surfels) or a wider Mls
+  SurfelSet AveragedSurfels;             // MLS model on noisy input: the surfels Averaging moves, moved
+  double MaxShift = 0;                   // the farthest Averaging moves a surfel
+  std::unique_ptr<MlsSurface> Mls;       // declared after what it may borrow its arrays from
+  bool NoiseAveraged = false;            // NoiseLevel over NoiseThreshold: Averaging is set
   std::unique_ptr<SurfaceDistance> Distance;
   double MeanRadius = 0;
   double NoiseLevel = 0;
@@ -504,42 +506,48 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
     P->NoiseLevel = estimateNoiseLevel(surfels);
     P->NoiseAveraged = P->NoiseLevel > options.NoiseThreshold;
   }
-  const double averagingBandwidth =
-    options.DenoiseBandwidth > 0 ? options.DenoiseBandwidth : noiseAveragingBandwidth(P->NoiseLevel);
-  const bool needsMls = options.Method == GeodesicMethod::HoferPottmann || options.Surface == SurfaceModel::MLS;
-  if (needsMls)
+  if (P->NoiseAveraged)
   {
-    MlsOptions mls = options.Mls;
+    MlsOptions averaging;
+    averaging.Tolerance = 1e-4; // surfel centres need no more: the averaged noise is ~1e-2 r
+    averaging.BandwidthFactor =
+      options.DenoiseBandwidth > 0 ? options.DenoiseBandwidth : noiseAveragingBandwidth(P->NoiseLevel);
+    P->Averaging = std::make_unique<MlsSurface>(surfels, averaging);
+  }
+  // An averaged surfel may move up to 3 noise levels: offsets uniform in [-a r, a r]
+  // measure a level of about a / 2, so they reach 2 levels; a surfel the MLS surface would
+  // move farther lies where it bridges parts of a coarse model (measured: CGAL's bull with
+  // estimated normals, 5.1 % EG raw, 17.8 % averaged without the limit, 5.3 % with it).
+  P->MaxShift = 3.0 * P->NoiseLevel * P->MeanRadius;
+  if (options.Method == GeodesicMethod::HoferPottmann)
+  {
+    P->Mls = std::make_unique<MlsSurface>(surfels, options.Mls);
+  }
+  else if (options.Surface == SurfaceModel::MLS)
+  {
     // On noise, a fit over a few neighbours follows it: at 2 mean radii libcgal-demo's
     // blobby.xyz (level 0.78) had surfel centres 4.7 radii off the sphere-fit surface, and
-    // the path between them came out 2.7x its eSIG path, 1.3x at the averaging bandwidth.
-    if (P->NoiseAveraged && options.Surface == SurfaceModel::MLS)
+    // the path between them came out 2.7x its eSIG path. So the MLS surface is fitted to
+    // the surfels moved onto the averaging surface, once for all paths; widening the
+    // model's own bandwidth to the averaging one instead cost every projection of every
+    // path ~16x the neighbours (blobby: 155 s for one path).
+    if (P->Averaging)
     {
-      mls.BandwidthFactor = std::max(mls.BandwidthFactor, averagingBandwidth);
+      P->AveragedSurfels = averagedSurfels(surfels, *P->Averaging, P->MaxShift);
+      if (P->AveragedSurfels.size() == 0)
+      {
+        P->Averaging.reset(); // nothing averages: the model stays on the input
+        P->NoiseAveraged = false;
+      }
     }
-    P->Mls = std::make_unique<MlsSurface>(surfels, mls);
-  }
-  if (options.Surface == SurfaceModel::MLS)
-  {
+    P->Mls = std::make_unique<MlsSurface>(P->Averaging ? P->AveragedSurfels.view() : surfels, options.Mls);
     P->Distance = std::make_unique<MlsDistance>(*P->Mls);
   }
-  if (options.Surface == SurfaceModel::Surfels && options.Method == GeodesicMethod::Energy)
+  else
   {
-    if (P->NoiseAveraged)
-    {
-      MlsOptions averaging;
-      averaging.Tolerance = 1e-4; // disk centres need no more: the averaged noise is ~1e-2 r
-      averaging.BandwidthFactor = averagingBandwidth;
-      P->Averaging = std::make_unique<MlsSurface>(surfels, averaging);
-    }
-    // Candidates are refreshed once a point has moved half a mean surfel radius. An
-    // averaged disk may move up to 3 noise levels: offsets uniform in [-a r, a r] measure
-    // a level of about a / 2, so they reach 2 levels; a disk the MLS surface would move
-    // farther lies where it bridges parts of a coarse model (measured: CGAL's bull with
-    // estimated normals, 5.1 % EG raw, 17.8 % averaged without the limit, 5.3 % with it).
-    // Unused when nothing is averaged.
-    auto disks = std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius, P->Averaging.get(), options.CurvedDisks,
-      3.0 * P->NoiseLevel * P->MeanRadius);
+    // Candidates are refreshed once a point has moved half a mean surfel radius.
+    auto disks =
+      std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius, P->Averaging.get(), options.CurvedDisks, P->MaxShift);
     P->Disks = disks.get();
     P->Distance = std::move(disks);
   }
@@ -586,7 +594,15 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
     // starts from the graph path's vertices moved there.
     for (std::size_t k = 0; k < path.size(); ++k)
     {
-      path[k] = P->Disks->disk(initial.Vertices[k]).Centre;
+      if (P->Disks)
+      {
+        path[k] = P->Disks->disk(initial.Vertices[k]).Centre;
+      }
+      else
+      {
+        Vec3 normal;
+        averagedSurfel(*P->Averaging, path[k], P->MaxShift, path[k], normal);
+      }
     }
   }
   const GeodesicOptions& o = P->Options;

@@ -54,13 +54,13 @@ struct GeodesicOptions
   // Noise handling of the energy (see SurfelDenoising.h): the noise level is measured
   // from the input (median distance of the centres to the MLS surface, in mean radii);
   // above NoiseThreshold the Surfels model moves the disks onto an MLS surface wide
-  // enough to average the noise, and the path runs on those, and the MLS model widens
-  // its bandwidth to that (Mls.BandwidthFactor at least). Negative: never. 0.15 lies between
+  // enough to average the noise, and the path runs on those, and the MLS model is fitted
+  // to the surfels moved onto it (see averagedSurfels). Negative: never. 0.15 lies between
   // what clean but coarse models read (their relief at the sampling scale: CGAL's
   // elephant, bull, camel, armadillo meshes 0.07-0.13, where averaging moved EG by
   // -0.2..+0.5 points) and what 50 % noise reads (0.23-0.24 on the test surfaces).
   double NoiseThreshold = 0.15;
-  double DenoiseBandwidth = 0; // MLS bandwidth factor of the noise averaging (disks; the MLS model's floor); 0: from the noise level
+  double DenoiseBandwidth = 0; // MLS bandwidth factor of the noise-averaging surface; 0: from the noise level
   // Surfels model: each disk is a spherical cap of the curvature its neighbours' normals
   // show (see DiskDistance), so paths do not ride outside curved surfaces on flat disks.
   // Off suits surfels made from a triangle mesh (the surfelizer's disks lie in its flat
@@ -105,7 +105,7 @@ public:
   GeodesicResult solve(std::uint32_t start, std::uint32_t end);
 
   // The noise level measured from the input (0 when not measured: Hofer-Pottmann, or
-  // NoiseThreshold < 0) and whether it was averaged (disks moved, or MLS widened).
+  // NoiseThreshold < 0) and whether it was averaged (disks or surfels moved).
   double noiseLevel() const;
   bool noiseAveraged() const;
 

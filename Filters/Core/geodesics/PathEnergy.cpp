@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "geodesics/PathEnergy.h"
 
+#include "geodesics/SurfelDenoising.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -54,13 +56,9 @@ const Disk& DiskDistance::disk(std::uint32_t i) const
   Disk& d = All[i];
   if (!Ready[i])
   {
-    Vec3 p, n;
-    // Unsupported, or moved farther than noise of the measured level could have put it
-    // (the MLS surface then bridges parts of a coarse model): the disk stays as it is.
-    if (Averaging && Averaging->project(d.Centre, p, &n) && (p - d.Centre).norm() <= MaxShift)
+    if (Averaging)
     {
-      d.Centre = p;
-      d.Normal = n;
+      averagedSurfel(*Averaging, d.Centre, MaxShift, d.Centre, d.Normal);
     }
     if (Curved)
     {

@@ -13,8 +13,12 @@
 // input the measured level is ~0 and the disks are used as they are.
 #include "common/SurfelSet.h"
 
+#include <Eigen/Core>
+
 namespace surfelkit
 {
+class MlsSurface;
+
 // Median distance of the surfel centres to the default MLS surface (APSS sphere fit,
 // h = 2 mean radii: exact on planes and spheres, close on smooth surfaces) over the mean
 // surfel radius, from an even subsample of at most `samples` surfels. Uniform offsets in
@@ -30,4 +34,18 @@ double estimateNoiseLevel(const SurfelView& surfels, std::size_t samples = 2000)
 // in the planes, larger ones let the sphere fit's error on the cylinder (it is no
 // sphere; the error grows as h^2) take over. Never below the default 2.
 double noiseAveragingBandwidth(double level);
+
+// Surfel centre c moved onto the noise-averaging surface: its projection there and the
+// surface normal. False, with nothing moved, where the surface has no support near c or
+// would move it farther than maxShift (then the MLS surface bridges parts of a coarse
+// model rather than averaging noise: see GeodesicSolver.cpp).
+bool averagedSurfel(const MlsSurface& averaging, const Eigen::Vector3d& c, double maxShift, Eigen::Vector3d& moved,
+  Eigen::Vector3d& normal);
+
+// The surfels that averagedSurfel moves, moved (radii kept, colours dropped; in input
+// order), computed in parallel: the set that the MLS surface model fits on noisy input.
+// The others are left out: they are outliers, or lie on a second layer of a scan
+// (libcgal-demo's blobby.xyz: its eSIG path crosses 4 of them, 3 radii off the averaged
+// surface, and a fit that kept them followed them: 3.8x the eSIG path).
+SurfelSet averagedSurfels(const SurfelView& surfels, const MlsSurface& averaging, double maxShift);
 } // namespace surfelkit
