@@ -220,8 +220,10 @@ public:
    * [-r, r]). Above NoiseThreshold (default 0.15), on SurfaceModel Surfels the disks are
    * moved onto an MLS surface wide enough to average the noise and the path, endpoints
    * included, runs there; on SurfaceModel MLS the MLS surface is fitted to the surfels
-   * moved onto it, those that it would move more than 3 noise levels (outliers, a second
-   * layer of a scan) left out. Negative: never.
+   * moved onto it, leaving out those it would move farther than noise could have put
+   * them (outliers, a second layer of a scan). That limit is 8 noise levels where the
+   * surfels' shifts look like noise alone, 3 where the averaging also moves the surface
+   * (coarse models whose relief reads as noise). Negative: never.
    */
   vtkSetMacro(NoiseThreshold, double);
   vtkGetMacro(NoiseThreshold, double);

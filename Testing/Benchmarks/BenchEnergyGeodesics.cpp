@@ -2,7 +2,8 @@
 // Accurate geodesics benchmark (issue 3): the thesis experiments of Tables 2.3-2.6 on
 // generated surfaces with exact geodesics.
 //
-//   BenchEnergyGeodesics [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--energy-only] [option flags] [--verbose]
+//   BenchEnergyGeodesics [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--energy-only] [option flags]
+//                        [--cgal-data DIR] [--verbose]
 //
 // For every row (surface, sampling, perturbation) N seeded random surfel pairs (default
 // 100; --quick: fewer rows and 10 pairs, a smoke run) are solved by Energy on surfels,
@@ -25,6 +26,16 @@
 // arbitrary one of two paths. For noisy rows the exact geodesic joins the projections of
 // the two noisy surfel centres onto the noise-free surface.
 //
+// With --cgal-data DIR (libcgal-demo's data, as scripts/fetch-cgal-data.sh unpacks it),
+// two rows on a real file with a known answer: points_3/sphere_20k.xyz, 21,000 points of
+// the unit sphere with Gaussian radial noise of about 0.04 (1.6 sample spacings; the
+// radius has median 1.001, 1st and 99th percentiles 0.90 and 1.10), turned into surfels
+// by estimateSurfels (the file's own normals are left aside). With the default
+// NeighborCount 10 the noise swamps the PCA (normals 46 degrees off the radial line at
+// the median, oriented no better than chance), and a row shows what that does;
+// NeighborCount 120 gives 4 degrees on average.
+// The exact geodesic is the great-circle arc between the radial projections.
+//
 // --only keeps the rows whose name contains TEXT; --energy-only skips Energy-MLS and HP;
 // --alpha, --beta, --distance-threshold, --curvature-threshold, --max-refinements,
 // --noise-threshold, --denoise-bandwidth, --flat-disks, --penalty-rounds, --penalty-growth
@@ -35,6 +46,8 @@
 #include "geodesics/GeodesicSolver.h"
 #include "geodesics/Polyline.h"
 #include "graph/ShortestPaths.h"
+#include "io/PwnIO.h"
+#include "normals/EstimateSurfels.h"
 #include "graph/SurfelGraph.h"
 #include "surfaces/AnalyticSurfaces.h"
 
@@ -91,7 +104,8 @@ enum class Kind
 {
   Sphere,
   Plane,
-  Cylinder
+  Cylinder,
+  SphereScan // a point file of a noisy unit sphere, surfels by estimateSurfels
 };
 
 // Published numbers of a row (negative: not in the thesis).
@@ -106,7 +120,8 @@ struct Row
   std::string Name;
   std::string Table;
   Kind Surface;
-  int A = 0, B = 0; // sphere: level; plane: nx, ny; cylinder: around, along
+  int A = 0, B = 0; // sphere: level; plane: nx, ny; cylinder: around, along; scan: NeighborCount
+  std::string File; // scan: the point file
   SurfacePerturbation Perturb;
   Thesis Published;
   int Pairs = 0;
@@ -154,6 +169,16 @@ Scene makeScene(const Row& r)
         return u.dot(v) < cutLocus;
       };
       break;
+    case Kind::SphereScan:
+    {
+      EstimateSurfelsOptions estimate;
+      estimate.NeighborCount = r.A;
+      s.Surfels = estimateSurfels(readPwn(r.File).view(), estimate);
+      s.Samples = s.Surfels.size();
+      s.Exact = [](const Vec3& a, const Vec3& b) { return sphereGeodesic(a, b, 1.0); };
+      s.Ambiguous = [cutLocus](const Vec3& a, const Vec3& b) { return a.normalized().dot(b.normalized()) < cutLocus; };
+      break;
+    }
   }
   return s;
 }
@@ -396,6 +421,7 @@ int main(int argc, char* argv[])
   int pairs = 100, mlsPairs = 20;
   std::string only;
   bool quick = false, pairsGiven = false;
+  std::string cgalData;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -460,6 +486,10 @@ int main(int argc, char* argv[])
     {
       energyOnly = true;
     }
+    else if (a == "--cgal-data" && i + 1 < argc)
+    {
+      cgalData = argv[++i];
+    }
     else if (a == "--verbose")
     {
       verbose = true;
@@ -473,7 +503,8 @@ int main(int argc, char* argv[])
       std::fprintf(stderr,
         "usage: %s [--pairs N] [--mls-pairs M] [--quick] [--only TEXT] [--energy-only] [--alpha A] [--beta B] "
         "[--distance-threshold K] [--curvature-threshold DEG] [--max-refinements N] [--noise-threshold X] "
-        "[--denoise-bandwidth F] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--tolerance T] [--verbose]\n",
+        "[--denoise-bandwidth F] [--flat-disks] [--penalty-rounds N] [--penalty-growth G] [--tolerance T] "
+        "[--cgal-data DIR] [--verbose]\n",
         argv[0]);
       return 2;
     }
@@ -582,6 +613,22 @@ int main(int argc, char* argv[])
     rows.push_back(withNoise(sphere(7, none, outliers, "2.6 (Fig. 2.11)"), "100 % noise + 1 % outliers"));
     rows.push_back(withNoise(plane(none, outliers, "2.6 (Fig. 2.11)"), "100 % noise + 1 % outliers"));
     rows.push_back(withNoise(cylinder(none, outliers, "2.6 (Fig. 2.11)"), "100 % noise + 1 % outliers"));
+  }
+  if (!cgalData.empty())
+  {
+    for (int neighbours : { 120, 10 })
+    {
+      Row scan;
+      scan.Surface = Kind::SphereScan;
+      scan.A = neighbours;
+      scan.File = cgalData + "/points_3/sphere_20k.xyz";
+      scan.Table = "real data (libcgal-demo)";
+      scan.Name = "sphere_20k.xyz (Gaussian noise), NeighborCount " + std::to_string(neighbours);
+      // The default neighbourhood's failure is shown for the Energy model and Dijkstra
+      // only: Energy on MLS takes ~14 s per path on those surfels.
+      scan.AllMethods = neighbours != 10;
+      rows.push_back(scan);
+    }
   }
   for (Row& r : rows)
   {

@@ -9,6 +9,7 @@
 #include "geodesics/GeodesicSolver.h"
 #include "geodesics/MlsSurface.h"
 #include "geodesics/PathEnergy.h"
+#include "geodesics/SurfelDenoising.h"
 #include "surfaces/AnalyticSurfaces.h"
 
 #include <Eigen/Geometry>
@@ -224,6 +225,49 @@ TEST(GeodesicSolver, NoisyMlsModelFitsTheAveragedSurfels)
   // the averaging one instead: 1.3 %).
   EXPECT_LT(std::abs(flat), 1e-3 * exact);
   EXPECT_LT(std::abs(flat), 0.1 * std::abs(raw)) << "raw " << raw << ", averaged " << flat;
+}
+
+TEST(GeodesicSolver, GaussianNoiseTailsAreAveragedToo)
+{
+  // Gaussian offsets (sd half a radius) have tails beyond 3 noise levels, which the
+  // averaging used to leave where they were; an endpoint there made the path too long
+  // by its offset (libcgal-demo's sphere_20k.xyz: EG 2.2 % against 0.10 %).
+  SurfelSet s = makePlane(50, 50, 1.0);
+  const double r = meanRadius(s.view());
+  std::mt19937 rng(3);
+  std::normal_distribution<double> offset(0.0, 0.5 * r);
+  for (std::size_t i = 0; i < s.size(); ++i)
+  {
+    s.points[3 * i + 2] = static_cast<float>(offset(rng));
+  }
+  GeodesicSolver probe(s.view());
+  const double level = probe.noiseLevel();
+  ASSERT_GT(level, 0.15);
+  const std::uint32_t a = 60, b = 2440;
+  s.points[3 * a + 2] = static_cast<float>(5.0 * level * r); // beyond 3 levels, within 8
+  MlsOptions averaging;
+  averaging.BandwidthFactor = noiseAveragingBandwidth(level);
+  const MlsSurface surface(s.view(), averaging);
+  EXPECT_NEAR(averagingShiftLimit(s.view(), surface, level), 8.0 * level * r, 1e-12);
+  GeodesicSolver solver(s.view());
+  const GeodesicResult path = solver.solve(a, b);
+  EXPECT_LT(std::abs(path.Path.front().z()), 0.5 * level * r) << "the endpoint stayed off the surface";
+  const Vec3 pa = pointOf(s, a), pb = pointOf(s, b);
+  const double exact = Eigen::Vector2d(pb.x() - pa.x(), pb.y() - pa.y()).norm();
+  EXPECT_NEAR(path.Length, exact, 2e-3 * exact);
+}
+
+TEST(GeodesicSolver, AveragingThatMovesTheSurfaceIsHeldToThreeLevels)
+{
+  // On a thin cylinder (diameter 6 mean radii) the wide sphere fit cuts through the
+  // surface: the surfels would move by far more than the stated noise level, as on coarse
+  // models whose relief reads as noise. The limit then stays at 3 levels.
+  const SurfelSet s = makeCylinder(12, 40, 1.0, 4.0);
+  const double r = meanRadius(s.view()), level = 0.2;
+  MlsOptions averaging;
+  averaging.BandwidthFactor = noiseAveragingBandwidth(level);
+  const MlsSurface surface(s.view(), averaging);
+  EXPECT_NEAR(averagingShiftLimit(s.view(), surface, level), 3.0 * level * r, 1e-12);
 }
 
 TEST(GeodesicSolver, MlsEnergyGradientMatchesFiniteDifferences)

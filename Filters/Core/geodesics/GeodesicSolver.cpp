@@ -514,11 +514,14 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
       options.DenoiseBandwidth > 0 ? options.DenoiseBandwidth : noiseAveragingBandwidth(P->NoiseLevel);
     P->Averaging = std::make_unique<MlsSurface>(surfels, averaging);
   }
-  // An averaged surfel may move up to 3 noise levels: offsets uniform in [-a r, a r]
-  // measure a level of about a / 2, so they reach 2 levels; a surfel the MLS surface would
-  // move farther lies where it bridges parts of a coarse model (measured: CGAL's bull with
-  // estimated normals, 5.1 % EG raw, 17.8 % averaged without the limit, 5.3 % with it).
-  P->MaxShift = 3.0 * P->NoiseLevel * P->MeanRadius;
+  // A surfel the averaging surface would move farther than noise of the measured level
+  // could have put it lies where that surface bridges parts of a coarse model (measured:
+  // CGAL's bull with estimated normals, 5.1 % EG raw, 17.8 % averaged without a limit, 5.3 %
+  // with one); it stays where it is (Surfels) or is left out (MLS).
+  if (P->Averaging)
+  {
+    P->MaxShift = averagingShiftLimit(surfels, *P->Averaging, P->NoiseLevel);
+  }
   if (options.Method == GeodesicMethod::HoferPottmann)
   {
     P->Mls = std::make_unique<MlsSurface>(surfels, options.Mls);

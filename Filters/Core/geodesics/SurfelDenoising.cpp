@@ -18,15 +18,11 @@ Eigen::Vector3d centre(const SurfelView& s, std::size_t i)
 {
   return Eigen::Vector3d(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
 }
-} // namespace
 
-double estimateNoiseLevel(const SurfelView& surfels, std::size_t samples)
+// Median distance of an even subsample of the surfel centres to their projections onto
+// mls, over the mean radius (0 for an unsupported centre).
+double medianShift(const SurfelView& surfels, const MlsSurface& mls, std::size_t samples)
 {
-  if (surfels.count == 0 || samples == 0)
-  {
-    return 0.0;
-  }
-  const MlsSurface mls(surfels); // validates the arrays
   const std::size_t n = std::min(samples, surfels.count);
   std::vector<double> residual(n, 0.0);
   parallelChunks(
@@ -45,6 +41,27 @@ double estimateNoiseLevel(const SurfelView& surfels, std::size_t samples)
   std::nth_element(residual.begin(), residual.begin() + n / 2, residual.end());
   const double r = meanRadius(surfels);
   return r > 0 ? residual[n / 2] / r : 0.0;
+}
+} // namespace
+
+double estimateNoiseLevel(const SurfelView& surfels, std::size_t samples)
+{
+  if (surfels.count == 0 || samples == 0)
+  {
+    return 0.0;
+  }
+  const MlsSurface mls(surfels); // validates the arrays
+  return medianShift(surfels, mls, samples);
+}
+
+double averagingShiftLimit(const SurfelView& surfels, const MlsSurface& averaging, double level, std::size_t samples)
+{
+  if (surfels.count == 0 || samples == 0 || !(level > 0))
+  {
+    return 0.0;
+  }
+  const bool noiseLike = medianShift(surfels, averaging, samples) <= 1.5 * level;
+  return (noiseLike ? 8.0 : 3.0) * level * meanRadius(surfels);
 }
 
 double noiseAveragingBandwidth(double level)

@@ -35,6 +35,21 @@ double estimateNoiseLevel(const SurfelView& surfels, std::size_t samples = 2000)
 // sphere; the error grows as h^2) take over. Never below the default 2.
 double noiseAveragingBandwidth(double level);
 
+// The farthest the noise-averaging surface may move a surfel (see averagedSurfel), from
+// the shifts of an even subsample of at most `samples` surfels, in units of level times
+// the mean radius. Where the input is noisy and nothing else, the median shift is about
+// one level (the noise the averaging removes; measured 1.02-1.07 on the uniform noise of
+// BenchEnergyGeodesics' rows, 1.01 on libcgal-demo's sphere_20k.xyz), and the limit is 8
+// levels: Gaussian noise has tails (sphere_20k.xyz: 5.8 % of the surfels beyond 3
+// levels, the largest 7.2), which a tighter limit leaves where they are, off the surface
+// (a path that ends on one is too long by its offset: EG 2.2 % against 0.10 % there).
+// Where the median is over 1.5 levels the averaging also moves the surface itself: on
+// coarse clean models whose relief reads as noise (libcgal-demo's bull, camel and
+// elephant vertices with estimated normals: 2.2-3.6) it bridges parts, and the limit is
+// 3 levels (bull: EG 3.8 %, against 5.0 % at 5 levels).
+double averagingShiftLimit(const SurfelView& surfels, const MlsSurface& averaging, double level,
+  std::size_t samples = 2000);
+
 // Surfel centre c moved onto the noise-averaging surface: its projection there and the
 // surface normal. False, with nothing moved, where the surface has no support near c or
 // would move it farther than maxShift (then the MLS surface bridges parts of a coarse
