@@ -40,14 +40,20 @@ int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inpu
   options.RadiusNeighbor = this->RadiusNeighbor;
   options.OrientOutward = this->OrientOutward;
   surfelkit::SurfelSet surfels;
+  surfelkit::EstimateSurfelsReport measured;
   try
   {
-    surfels = surfelkit::estimateSurfels(borrowed.View, options, [this](double f) { this->UpdateProgress(f); });
+    surfels =
+      surfelkit::estimateSurfels(borrowed.View, options, [this](double f) { this->UpdateProgress(f); }, &measured);
   }
   catch (const surfelkit::Error& e)
   {
     vtkErrorMacro(<< e.what());
     return 0;
+  }
+  if (!measured.Warning.empty())
+  {
+    vtkWarningMacro(<< measured.Warning);
   }
   output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(surfels));
 

@@ -15,7 +15,11 @@
  * The output has the input's points (as floats) and point arrays plus `Normals`
  * (active normals) and `Radius`, and one vertex cell per point. Fails with one message
  * for an empty input, NaN/Inf coordinates, fewer points than NeighborCount or duplicate
- * points (naming their ids).
+ * points (naming their ids). Warns when the neighbourhoods are at the median more than
+ * 0.6 times as thick across their fitted planes as they are wide: the points then
+ * scatter by about their spacing (or are too few for the shape), the normals are nearly
+ * arbitrary, and a larger NeighborCount is needed (libcgal-demo's sphere_20k.xyz: 10
+ * neighbours give normals 46 degrees off at the median, 120 give 4 on average).
  *
  * @sa vtkPCANormalEstimation vtkSurfelGraph
  */
@@ -35,7 +39,8 @@ public:
 
   ///@{
   /**
-   * k: points in each PCA neighbourhood, the point itself included. Default 10.
+   * k: points in each PCA neighbourhood, the point itself included. Default 10; raise it
+   * on point clouds whose noise is about their spacing (see the class warning).
    */
   vtkSetMacro(NeighborCount, int);
   vtkGetMacro(NeighborCount, int);

@@ -12,7 +12,11 @@
         surfaces; flat open pieces keep normals with positive z. Radius is the distance
         to the RadiusNeighbor-th nearest other point, so that the disks cover the surface
         without holes. The output keeps the input's points and point arrays and adds
-        Normals, Radius and one vertex cell per point. Duplicate points are an error.
+        Normals, Radius and one vertex cell per point. Duplicate points are an error. A
+        warning says when the neighbourhoods are nearly as thick across their fitted planes
+        as they are wide (more than 0.6 times at the median): the points scatter by about
+        their spacing, the normals are nearly arbitrary, and NeighborCount should be raised
+        (CGAL's sphere_20k.xyz: 120 instead of 10 takes its normals from 46 to 4 degrees off).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -26,7 +30,7 @@
       </InputProperty>
       <IntVectorProperty name="NeighborCount" command="SetNeighborCount" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="3" max="256" />
-        <Documentation>k: points in each normal-estimation neighbourhood, the point itself included.</Documentation>
+        <Documentation>k: points in each normal-estimation neighbourhood, the point itself included. Raise it (to 100 or more) on point clouds whose noise is about their spacing; the filter warns when that is so.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OrientOutward" command="SetOrientOutward" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />

@@ -112,6 +112,46 @@ TEST(EstimateSurfels, RandomSphereNormalsRadialAndOutward)
   EXPECT_EQ(s.points, points);
 }
 
+TEST(EstimateSurfels, NoiseOfTheSpacingIsReported)
+{
+  // 16,386 points of the unit sphere (spacing about 0.028) scattered radially by Gaussian
+  // noise of sd 0.045, as libcgal-demo's sphere_20k.xyz is: 10 neighbours fit nearly
+  // arbitrary planes, which the report says; 120 fit good ones.
+  const SurfelSet sphere = makeSphere(6);
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> offset(0.0, 0.045);
+  std::vector<float> points;
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    const Vector3d p = at(sphere.points, i);
+    const Vector3d q = p * (1.0 + offset(rng));
+    points.insert(points.end(), { float(q.x()), float(q.y()), float(q.z()) });
+  }
+  auto meanError = [&](const SurfelSet& s) {
+    double sum = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+    {
+      sum += angleDegrees(at(s.normals, i), at(sphere.points, i));
+    }
+    return sum / double(s.size());
+  };
+  EstimateSurfelsReport report;
+  const SurfelSet swamped = estimateSurfels(viewOf(points), {}, {}, &report);
+  EXPECT_GT(report.MedianThickness, 0.6);
+  EXPECT_NE(report.Warning.find("NeighborCount 10"), std::string::npos) << report.Warning;
+  EXPECT_GT(meanError(swamped), 25.0); // measured 36
+  EstimateSurfelsOptions wide;
+  wide.NeighborCount = 120;
+  const SurfelSet fitted = estimateSurfels(viewOf(points), wide, {}, &report);
+  EXPECT_LT(report.MedianThickness, 0.6);
+  EXPECT_TRUE(report.Warning.empty()) << report.Warning;
+  EXPECT_LT(meanError(fitted), 8.0);
+  // The same points without the noise read as clean.
+  estimateSurfels(sphere.view(), {}, {}, &report);
+  EXPECT_LT(report.MedianThickness, 0.1);
+  EXPECT_TRUE(report.Warning.empty());
+}
+
 TEST(EstimateSurfels, SubdividedSphereMatchesExactNormals)
 {
   const SurfelSet sphere = makeSphere(5);

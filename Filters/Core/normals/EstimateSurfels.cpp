@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -196,7 +197,7 @@ void orientOutward(const float* points, std::size_t n, const std::vector<std::ui
 } // namespace
 
 SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions& options,
-  const std::function<void(double)>& progress)
+  const std::function<void(double)>& progress, EstimateSurfelsReport* diagnostics)
 {
   requirePoints(cloud, Who);
   if (options.NeighborCount < 3)
@@ -242,6 +243,7 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
   std::vector<float> normals(3 * n), radii(n);
   const std::size_t query = std::max(k, kr + 1);
   std::vector<std::uint32_t> knn(n * k);
+  std::vector<float> thickness(n); // see EstimateSurfelsReport::MedianThickness
   std::vector<Duplicate> duplicates(workerCount(n));
 
   parallelChunks(n, [&](std::size_t begin, std::size_t end, unsigned thread) {
@@ -284,6 +286,8 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
       solver.computeDirect(covariance);
       const Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
+      const Eigen::Vector3d spread = solver.eigenvalues();
+      thickness[i] = spread[1] > 0 ? static_cast<float>(std::sqrt(std::max(0.0, spread[0]) / spread[1])) : 0.f;
       for (int c = 0; c < 3; ++c)
       {
         normals[3 * i + c] = static_cast<float>(normal[c]);
@@ -299,6 +303,24 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
       " are at the same position; remove duplicate points first (e.g. with 'Clean').");
   }
   report(0.6);
+  if (diagnostics)
+  {
+    std::nth_element(thickness.begin(), thickness.begin() + n / 2, thickness.end());
+    diagnostics->MedianThickness = thickness[n / 2];
+    diagnostics->Warning.clear();
+    if (diagnostics->MedianThickness > 0.6)
+    {
+      char text[512];
+      std::snprintf(text, sizeof text,
+        "%s: the normals fitted to NeighborCount %d points are unreliable: their neighbourhoods are %.2f "
+        "times as thick as they are wide at the median (clean scans read under 0.1, coarse meshes under 0.45). "
+        "Either the points scatter across the surface by about their spacing (noise), or they are too few to "
+        "sample its shape. For noise, raise NeighborCount: on libcgal-demo's sphere_20k.xyz, 120 instead of 10 "
+        "takes the normals from 46 to 4 degrees off.",
+        Who, options.NeighborCount, diagnostics->MedianThickness);
+      diagnostics->Warning = text;
+    }
+  }
 
   std::size_t components = 0;
   const std::vector<std::uint32_t> component = propagateOrientation(points, n, knn, k, normals, components);

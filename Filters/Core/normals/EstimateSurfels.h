@@ -35,6 +35,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 
 namespace surfelkit
 {
@@ -45,10 +46,30 @@ struct EstimateSurfelsOptions
   bool OrientOutward = true; // per component, outward for closed surfaces (see above)
 };
 
+// What estimateSurfels measured of its own normals.
+struct EstimateSurfelsReport
+{
+  // Median over the points of sqrt(lambda_0 / lambda_1) (lambda_0 <= lambda_1 the two
+  // smallest eigenvalues of the neighbourhood's covariance): how thick the neighbourhood
+  // is across the fitted plane against its narrower width. Measured at NeighborCount 10:
+  // clean scans 0.0-0.1 (libcgal-demo's kitten.xyz 0.07), coarse meshes' vertices and
+  // sharp CAD samplings 0.2-0.45 (elephant 0.32, bull 0.30, building.ply 0.26,
+  // fin90_with_PCA_normals.xyz 0.45); points scattered by about their spacing 0.67
+  // (sphere_20k.xyz, blobby.xyz, and oneK.xyz's random points in a cube), where the
+  // fitted planes are nearly arbitrary: sphere_20k's normals lie 46 degrees off at the
+  // median. More neighbours bring it down slowly (sphere_20k: 0.70 at 40, 0.59 at 80,
+  // with median normal errors of 13 and 6 degrees). Meshes of at most 90 vertices read
+  // 0.69-0.92 too (the icosahedron 0.81): 10 neighbours span the whole shape.
+  double MedianThickness = 0;
+  // Non-empty when MedianThickness is over 0.6: the message for the user.
+  std::string Warning;
+};
+
 // Returns a set with the input's points (copied), unit normals and radii.
-// progress, when given, is called from the calling thread with fractions in [0, 1].
+// progress, when given, is called from the calling thread with fractions in [0, 1];
+// diagnostics, when given, receives the measure above.
 // Throws surfelkit::Error for an empty input, NaN/Inf coordinates, fewer points than
 // NeighborCount, bad options, or two points at the same position (naming both ids).
 SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions& options = {},
-  const std::function<void(double)>& progress = {});
+  const std::function<void(double)>& progress = {}, EstimateSurfelsReport* diagnostics = nullptr);
 } // namespace surfelkit
