@@ -37,12 +37,14 @@ int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inpu
 
   surfelkit::EstimateSurfelsOptions options;
   options.NeighborCount = this->NeighborCount;
+  options.Fit = this->NormalFit == PLANE ? surfelkit::NormalFit::Plane : surfelkit::NormalFit::Quadric;
   options.RadiusNeighbor = this->RadiusNeighbor;
   options.OrientOutward = this->OrientOutward;
   surfelkit::SurfelSet surfels;
   surfelkit::EstimateSurfelsReport measured;
   try
   {
+    vtkSurfelKitConversion::RequireChoice("NormalFit", this->NormalFit, { "Plane", "Quadric" });
     surfels =
       surfelkit::estimateSurfels(borrowed.View, options, [this](double f) { this->UpdateProgress(f); }, &measured);
   }
@@ -84,6 +86,7 @@ void vtkEstimateSurfels::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NeighborCount: " << this->NeighborCount << "\n";
+  os << indent << "NormalFit: " << (this->NormalFit == PLANE ? "Plane" : "Quadric") << "\n";
   os << indent << "RadiusNeighbor: " << this->RadiusNeighbor << "\n";
   os << indent << "OrientOutward: " << (this->OrientOutward ? "on" : "off") << "\n";
 }

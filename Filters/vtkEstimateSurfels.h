@@ -4,7 +4,9 @@
  * @brief   turns a plain point cloud into surfels: a normal and a radius per point
  *
  * Normals come from a PCA of each point's NeighborCount nearest points (the point
- * included) and are oriented consistently by propagation along a maximum-|n_i . n_j|
+ * included), refined by default (NormalFit QUADRIC) to the normal at the point of a
+ * quadric height field fitted over that plane to at least 18 neighbours, and are
+ * oriented consistently by propagation along a maximum-|n_i . n_j|
  * spanning tree of the kNN graph (Hoppe et al.), seeded per connected component at its
  * highest point. With OrientOutward each component is then flipped so that the area
  * weighted sum of (p - centroid) . n is positive, which is outward for any closed,
@@ -46,6 +48,28 @@ public:
   vtkGetMacro(NeighborCount, int);
   ///@}
 
+  /// Values of NormalFit.
+  enum NormalFits
+  {
+    PLANE = 0,  ///< the PCA plane's normal (the normal at the neighbourhood's centroid)
+    QUADRIC = 1 ///< the normal at the point of a quadric height field over that plane
+  };
+
+  ///@{
+  /**
+   * How the normal is fitted: QUADRIC (default) fits h = a x^2 + b xy + c y^2 + d x +
+   * e y + f over the PCA plane to max(NeighborCount, 18) points and takes the fitted
+   * surface's normal at the point (a 2-jet, as CGAL's jet_estimate_normals), falling
+   * back to the plane where that tilts over 30 degrees from it (one-sided rims); PLANE
+   * keeps the PCA plane's normal, which is the one at the neighbourhood's centroid and
+   * so off on curved, unevenly sampled surfaces. Mean normal errors measured: 926 random
+   * points of a sphere (libcgal-demo's sphere926.pwn) 1.96 degrees PLANE, 0.045 QUADRIC;
+   * a 16 K sphere with 50 % noise 8.0 and 4.7.
+   */
+  vtkSetMacro(NormalFit, int);
+  vtkGetMacro(NormalFit, int);
+  ///@}
+
   ///@{
   /**
    * k_r: the radius reaches the k_r-th nearest other point. Default 9 (covers random
@@ -72,6 +96,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NeighborCount = 10;
+  int NormalFit = QUADRIC;
   int RadiusNeighbor = 9;
   bool OrientOutward = true;
 

@@ -5,7 +5,8 @@
         short_help="Turns a point cloud into surfels: normals and radii."
         long_help="Estimates an oriented normal and a disk radius for every point of a plain point cloud.">
         Normals come from a principal component analysis of each point's NeighborCount
-        nearest points and are oriented consistently by propagation over the nearest
+        nearest points, refined (NormalFit Quadric) to the normal of a quadric fitted over
+        that plane, and are oriented consistently by propagation over the nearest
         neighbour graph along its most parallel pairs first (Hoppe et al.), seeded at the
         highest point of each connected component. With OrientOutward every component is
         then flipped to face outward, which is reliable for closed, evenly sampled
@@ -31,6 +32,13 @@
       <IntVectorProperty name="NeighborCount" command="SetNeighborCount" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="3" max="256" />
         <Documentation>k: points in each normal-estimation neighbourhood, the point itself included. Raise it (to 100 or more) on point clouds whose noise is about their spacing; the filter warns when that is so.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NormalFit" command="SetNormalFit" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Plane" />
+          <Entry value="1" text="Quadric" />
+        </EnumerationDomain>
+        <Documentation>Quadric (default): the normal at the point of a quadric height field fitted over the PCA plane to at least 18 neighbours (a 2-jet, as CGAL's jet_estimate_normals), or the plane's where the two differ by over 30 degrees (one-sided rims). Plane: the PCA plane's normal, which is the normal at the neighbourhood's centroid and so off on curved, unevenly sampled surfaces (926 random points of a sphere: 1.96 degrees mean error against 0.045).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OrientOutward" command="SetOrientOutward" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />

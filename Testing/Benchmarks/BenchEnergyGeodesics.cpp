@@ -33,8 +33,10 @@
 // by estimateSurfels (the file's own normals are left aside). With the default
 // NeighborCount 10 the noise swamps the PCA (normals 46 degrees off the radial line at
 // the median, oriented no better than chance), and a row shows what that does;
-// NeighborCount 120 gives 4 degrees on average.
-// The exact geodesic is the great-circle arc between the radial projections.
+// NeighborCount 120 gives 4 degrees on average. A third row is clean: points_3/
+// sphere926.pwn, 926 random points of the sphere of radius 10, at the default
+// NeighborCount. The exact geodesic is the great-circle arc between the radial
+// projections.
 //
 // --only keeps the rows whose name contains TEXT; --energy-only skips Energy-MLS and HP;
 // --alpha, --beta, --distance-threshold, --curvature-threshold, --max-refinements,
@@ -122,6 +124,7 @@ struct Row
   Kind Surface;
   int A = 0, B = 0; // sphere: level; plane: nx, ny; cylinder: around, along; scan: NeighborCount
   std::string File; // scan: the point file
+  double Radius = 1; // scan: of the sphere it samples, centred at the origin
   SurfacePerturbation Perturb;
   Thesis Published;
   int Pairs = 0;
@@ -175,7 +178,7 @@ Scene makeScene(const Row& r)
       estimate.NeighborCount = r.A;
       s.Surfels = estimateSurfels(readPwn(r.File).view(), estimate);
       s.Samples = s.Surfels.size();
-      s.Exact = [](const Vec3& a, const Vec3& b) { return sphereGeodesic(a, b, 1.0); };
+      s.Exact = [radius = r.Radius](const Vec3& a, const Vec3& b) { return sphereGeodesic(a, b, radius); };
       s.Ambiguous = [cutLocus](const Vec3& a, const Vec3& b) { return a.normalized().dot(b.normalized()) < cutLocus; };
       break;
     }
@@ -629,6 +632,14 @@ int main(int argc, char* argv[])
       scan.AllMethods = neighbours != 10;
       rows.push_back(scan);
     }
+    Row clean;
+    clean.Surface = Kind::SphereScan;
+    clean.A = 10;
+    clean.Radius = 10;
+    clean.File = cgalData + "/points_3/sphere926.pwn";
+    clean.Table = "real data (libcgal-demo)";
+    clean.Name = "sphere926.pwn (clean, random sampling), NeighborCount 10";
+    rows.push_back(clean);
   }
   for (Row& r : rows)
   {

@@ -159,15 +159,18 @@ text = skt.expect_error(lambda: EnergyGeodesic(Input=no_radii, StartId=0, EndId=
 assert "radi" in text.lower(), text
 
 # Real noisy data (when scripts/test.sh has fetched libcgal-demo's): blobby.xyz measures a
-# noise level of 0.78. Without noise handling the MLS model leads a path 2.3 times as long
-# as its eSIG path, which is reported; fitted to the noise-averaged surfels it gives 1.05
-# times, and the surfel disks 1.19 times (that eSIG path cuts across a gap). The MLS runs
-# skip the multi-resolution rounds (1 s instead of 12 s; the same ratios within 0.001).
+# noise level of 0.78. Without noise handling, on plane-fit normals, the MLS model leads a
+# path 2.3 times as long as its eSIG path, which is reported; on the default quadric
+# normals, fitted to the noise-averaged surfels, it gives 1.08 times, and the surfel
+# disks 1.22 times (that eSIG path cuts across a gap). The MLS runs skip the
+# multi-resolution rounds (seconds instead of 12 s).
 cgal = os.environ.get("SURFELKIT_CGAL_DATA")
 if cgal:
-    blobby = EstimateSurfels(Input=PWNReader(FileName=os.path.join(cgal, "points_3", "blobby.xyz")))
-    raw = EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel="MLS", NoiseThreshold=-1,
-                         MultiResolution=0)
+    reader = PWNReader(FileName=os.path.join(cgal, "points_3", "blobby.xyz"))
+    blobby = EstimateSurfels(Input=reader)
+    # On the plane-fit normals: the quadric ones steady the raw MLS surface to 1.12 times.
+    raw = EnergyGeodesic(Input=EstimateSurfels(Input=reader, NormalFit="Plane"), StartId=0, EndId=3287,
+                         SurfaceModel="MLS", NoiseThreshold=-1, MultiResolution=0)
     text = skt.messages(lambda: raw.UpdatePipeline())
     assert "1 of 1 paths came out more than 1.5 times as long as their eSIG initial path" in text, text
     for model in ("MLS", "Surfels"):

@@ -106,6 +106,17 @@ assert np.allclose(np.asarray(skt.point_array(data, "Height")), xyz[:, 2], atol=
 estimate.NeighborCount = 20
 _, _, normals20, _ = surfels(estimate)
 assert np.sum(normals20 * xyz, axis=1).min() > 0
+# The quadric fit (default) is closer to the sphere's normals than the PCA plane's.
+estimate.NeighborCount = 10
+estimate.NormalFit = "Plane"
+_, _, plane_normals, _ = surfels(estimate)
+plane_error = np.mean(np.arccos(np.clip(np.sum(plane_normals * xyz, axis=1) / np.linalg.norm(xyz, axis=1), -1, 1)))
+quadric_error = np.mean(np.arccos(np.clip(cosine, -1, 1)))
+assert quadric_error < 0.5 * plane_error, (quadric_error, plane_error)
+estimate.NormalFit = 5
+text = skt.expect_error(lambda: estimate.UpdatePipeline())
+assert "NormalFit" in text, text
+estimate.NormalFit = "Quadric"
 
 # Points scattered by about their spacing: the PCA normals are unreliable, and the filter
 # says so (a clean sphere, above, does not).

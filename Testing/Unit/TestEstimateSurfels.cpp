@@ -152,6 +152,28 @@ TEST(EstimateSurfels, NoiseOfTheSpacingIsReported)
   EXPECT_TRUE(report.Warning.empty());
 }
 
+TEST(EstimateSurfels, QuadricNormalsFollowCurvedSurfaces)
+{
+  // 926 random points of a sphere, as libcgal-demo's sphere926.pwn: the PCA plane's normal
+  // is the one at its neighbourhood's centroid, off the point where the sampling is
+  // uneven; the quadric's is the surface's at the point.
+  const std::vector<float> points = randomSphere(926, 5, Vector3d::Zero(), 10.0);
+  auto meanError = [&](NormalFit fit) {
+    EstimateSurfelsOptions options;
+    options.Fit = fit;
+    const SurfelSet s = estimateSurfels(viewOf(points), options);
+    double sum = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+    {
+      sum += angleDegrees(at(s.normals, i), at(points, i));
+    }
+    return sum / double(s.size());
+  };
+  const double plane = meanError(NormalFit::Plane), quadric = meanError(NormalFit::Quadric);
+  EXPECT_GT(plane, 1.0);  // measured 1.9
+  EXPECT_LT(quadric, 0.2); // measured 0.05
+}
+
 TEST(EstimateSurfels, SubdividedSphereMatchesExactNormals)
 {
   const SurfelSet sphere = makeSphere(5);

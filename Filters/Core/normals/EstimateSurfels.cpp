@@ -8,6 +8,7 @@
 #include "common/Validate.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -194,6 +195,52 @@ void orientOutward(const float* points, std::size_t n, const std::vector<std::ui
     }
   }
 }
+// The unit normal at point i of the quadric height field fitted over the plane of normal
+// `plane` through it (see EstimateSurfels.h), on the same side as `plane`; `plane` itself
+// when the neighbours do not determine the quadric.
+Eigen::Vector3d quadricNormal(const float* points, std::size_t i, const std::uint32_t* ids, std::size_t count,
+  const Eigen::Vector3d& plane)
+{
+  const Eigen::Vector3d origin(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+  const Eigen::Vector3d e1 = plane.unitOrthogonal(), e2 = plane.cross(e1);
+  // Coordinates scaled by the neighbourhood's extent, so that the normal equations are
+  // well conditioned at any model size.
+  double extent = 0;
+  for (std::size_t m = 0; m < count; ++m)
+  {
+    const float* q = points + 3 * ids[m];
+    extent = std::max(extent, (Eigen::Vector3d(q[0], q[1], q[2]) - origin).norm());
+  }
+  if (!(extent > 0))
+  {
+    return plane;
+  }
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
+  for (std::size_t m = 0; m < count; ++m)
+  {
+    const float* q = points + 3 * ids[m];
+    const Eigen::Vector3d d = (Eigen::Vector3d(q[0], q[1], q[2]) - origin) / extent;
+    const double x = d.dot(e1), y = d.dot(e2);
+    Eigen::Matrix<double, 6, 1> row;
+    row << x * x, x * y, y * y, x, y, 1.0;
+    ata.noalias() += row * row.transpose();
+    atb.noalias() += row * d.dot(plane);
+  }
+  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(ata);
+  if (lu.rank() < 6)
+  {
+    return plane;
+  }
+  const Eigen::Matrix<double, 6, 1> coefficients = lu.solve(atb);
+  const Eigen::Vector3d normal = (plane - coefficients[3] * e1 - coefficients[4] * e2).normalized();
+  // Where the neighbours lie on one side (a rim) the slope at the point is an
+  // extrapolation, and noise can tilt it far: a quadric normal over 30 degrees from the
+  // plane's is not trusted (50 % noise on an open cylinder: largest error 65 degrees
+  // without this, 49 with it, against 34 for the plane; means 6.8, 6.7 and 12.3).
+  const double cos30 = 0.8660254037844386;
+  return normal.allFinite() && normal.dot(plane) >= cos30 ? normal : plane;
+}
 } // namespace
 
 SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions& options,
@@ -241,7 +288,11 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
   report(0.1);
 
   std::vector<float> normals(3 * n), radii(n);
-  const std::size_t query = std::max(k, kr + 1);
+  // The quadric has 6 coefficients; 18 points fit it stably on clean curved samplings
+  // (sphere926.pwn: 10 give 0.79 degrees mean error, 18 give 0.045, 30 give 0.073).
+  const std::size_t quadricPoints = std::min(std::max<std::size_t>(k, 18), n);
+  const bool quadric = options.Fit == NormalFit::Quadric;
+  const std::size_t query = std::max({ k, kr + 1, quadric ? quadricPoints : std::size_t(0) });
   std::vector<std::uint32_t> knn(n * k);
   std::vector<float> thickness(n); // see EstimateSurfelsReport::MedianThickness
   std::vector<Duplicate> duplicates(workerCount(n));
@@ -285,7 +336,11 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
       // The closed-form 3x3 solver: eigenvalues ascending, so column 0 is the normal.
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
       solver.computeDirect(covariance);
-      const Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
+      Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
+      if (quadric)
+      {
+        normal = quadricNormal(points, i, ids.data(), quadricPoints, normal);
+      }
       const Eigen::Vector3d spread = solver.eigenvalues();
       thickness[i] = spread[1] > 0 ? static_cast<float>(std::sqrt(std::max(0.0, spread[0]) / spread[1])) : 0.f;
       for (int c = 0; c < 3; ++c)

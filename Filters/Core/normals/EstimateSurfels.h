@@ -3,7 +3,17 @@
 // Plain point cloud -> surfels (thesis 2.1): a normal and a radius per point.
 //
 // Normals: the direction of least variance (PCA) of the NeighborCount nearest points,
-// the point itself included (as in vtkPCANormalEstimation). Their signs are made
+// the point itself included (as in vtkPCANormalEstimation). With Fit Quadric (default)
+// that plane is only the frame: a height field h = a x^2 + b xy + c y^2 + d x + e y + f
+// over it is fitted by least squares to the max(NeighborCount, 18) nearest points, and
+// the normal is the fitted surface's at the point, (-d, -e, 1) in the frame (the 2-jet
+// of Cazals and Pouget, as CGAL's jet_estimate_normals fits). Why: the plane's normal
+// is the one at the neighbourhood's centroid, which on curved surfaces lies off the point
+// where the sampling is uneven. Measured on libcgal-demo's sphere926.pwn (926 random
+// points of a sphere): mean normal error 1.96 degrees for the plane, 0.045 for the
+// quadric, and Energy geodesics on the surfels 0.151 % against 0.009 % EG. Where the
+// neighbours do not span the quadric (fewer than 6 independent ones: collinear points)
+// the plane's normal is kept. Their signs are made
 // consistent as in Hoppe et al. 1992: over the symmetric kNN graph, orientation spreads
 // from a seed along the edges of a maximum-|n_i . n_j| spanning tree (Prim's order), so
 // it crosses the most parallel neighbour pairs first and avoids flipping across thin
@@ -39,9 +49,16 @@
 
 namespace surfelkit
 {
+enum class NormalFit
+{
+  Plane,  // the PCA plane's normal
+  Quadric // the normal at the point of a quadric height field fitted over that plane (see above)
+};
+
 struct EstimateSurfelsOptions
 {
   int NeighborCount = 10;    // k >= 3: PCA neighbourhood, the point itself included
+  NormalFit Fit = NormalFit::Quadric;
   int RadiusNeighbor = 9;    // k_r >= 1: the radius reaches the k_r-th nearest other point
   bool OrientOutward = true; // per component, outward for closed surfaces (see above)
 };
