@@ -21,7 +21,7 @@
  * 0.6 times as thick across their fitted planes as they are wide: the points then
  * scatter by about their spacing (or are too few for the shape), the normals are nearly
  * arbitrary, and a larger NeighborCount is needed (libcgal-demo's sphere_20k.xyz: 10
- * neighbours give normals 46 degrees off at the median, 120 give 4 on average).
+ * neighbours give normals 42 degrees off at the median, 120 give 4).
  *
  * @sa vtkPCANormalEstimation vtkSurfelGraph
  */

@@ -17,7 +17,7 @@
         warning says when the neighbourhoods are nearly as thick across their fitted planes
         as they are wide (more than 0.6 times at the median): the points scatter by about
         their spacing, the normals are nearly arbitrary, and NeighborCount should be raised
-        (CGAL's sphere_20k.xyz: 120 instead of 10 takes its normals from 46 to 4 degrees off).
+        (CGAL's sphere_20k.xyz: 120 instead of 10 takes its normals from 42 to 4 degrees off at the median).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

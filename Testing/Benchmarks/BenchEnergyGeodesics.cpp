@@ -31,7 +31,7 @@
 // the unit sphere with Gaussian radial noise of about 0.04 (1.6 sample spacings; the
 // radius has median 1.001, 1st and 99th percentiles 0.90 and 1.10), turned into surfels
 // by estimateSurfels (the file's own normals are left aside). With the default
-// NeighborCount 10 the noise swamps the PCA (normals 46 degrees off the radial line at
+// NeighborCount 10 the noise swamps the PCA (normals 42 degrees off the radial line at
 // the median, oriented no better than chance), and a row shows what that does;
 // NeighborCount 120 gives 4 degrees on average. A third row is clean: points_3/
 // sphere926.pwn, 926 random points of the sphere of radius 10, at the default

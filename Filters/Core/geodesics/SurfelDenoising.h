@@ -46,7 +46,7 @@ double noiseAveragingBandwidth(double level);
 // Where the median is over 1.5 levels the averaging also moves the surface itself: on
 // coarse clean models whose relief reads as noise (libcgal-demo's bull, camel and
 // elephant vertices with estimated normals: 2.2-3.6) it bridges parts, and the limit is
-// 3 levels (bull: EG 3.8 %, against 5.0 % at 5 levels).
+// 3 levels (bull with the plane-fit normals: EG 3.8 %, against 5.0 % at 5 levels).
 double averagingShiftLimit(const SurfelView& surfels, const MlsSurface& averaging, double level,
   std::size_t samples = 2000);
 

@@ -371,7 +371,7 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
         "times as thick as they are wide at the median (clean scans read under 0.1, coarse meshes under 0.45). "
         "Either the points scatter across the surface by about their spacing (noise), or they are too few to "
         "sample its shape. For noise, raise NeighborCount: on libcgal-demo's sphere_20k.xyz, 120 instead of 10 "
-        "takes the normals from 46 to 4 degrees off.",
+        "takes the normals from 42 to 4 degrees off at the median.",
         Who, options.NeighborCount, diagnostics->MedianThickness);
       diagnostics->Warning = text;
     }

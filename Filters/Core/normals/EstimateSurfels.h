@@ -73,7 +73,7 @@ struct EstimateSurfelsReport
   // sharp CAD samplings 0.2-0.45 (elephant 0.32, bull 0.30, building.ply 0.26,
   // fin90_with_PCA_normals.xyz 0.45); points scattered by about their spacing 0.67
   // (sphere_20k.xyz, blobby.xyz, and oneK.xyz's random points in a cube), where the
-  // fitted planes are nearly arbitrary: sphere_20k's normals lie 46 degrees off at the
+  // fitted planes are nearly arbitrary: sphere_20k's normals lie 42 degrees off at the
   // median. More neighbours bring it down slowly (sphere_20k: 0.70 at 40, 0.59 at 80,
   // with median normal errors of 13 and 6 degrees). Meshes of at most 90 vertices read
   // 0.69-0.92 too (the icosahedron 0.81): 10 neighbours span the whole shape.
