@@ -214,7 +214,8 @@ int vtkEnergyGeodesic::RequestData(
     // where it cuts across a gap; a minimised path far longer than it has been led off the
     // surface (measured on libcgal-demo's blobby.xyz with SurfaceModel MLS: 15 times
     // before points outside the MLS support were pulled back, 2.7 times before the noise
-    // averaging, 1.05 times now; the surfels' and HP's paths 1.2 and 1.3 times).
+    // averaging (PCA-plane normals), 1.05-1.08 times now; the surfels' and HP's paths
+    // 1.2 and 1.3 times).
     constexpr double SuspectRatio = 1.5;
     std::size_t suspect = 0;
     double worstRatio = 0;

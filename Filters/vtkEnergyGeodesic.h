@@ -220,9 +220,10 @@ public:
    * ~0.13 on coarse meshes, ~0.24 and ~0.48 for offsets uniform in [-r/2, r/2] and
    * [-r, r]). Above NoiseThreshold (default 0.15), on SurfaceModel Surfels the disks are
    * moved onto an MLS surface wide enough to average the noise and the path, endpoints
-   * included, runs there; on SurfaceModel MLS the MLS surface is fitted to the surfels
-   * moved onto it, leaving out those it would move farther than noise could have put
-   * them (outliers, a second layer of a scan). That limit is 8 noise levels where the
+   * included, runs there (a disk it would move farther than the limit below stays); on
+   * SurfaceModel MLS the MLS surface is fitted to the surfels moved onto it, leaving out
+   * those it would move farther than noise could have put them (outliers, a second
+   * layer of a scan). That limit is 8 noise levels where the
    * surfels' shifts look like noise alone, 3 where the averaging also moves the surface
    * (coarse models whose relief reads as noise). Negative: never.
    */

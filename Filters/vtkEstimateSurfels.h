@@ -39,15 +39,6 @@ public:
   vtkTypeMacro(vtkEstimateSurfels, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  ///@{
-  /**
-   * k: points in each PCA neighbourhood, the point itself included. Default 10; raise it
-   * on point clouds whose noise is about their spacing (see the class warning).
-   */
-  vtkSetMacro(NeighborCount, int);
-  vtkGetMacro(NeighborCount, int);
-  ///@}
-
   /// Values of NormalFit.
   enum NormalFits
   {
@@ -57,13 +48,22 @@ public:
 
   ///@{
   /**
+   * k: points in each PCA neighbourhood, the point itself included. Default 10; raise it
+   * on point clouds whose noise is about their spacing (see the class warning).
+   */
+  vtkSetMacro(NeighborCount, int);
+  vtkGetMacro(NeighborCount, int);
+  ///@}
+
+  ///@{
+  /**
    * How the normal is fitted: QUADRIC (default) fits h = a x^2 + b xy + c y^2 + d x +
    * e y + f over the PCA plane to max(NeighborCount, 18) points and takes the fitted
    * surface's normal at the point (a 2-jet, as CGAL's jet_estimate_normals), falling
    * back to the plane where that tilts over 30 degrees from it (one-sided rims); PLANE
    * keeps the PCA plane's normal, which is the one at the neighbourhood's centroid and
-   * so off on curved, unevenly sampled surfaces. Mean normal errors measured: 926 random
-   * points of a sphere (libcgal-demo's sphere926.pwn) 1.96 degrees PLANE, 0.045 QUADRIC;
+   * so off on curved, unevenly sampled surfaces. Mean normal errors measured: a latitude-
+   * longitude grid of a sphere (libcgal-demo's sphere926.pwn) 1.96 degrees PLANE, 0.045 QUADRIC;
    * a 16 K sphere with 50 % noise 8.0 and 4.7.
    */
   vtkSetMacro(NormalFit, int);

@@ -38,7 +38,7 @@
           <Entry value="0" text="Plane" />
           <Entry value="1" text="Quadric" />
         </EnumerationDomain>
-        <Documentation>Quadric (default): the normal at the point of a quadric height field fitted over the PCA plane to at least 18 neighbours (a 2-jet, as CGAL's jet_estimate_normals), or the plane's where the two differ by over 30 degrees (one-sided rims). Plane: the PCA plane's normal, which is the normal at the neighbourhood's centroid and so off on curved, unevenly sampled surfaces (926 random points of a sphere: 1.96 degrees mean error against 0.045).</Documentation>
+        <Documentation>Quadric (default): the normal at the point of a quadric height field fitted over the PCA plane to at least 18 neighbours (a 2-jet, as CGAL's jet_estimate_normals), or the plane's where the two differ by over 30 degrees (one-sided rims). Plane: the PCA plane's normal, which is the normal at the neighbourhood's centroid and so off on curved, unevenly sampled surfaces (CGAL's sphere926.pwn, a latitude-longitude grid of a sphere: 1.96 degrees mean error against 0.045).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OrientOutward" command="SetOrientOutward" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />

@@ -33,9 +33,9 @@
 // by estimateSurfels (the file's own normals are left aside). With the default
 // NeighborCount 10 the noise swamps the PCA (normals 42 degrees off the radial line at
 // the median, oriented no better than chance), and a row shows what that does;
-// NeighborCount 120 gives 4 degrees on average. A third row is clean: points_3/
-// sphere926.pwn, 926 random points of the sphere of radius 10, at the default
-// NeighborCount. The exact geodesic is the great-circle arc between the radial
+// NeighborCount 120 gives 4 at the median. A third row is clean: points_3/
+// sphere926.pwn, a latitude-longitude grid of the sphere of radius 10 (21 rings of 44
+// points and the poles), at the default NeighborCount. The exact geodesic is the great-circle arc between the radial
 // projections.
 //
 // --only keeps the rows whose name contains TEXT; --energy-only skips Energy-MLS and HP;
@@ -48,9 +48,9 @@
 #include "geodesics/GeodesicSolver.h"
 #include "geodesics/Polyline.h"
 #include "graph/ShortestPaths.h"
+#include "graph/SurfelGraph.h"
 #include "io/PwnIO.h"
 #include "normals/EstimateSurfels.h"
-#include "graph/SurfelGraph.h"
 #include "surfaces/AnalyticSurfaces.h"
 
 #include "common/Error.h"
@@ -107,7 +107,7 @@ enum class Kind
   Sphere,
   Plane,
   Cylinder,
-  SphereScan // a point file of a noisy unit sphere, surfels by estimateSurfels
+  SphereScan // a point file of a sphere about the origin (Row::Radius), surfels by estimateSurfels
 };
 
 // Published numbers of a row (negative: not in the thesis).
@@ -638,7 +638,7 @@ int main(int argc, char* argv[])
     clean.Radius = 10;
     clean.File = cgalData + "/points_3/sphere926.pwn";
     clean.Table = "real data (libcgal-demo)";
-    clean.Name = "sphere926.pwn (clean, random sampling), NeighborCount 10";
+    clean.Name = "sphere926.pwn (clean latitude-longitude grid), NeighborCount 10";
     rows.push_back(clean);
   }
   for (Row& r : rows)

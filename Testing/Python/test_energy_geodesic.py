@@ -179,5 +179,6 @@ if cgal:
         assert "times as long" not in text, (model, text)
         path = skt.fetch(g)
         ratio = field(path, "Length") / field(path, "InitialLength")
-        assert 1.0 < ratio < 1.4, (model, ratio)
+        # Measured 1.08 (MLS; 1.30 when it widened its bandwidth instead) and 1.22 (Surfels).
+        assert 1.0 < ratio < (1.2 if model == "MLS" else 1.4), (model, ratio)
 print("ok")

@@ -120,12 +120,12 @@ estimate.NormalFit = "Quadric"
 
 # Points scattered by about their spacing: the PCA normals are unreliable, and the filter
 # says so (a clean sphere, above, does not).
-# (Three times the thesis' 100 % noise: that reads 0.56, under the 0.6 of the warning.)
+# (300 %: the thesis' 100 % noise reads 0.56, under the 0.6 of the warning.)
 noisy = PassArrays(Input=SurfelSphere(SubdivisionLevel=5, NoiseLevel=300, Seed=1))
 noisy.PointDataArrays = []
 noisy.CellDataArrays = []
 text = skt.messages(lambda: EstimateSurfels(Input=noisy).UpdatePipeline())
-assert "NeighborCount 10 points are unreliable" in text, text
+assert "the normals are unreliable: the neighbourhoods of NeighborCount 10 points" in text, text
 assert "unreliable" not in skt.messages(lambda: EstimateSurfels(Input=tagged).UpdatePipeline())
 
 # Errors: too few points for the neighbourhood, and a bad generator parameter.

@@ -154,9 +154,9 @@ TEST(EstimateSurfels, NoiseOfTheSpacingIsReported)
 
 TEST(EstimateSurfels, QuadricNormalsFollowCurvedSurfaces)
 {
-  // 926 random points of a sphere, as libcgal-demo's sphere926.pwn: the PCA plane's normal
-  // is the one at its neighbourhood's centroid, off the point where the sampling is
-  // uneven; the quadric's is the surface's at the point.
+  // 926 random points of a sphere: the PCA plane's normal is the one at its
+  // neighbourhood's centroid, off the point where the sampling is uneven; the quadric's
+  // is the surface's at the point.
   const std::vector<float> points = randomSphere(926, 5, Vector3d::Zero(), 10.0);
   auto meanError = [&](NormalFit fit) {
     EstimateSurfelsOptions options;

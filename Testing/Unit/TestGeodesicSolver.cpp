@@ -240,8 +240,7 @@ TEST(GeodesicSolver, GaussianNoiseTailsAreAveragedToo)
   {
     s.points[3 * i + 2] = static_cast<float>(offset(rng));
   }
-  GeodesicSolver probe(s.view());
-  const double level = probe.noiseLevel();
+  const double level = estimateNoiseLevel(s.view());
   ASSERT_GT(level, 0.15);
   const std::uint32_t a = 60, b = 2440;
   s.points[3 * a + 2] = static_cast<float>(5.0 * level * r); // beyond 3 levels, within 8
@@ -255,6 +254,36 @@ TEST(GeodesicSolver, GaussianNoiseTailsAreAveragedToo)
   const Vec3 pa = pointOf(s, a), pb = pointOf(s, b);
   const double exact = Eigen::Vector2d(pb.x() - pa.x(), pb.y() - pa.y()).norm();
   EXPECT_NEAR(path.Length, exact, 2e-3 * exact);
+}
+
+TEST(GeodesicSolver, AveragedSurfelsLeaveOutWhatMovesTooFar)
+{
+  // The set the MLS model fits on noisy input: every surfel moved onto the averaging
+  // surface, in input order with its radius, except one the limit says noise cannot
+  // have put where it is.
+  SurfelSet s = noisyPlane(30);
+  const double level = estimateNoiseLevel(s.view()), r = meanRadius(s.view());
+  // Off by 8 levels: within the averaging surface's support, beyond the 3-level limit.
+  // (An outlier outside every other surfel's support projects onto a fit of itself and
+  // stays; it is then too far from the rest to touch a path's projections.)
+  const std::uint32_t outlier = 400;
+  s.points[3 * outlier + 2] = static_cast<float>(8.0 * level * r);
+  MlsOptions averaging;
+  averaging.BandwidthFactor = noiseAveragingBandwidth(level);
+  const MlsSurface surface(s.view(), averaging);
+  const SurfelSet moved = averagedSurfels(s.view(), surface, 3.0 * level * r);
+  ASSERT_EQ(moved.size(), s.size() - 1);
+  ASSERT_EQ(moved.radii.size(), moved.size());
+  EXPECT_TRUE(moved.colors.empty());
+  for (std::size_t i = 0; i < moved.size(); ++i)
+  {
+    const std::size_t input = i < outlier ? i : i + 1;
+    EXPECT_EQ(moved.radii[i], s.radii[input]);
+    // Moved along the normal only, onto the plane z = 0 (the noise averages out).
+    EXPECT_NEAR(moved.points[3 * i], s.points[3 * input], 0.2 * r);
+    EXPECT_LT(std::abs(moved.points[3 * i + 2]), 0.2 * r) << i;
+    EXPECT_GT(moved.normals[3 * i + 2], 0.99f) << i;
+  }
 }
 
 TEST(GeodesicSolver, AveragingThatMovesTheSurfaceIsHeldToThreeLevels)

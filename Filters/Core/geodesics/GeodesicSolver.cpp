@@ -516,8 +516,9 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   }
   // A surfel the averaging surface would move farther than noise of the measured level
   // could have put it lies where that surface bridges parts of a coarse model (measured:
-  // CGAL's bull with estimated normals, 5.1 % EG raw, 17.8 % averaged without a limit, 5.3 %
-  // with one); it stays where it is (Surfels) or is left out (MLS).
+  // CGAL's bull with PCA-plane normals, in an earlier build: 5.1 % EG raw, 17.8 % averaged
+  // without a limit, 5.3 % with one); it stays where it is (Surfels) or is left out (MLS).
+  // The limit is noise-aware: see averagingShiftLimit.
   if (P->Averaging)
   {
     P->MaxShift = averagingShiftLimit(surfels, *P->Averaging, P->NoiseLevel);
@@ -530,7 +531,7 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   {
     // On noise, a fit over a few neighbours follows it: at 2 mean radii libcgal-demo's
     // blobby.xyz (level 0.78) had surfel centres 4.7 radii off the sphere-fit surface, and
-    // the path between them came out 2.7x its eSIG path. So the MLS surface is fitted to
+    // the path between them came out 2.7x its eSIG path (PCA-plane normals). So the MLS surface is fitted to
     // the surfels moved onto the averaging surface, once for all paths; widening the
     // model's own bandwidth to the averaging one instead cost every projection of every
     // path ~16x the neighbours (blobby: 155 s for one path).

@@ -36,8 +36,8 @@ double estimateNoiseLevel(const SurfelView& surfels, std::size_t samples = 2000)
 double noiseAveragingBandwidth(double level);
 
 // The farthest the noise-averaging surface may move a surfel (see averagedSurfel), from
-// the shifts of an even subsample of at most `samples` surfels, in units of level times
-// the mean radius. Where the input is noisy and nothing else, the median shift is about
+// the shifts of an even subsample of at most `samples` surfels (an unsupported one counts
+// as 0), in units of level times the mean radius. Where the input is noisy and nothing else, the median shift is about
 // one level (the noise the averaging removes; measured 1.02-1.07 on the uniform noise of
 // BenchEnergyGeodesics' rows, 1.01 on libcgal-demo's sphere_20k.xyz), and the limit is 8
 // levels: Gaussian noise has tails (sphere_20k.xyz: 5.8 % of the surfels beyond 3
@@ -51,7 +51,7 @@ double averagingShiftLimit(const SurfelView& surfels, const MlsSurface& averagin
   std::size_t samples = 2000);
 
 // Surfel centre c moved onto the noise-averaging surface: its projection there and the
-// surface normal. False, with nothing moved, where the surface has no support near c or
+// surface normal (moved and normal may be c itself: c is read before they are written). False, with nothing moved, where the surface has no support near c or
 // would move it farther than maxShift (then the MLS surface bridges parts of a coarse
 // model rather than averaging noise: see GeodesicSolver.cpp).
 bool averagedSurfel(const MlsSurface& averaging, const Eigen::Vector3d& c, double maxShift, Eigen::Vector3d& moved,
@@ -61,6 +61,8 @@ bool averagedSurfel(const MlsSurface& averaging, const Eigen::Vector3d& c, doubl
 // order), computed in parallel: the set that the MLS surface model fits on noisy input.
 // The others are left out: they are outliers, or lie on a second layer of a scan
 // (libcgal-demo's blobby.xyz: its eSIG path crosses 4 of them, 3 radii off the averaged
-// surface, and a fit that kept them followed them: 3.8x the eSIG path).
+// surface, and a fit that kept them followed them: 3.8x the eSIG path). An outlier out of
+// reach of every other surfel supports a fit of its own and is kept; it is then too far
+// from the rest to enter a projection near the surface.
 SurfelSet averagedSurfels(const SurfelView& surfels, const MlsSurface& averaging, double maxShift);
 } // namespace surfelkit

@@ -227,7 +227,8 @@ Eigen::Vector3d quadricNormal(const float* points, std::size_t i, const std::uin
     ata.noalias() += row * row.transpose();
     atb.noalias() += row * d.dot(plane);
   }
-  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(ata);
+  Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(ata);
+  lu.setThreshold(1e-9); // relative to the largest pivot: the coordinates are scaled to at most 1
   if (lu.rank() < 6)
   {
     return plane;
@@ -342,7 +343,8 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
         normal = quadricNormal(points, i, ids.data(), quadricPoints, normal);
       }
       const Eigen::Vector3d spread = solver.eigenvalues();
-      thickness[i] = spread[1] > 0 ? static_cast<float>(std::sqrt(std::max(0.0, spread[0]) / spread[1])) : 0.f;
+      // Collinear neighbours (lambda_1 = 0) leave the plane's normal arbitrary: as thick as can be.
+      thickness[i] = spread[1] > 0 ? static_cast<float>(std::sqrt(std::max(0.0, spread[0]) / spread[1])) : 1.f;
       for (int c = 0; c < 3; ++c)
       {
         normals[3 * i + c] = static_cast<float>(normal[c]);
@@ -365,15 +367,15 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
     diagnostics->Warning.clear();
     if (diagnostics->MedianThickness > 0.6)
     {
-      char text[512];
-      std::snprintf(text, sizeof text,
-        "%s: the normals fitted to NeighborCount %d points are unreliable: their neighbourhoods are %.2f "
-        "times as thick as they are wide at the median (clean scans read under 0.1, coarse meshes under 0.45). "
-        "Either the points scatter across the surface by about their spacing (noise), or they are too few to "
-        "sample its shape. For noise, raise NeighborCount: on libcgal-demo's sphere_20k.xyz, 120 instead of 10 "
-        "takes the normals from 42 to 4 degrees off at the median.",
-        Who, options.NeighborCount, diagnostics->MedianThickness);
-      diagnostics->Warning = text;
+      char thickness[16];
+      std::snprintf(thickness, sizeof thickness, "%.2f", diagnostics->MedianThickness);
+      diagnostics->Warning = std::string(Who) + ": the normals are unreliable: the neighbourhoods of NeighborCount " +
+        std::to_string(options.NeighborCount) + " points are " + thickness +
+        " times as thick across their PCA planes as they are wide at the median (clean scans read under 0.1, "
+        "coarse meshes under 0.45). Either the points scatter across the surface by about their spacing (noise), "
+        "or they are too few to sample its shape. For noise, raise NeighborCount: on libcgal-demo's "
+        "sphere_20k.xyz, 120 instead of 10 takes the normals from 42 to 4 degrees off at the median (the warning "
+        "clears near 80).";
     }
   }
 

@@ -9,11 +9,13 @@
 // the normal is the fitted surface's at the point, (-d, -e, 1) in the frame (the 2-jet
 // of Cazals and Pouget, as CGAL's jet_estimate_normals fits). Why: the plane's normal
 // is the one at the neighbourhood's centroid, which on curved surfaces lies off the point
-// where the sampling is uneven. Measured on libcgal-demo's sphere926.pwn (926 random
-// points of a sphere): mean normal error 1.96 degrees for the plane, 0.045 for the
-// quadric, and Energy geodesics on the surfels 0.151 % against 0.009 % EG. Where the
-// neighbours do not span the quadric (fewer than 6 independent ones: collinear points)
-// the plane's normal is kept. Their signs are made
+// where the sampling is uneven. Measured on libcgal-demo's sphere926.pwn (a latitude-
+// longitude grid of a sphere: 21 rings of 44 points and the poles, the rings near the
+// poles far tighter along than across): mean normal error 1.96 degrees for the plane,
+// 0.045 for the quadric, and Energy geodesics on the surfels 0.151 % against 0.009 % EG.
+// Where the neighbours do not determine the quadric (collinear points) or its normal
+// lies over 30 degrees from the plane's (a one-sided rim under noise, where the slope at
+// the point is an extrapolation) the plane's normal is kept. Their signs are made
 // consistent as in Hoppe et al. 1992: over the symmetric kNN graph, orientation spreads
 // from a seed along the edges of a maximum-|n_i . n_j| spanning tree (Prim's order), so
 // it crosses the most parallel neighbour pairs first and avoids flipping across thin
@@ -67,15 +69,17 @@ struct EstimateSurfelsOptions
 struct EstimateSurfelsReport
 {
   // Median over the points of sqrt(lambda_0 / lambda_1) (lambda_0 <= lambda_1 the two
-  // smallest eigenvalues of the neighbourhood's covariance): how thick the neighbourhood
+  // smallest eigenvalues of the NeighborCount-point PCA neighbourhood's covariance; 1
+  // where lambda_1 = 0, collinear neighbours): how thick the neighbourhood
   // is across the fitted plane against its narrower width. Measured at NeighborCount 10:
   // clean scans 0.0-0.1 (libcgal-demo's kitten.xyz 0.07), coarse meshes' vertices and
   // sharp CAD samplings 0.2-0.45 (elephant 0.32, bull 0.30, building.ply 0.26,
   // fin90_with_PCA_normals.xyz 0.45); points scattered by about their spacing 0.67
   // (sphere_20k.xyz, blobby.xyz, and oneK.xyz's random points in a cube), where the
   // fitted planes are nearly arbitrary: sphere_20k's normals lie 42 degrees off at the
-  // median. More neighbours bring it down slowly (sphere_20k: 0.70 at 40, 0.59 at 80,
-  // with median normal errors of 13 and 6 degrees). Meshes of at most 90 vertices read
+  // median. More neighbours first raise it, then bring it down slowly (sphere_20k: 0.70
+  // at 40, 0.59 at 80, 0.52 at 120, with median normal errors of 13, 6 and 4 degrees), so
+  // the warning clears near 80. Meshes of at most 90 vertices read
   // 0.69-0.92 too (the icosahedron 0.81): 10 neighbours span the whole shape.
   double MedianThickness = 0;
   // Non-empty when MedianThickness is over 0.6: the message for the user.
