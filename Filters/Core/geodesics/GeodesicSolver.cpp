@@ -531,10 +531,10 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   {
     // On noise, a fit over a few neighbours follows it: at 2 mean radii libcgal-demo's
     // blobby.xyz (level 0.78) had surfel centres 4.7 radii off the sphere-fit surface, and
-    // the path between them came out 2.7x its eSIG path (PCA-plane normals). So the MLS surface is fitted to
-    // the surfels moved onto the averaging surface, once for all paths; widening the
-    // model's own bandwidth to the averaging one instead cost every projection of every
-    // path ~16x the neighbours (blobby: 155 s for one path).
+    // the path between them came out 2.7x its eSIG path (PCA-plane normals). So the MLS
+    // surface is fitted to the surfels moved onto the averaging surface, once for all
+    // paths; widening the model's own bandwidth to the averaging one instead cost every
+    // projection of every path ~16x the neighbours (blobby: 155 s for one path).
     if (P->Averaging)
     {
       P->AveragedSurfels = averagedSurfels(surfels, *P->Averaging, P->MaxShift);
