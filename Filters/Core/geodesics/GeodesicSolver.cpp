@@ -550,8 +550,8 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   else
   {
     // Candidates are refreshed once a point has moved half a mean surfel radius.
-    auto disks =
-      std::make_unique<DiskDistance>(surfels, 0.5 * P->MeanRadius, P->Averaging.get(), options.CurvedDisks, P->MaxShift);
+    auto disks = std::make_unique<DiskDistance>(
+      surfels, 0.5 * P->MeanRadius, P->Averaging.get(), options.CurvedDisks, P->MaxShift);
     P->Disks = disks.get();
     P->Distance = std::move(disks);
   }

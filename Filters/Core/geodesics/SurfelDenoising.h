@@ -51,9 +51,10 @@ double averagingShiftLimit(const SurfelView& surfels, const MlsSurface& averagin
   std::size_t samples = 2000);
 
 // Surfel centre c moved onto the noise-averaging surface: its projection there and the
-// surface normal (moved and normal may be c itself: c is read before they are written). False, with nothing moved, where the surface has no support near c or
-// would move it farther than maxShift (then the MLS surface bridges parts of a coarse
-// model rather than averaging noise: see GeodesicSolver.cpp).
+// surface normal (moved and normal may be c itself: c is read before they are written).
+// False, with nothing moved, where the surface has no support near c or would move it
+// farther than maxShift (then the MLS surface bridges parts of a coarse model rather
+// than averaging noise: see GeodesicSolver.cpp).
 bool averagedSurfel(const MlsSurface& averaging, const Eigen::Vector3d& c, double maxShift, Eigen::Vector3d& moved,
   Eigen::Vector3d& normal);
 
