@@ -3,12 +3,14 @@
 # it could not open its X display ("bad X server connection"), runs it again on an X
 # server of its own (xvfb-run -a), up to five more attempts, 2 s apart. Every other
 # failure is returned on the first attempt.
-# Why: opening the display fails now and then whatever the test does. A pvbatch script
-# that only shows one sphere aborted so in 2 of 8 runs, each on a fresh xvfb-run -a
-# server, and under pvpython in 1 of 8 runs on one long-lived Xvfb with nothing else
-# running; the server logs nothing. With three attempts, all three of
-# pvbatch.test_graph_geodesics failed in one fresh-clone CI run (of 05e995b). The cause
-# is not found.
+# Why: an X server resets when its last client disconnects, and a connection opened
+# during the reset is dropped. ParaView opens the display twice at start-up (a probe for
+# OpenGL, then the window), and with the test the only client the second open can meet
+# the reset: XOpenDisplay failed with errno 104, connection reset by peer (seen with an
+# LD_PRELOAD shim). A pvbatch script that only shows one sphere failed so in 6 of 24 runs
+# on a default Xvfb, in 0 of 24 on one started with -noreset. scripts/test.sh now starts
+# the suite's server with -noreset, and so do the retries here; the retries stay for
+# whatever else drops a connection.
 set -u
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
@@ -19,7 +21,7 @@ for attempt in $(seq 1 "$attempts"); do
     "$@" > >(tee "$log") 2>&1
   else
     sleep 2
-    xvfb-run -a -s "-screen 0 1280x1024x24" "$@" > >(tee "$log") 2>&1
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@" > >(tee "$log") 2>&1
   fi
   status=$?
   wait # for tee to finish writing the log

@@ -7,5 +7,5 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 build=${SURFELKIT_BUILD:-$top/build}
 "$top/scripts/install-deps.sh"
 SURFELKIT_BUILD="$build" "$top/scripts/build.sh"
-xvfb-run -a pvpython --force-offscreen-rendering "$top/Examples/Python/quickstart.py" \
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvpython --force-offscreen-rendering "$top/Examples/Python/quickstart.py" \
   --plugin "$build/lib/paraview-plugins/SurfelKit/SurfelKit.so" --output "$build/quickstart.png"

@@ -9,4 +9,8 @@ build=${SURFELKIT_BUILD:-$top/build}
 SURFELKIT_BUILD="$build" "$top/scripts/build.sh"
 "$top/scripts/fetch-cgal-data.sh" "$build/cgal-data"
 cd "$build"
-SURFELKIT_CGAL_DATA="$build/cgal-data/data" xvfb-run -a ctest --output-on-failure -j 2 --timeout 600
+# -noreset: an X server resets when its last client leaves, and a test that opens the
+# display again during that reset gets "bad X server connection" (see
+# Testing/run-retrying-x.sh).
+SURFELKIT_CGAL_DATA="$build/cgal-data/data" xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
+  ctest --output-on-failure -j 2 --timeout 600
