@@ -146,13 +146,17 @@ Scene makeScene(const Row& r)
 {
   Scene s;
   const double cutLocus = std::cos(170.0 * M_PI / 180.0);
+  // Spheres about the origin: pairs nearly antipodal have no unique geodesic.
+  const auto nearAntipodal = [cutLocus](const Vec3& a, const Vec3& b) {
+    return a.normalized().dot(b.normalized()) < cutLocus;
+  };
   switch (r.Surface)
   {
     case Kind::Sphere:
       s.Surfels = makeSphere(r.A, 1.0, r.Perturb);
       s.Samples = 4 * (std::size_t(1) << (2 * r.A)) + 2;
       s.Exact = [](const Vec3& a, const Vec3& b) { return sphereGeodesic(a, b, 1.0); };
-      s.Ambiguous = [cutLocus](const Vec3& a, const Vec3& b) { return a.normalized().dot(b.normalized()) < cutLocus; };
+      s.Ambiguous = nearAntipodal;
       break;
     case Kind::Plane:
       s.Surfels = makePlane(r.A, r.B, 1.0, r.Perturb);
@@ -179,7 +183,7 @@ Scene makeScene(const Row& r)
       s.Surfels = estimateSurfels(readPwn(r.File).view(), estimate);
       s.Samples = s.Surfels.size();
       s.Exact = [radius = r.Radius](const Vec3& a, const Vec3& b) { return sphereGeodesic(a, b, radius); };
-      s.Ambiguous = [cutLocus](const Vec3& a, const Vec3& b) { return a.normalized().dot(b.normalized()) < cutLocus; };
+      s.Ambiguous = nearAntipodal;
       break;
     }
   }

@@ -195,6 +195,7 @@ void orientOutward(const float* points, std::size_t n, const std::vector<std::ui
     }
   }
 }
+
 // The unit normal at point i of the quadric height field fitted over the plane of normal
 // `plane` through it (see EstimateSurfels.h), on the same side as `plane`; `plane` itself
 // when the neighbours do not determine the quadric.
@@ -367,10 +368,10 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
     diagnostics->Warning.clear();
     if (diagnostics->MedianThickness > 0.6)
     {
-      char thickness[16];
-      std::snprintf(thickness, sizeof thickness, "%.2f", diagnostics->MedianThickness);
+      char shown[16];
+      std::snprintf(shown, sizeof shown, "%.2f", diagnostics->MedianThickness);
       diagnostics->Warning = std::string(Who) + ": the normals are unreliable: the neighbourhoods of NeighborCount " +
-        std::to_string(options.NeighborCount) + " points are " + thickness +
+        std::to_string(options.NeighborCount) + " points are " + shown +
         " times as thick across their PCA planes as they are wide at the median (clean scans read under 0.1, "
         "coarse meshes under 0.45). Either the points scatter across the surface by about their spacing (noise), "
         "or they are too few to sample its shape. For noise, raise NeighborCount: on libcgal-demo's "
