@@ -174,7 +174,7 @@ int vtkGraphGeodesics::RequestData(
         std::string creases = " (One surface also comes apart where its normals turn by more than ";
         creases += given ? std::string("the MaxNormalAngle the Surfel Graph was built with")
                          : std::to_string(int(surfelkit::SurfelGraphOptions().MaxNormalAngle)) + " degrees";
-        creases += " between neighbours, as at sharp creases: then ";
+        creases += " between neighbours where no sharp crease is seen (knife edges over 170 degrees): then ";
         creases += given ? "raise it.)" : "pass a Surfel Graph with a larger MaxNormalAngle as the input.)";
         vtkWarningMacro(<< unreachable << " of " << n
                         << " surfels are not reachable from the sources on the graph (distance NaN, Reachable 0); "

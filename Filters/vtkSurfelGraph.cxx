@@ -32,6 +32,7 @@ int vtkSurfelGraph::RequestData(vtkInformation*, vtkInformationVector** inputVec
   options.UseNormals = this->UseNormals;
   options.MaxNormalAngle = this->MaxNormalAngle;
   options.MaxChordTilt = this->MaxChordTilt;
+  options.JoinSharpCreases = this->JoinSharpCreases;
   options.PruneLongEdges = this->PruneLongEdges;
   options.IQRFactor = this->IQRFactor;
 
@@ -78,7 +79,10 @@ int vtkSurfelGraph::RequestData(vtkInformation*, vtkInformationVector** inputVec
       vtkWarningMacro(<< "The graph has " << graph.componentCount()
                       << " connected components: no geodesic joins surfels of different components. One surface "
                          "also comes apart where its normals turn by more than MaxNormalAngle ("
-                      << this->MaxNormalAngle << " degrees) between neighbours, as at sharp creases; raise it then.");
+                      << this->MaxNormalAngle << " degrees) between neighbours and "
+                      << (this->JoinSharpCreases ? "the sharp-crease test sees no crease (knife edges over 170 degrees)"
+                                                 : "JoinSharpCreases is off")
+                      << "; raise MaxNormalAngle then.");
     }
     const std::string orientation = surfelkit::normalOrientationWarning(graph);
     if (!orientation.empty())
@@ -103,6 +107,7 @@ void vtkSurfelGraph::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseNormals: " << this->UseNormals << "\n";
   os << indent << "MaxNormalAngle: " << this->MaxNormalAngle << "\n";
   os << indent << "MaxChordTilt: " << this->MaxChordTilt << "\n";
+  os << indent << "JoinSharpCreases: " << this->JoinSharpCreases << "\n";
   os << indent << "PruneLongEdges: " << this->PruneLongEdges << "\n";
   os << indent << "IQRFactor: " << this->IQRFactor << "\n";
 }

@@ -7,8 +7,9 @@
  * sphere of influence whose radius is the distance to its k-th nearest neighbour or, with
  * UseSurfelRadius, the larger of that and its own `Radius`. Two surfels are joined when
  * their spheres meet and (with UseNormals) their normals differ by less than
- * MaxNormalAngle; each surfel then drops its edges longer than Q3 + IQRFactor * IQR of
- * its own edge lengths (PruneLongEdges).
+ * MaxNormalAngle, or more but they lie on the two faces of a sharp crease
+ * (JoinSharpCreases); each surfel then drops its edges longer than Q3 + IQRFactor * IQR
+ * of its own edge lengths (PruneLongEdges).
  *
  * The output keeps the input points and point arrays and replaces the cells by one line
  * per edge, with the cell array `EdgeLength`. Field data `VertexCount`, `EdgeCount` and
@@ -86,6 +87,21 @@ public:
 
   ///@{
   /**
+   * Keep pairs whose normals differ by more than MaxNormalAngle when they lie on the two
+   * faces of a sharp crease (default on; not in the thesis): the offsets along the two
+   * normals have opposite signs (convex or concave), each surfel lies within its sphere
+   * of influence of the line where the two tangent planes meet, and the normals are at
+   * most 170 degrees apart. Without it a surfelized tetrahedron (normals turning by 109
+   * degrees) falls apart into its four faces; the two sides of a thin plate, whose planes
+   * meet far off if at all, stay apart either way.
+   */
+  vtkSetMacro(JoinSharpCreases, bool);
+  vtkGetMacro(JoinSharpCreases, bool);
+  vtkBooleanMacro(JoinSharpCreases, bool);
+  ///@}
+
+  ///@{
+  /**
    * Per-surfel statistical pruning of long edges (default on).
    */
   vtkSetMacro(PruneLongEdges, bool);
@@ -111,6 +127,7 @@ protected:
   bool UseNormals = true;
   double MaxNormalAngle = 100.0;
   double MaxChordTilt = 45.0;
+  bool JoinSharpCreases = true;
   bool PruneLongEdges = true;
   double IQRFactor = 1.0;
 

@@ -7,7 +7,8 @@
         The eSIG of the thesis (section 2.3.1): each surfel gets a sphere of influence
         whose radius is the distance to its k-th nearest neighbour, or its own Radius if
         larger. Surfels whose spheres meet are joined when their normals differ by less
-        than the maximum normal angle; every surfel then drops its edges longer than
+        than the maximum normal angle, or by more on the two faces of a sharp crease
+        (JoinSharpCreases); every surfel then drops its edges longer than
         Q3 + f * IQR of its own edge lengths. The output shows the graph as lines with the
         cell array EdgeLength, and field data VertexCount, EdgeCount and ComponentCount.
         Feed it to Graph Geodesics to compute distances on exactly this graph. The normal
@@ -49,6 +50,12 @@
         <Documentation>Margin in degrees of the chord tilt test (90 turns it off): an edge is dropped when its chord leaves the two surfels' mean tangent plane by more than half their normal angle plus this margin. A crease tilts a chord by at most half the normal angle; steeper chords join sheets stacked along their normals (a flap lying on the surface, lips), which the normal test lets through.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="UseNormals" value="1" /></Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="JoinSharpCreases" command="SetJoinSharpCreases" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Keep pairs whose normals differ by more than MaxNormalAngle when they lie on the two faces of a sharp crease (not in the thesis): each lies below the other's tangent plane (convex) or each above (concave), each lies within its sphere of influence of the line where the two planes meet, and the normals are at most 170 degrees apart. Without it a surfelized tetrahedron falls apart into its faces; the two sides of a thin plate stay apart either way.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="UseNormals" value="1" /></Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="PruneLongEdges" command="SetPruneLongEdges" number_of_elements="1" default_values="1"
         panel_visibility="advanced">
         <BooleanDomain name="bool" />

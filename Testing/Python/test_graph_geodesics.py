@@ -36,6 +36,9 @@ assert edge_count(MaxNormalAngle=5.0) < edges
 # Noise tilts chords out of the tangent planes: the tilt test drops the steepest.
 assert edge_count(rough, MaxChordTilt=0.0) < pruned < edge_count(rough, MaxChordTilt=90.0)
 assert edge_count(MaxNormalAngle=5.0, UseNormals=0) == edges
+# On a sphere every pair of neighbours lies as on the two faces of a convex crease: the
+# sharp-crease test keeps pairs past a small MaxNormalAngle that the normal test drops.
+assert edge_count(MaxNormalAngle=5.0, JoinSharpCreases=0) < edge_count(MaxNormalAngle=5.0) < edges
 assert edge_count(UseSurfelRadius=0) < edges  # radii reach past the 4th neighbour here
 
 points = np.asarray(skt.point_array(skt.fetch(sphere), "Normals"))  # unit sphere: normal == position

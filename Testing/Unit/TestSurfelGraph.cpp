@@ -3,6 +3,8 @@
 #include "common/Error.h"
 #include "graph/SurfelGraph.h"
 
+#include <Eigen/Dense>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -115,7 +117,29 @@ std::set<Edge> referenceEdges(const SurfelSet& s, const SurfelGraphOptions& o)
       const double tilt = std::asin(std::min(1.0, std::abs(along) / (std::sqrt(mean) * d)));
       const double tiltLimit = 0.5 * std::acos(std::clamp(dot, -1.0, 1.0)) + o.MaxChordTilt * M_PI / 180;
       const bool tilted = o.MaxChordTilt < 90 && tiltLimit < M_PI / 2 && tilt > tiltLimit;
-      if (d <= r[i] + r[j] && (!o.UseNormals || (dot >= std::cos(o.MaxNormalAngle * M_PI / 180) && !tilted)))
+      // Beyond MaxNormalAngle: the two faces of a crease, each surfel within its radius of
+      // the line where the tangent planes meet, on opposite sides of each other's planes
+      // (convex or concave), normals at most 170 degrees apart.
+      bool crease = false;
+      if (o.JoinSharpCreases && dot >= std::cos(170 * M_PI / 180))
+      {
+        Eigen::Vector3d pi, pj, ni, nj;
+        for (int c = 0; c < 3; ++c)
+        {
+          pi[c] = s.points[3 * i + c];
+          pj[c] = s.points[3 * j + c];
+          ni[c] = s.normals[3 * i + c];
+          nj[c] = s.normals[3 * j + c];
+        }
+        ni.normalize();
+        nj.normalize();
+        const Eigen::Vector3d u = ni.cross(nj);
+        const Eigen::Vector3d onLine = (ni.dot(pi) * nj.cross(u) + nj.dot(pj) * u.cross(ni)) / u.squaredNorm();
+        auto fromLine = [&](const Eigen::Vector3d& p) { return (p - onLine).cross(u).norm() / u.norm(); };
+        crease = ni.dot(pj - pi) * nj.dot(pi - pj) > 0 && fromLine(pi) <= r[i] && fromLine(pj) <= r[j];
+      }
+      const bool normalsAgree = dot >= std::cos(o.MaxNormalAngle * M_PI / 180) ? !tilted : crease;
+      if (d <= r[i] + r[j] && (!o.UseNormals || normalsAgree))
       {
         adj[i].push_back({ j, d });
         adj[j].push_back({ i, d });
@@ -283,6 +307,116 @@ TEST(SurfelGraph, ChordsAcrossACreaseAreKept)
     o.MaxChordTilt = 90;
     EXPECT_EQ(difference(tested, edgesOf(SurfelGraph::build(once.view(), o))), "") << "turn " << turn;
   }
+}
+
+TEST(SurfelGraph, SharpCreasesAreJoined)
+{
+  // Folds by 125 degrees, convex and concave: the normal test (100 degrees) drops every
+  // chord across the fold, the sharp-crease test keeps those whose ends lie within their
+  // spheres of influence of the fold line.
+  for (const double turn : { 125.0, -125.0 })
+  {
+    const double a = turn * M_PI / 180;
+    SurfelSet s;
+    for (int i = 0; i < 6; ++i)
+    {
+      for (int j = 0; j < 6; ++j)
+      {
+        s.points.insert(s.points.end(), { -float(i) - 0.5f, float(j), 0.f });
+        s.normals.insert(s.normals.end(), { 0.f, 0.f, 1.f });
+        const float x = float(i) + 0.5f;
+        s.points.insert(s.points.end(), { float(x * std::cos(a)), float(j), float(-x * std::sin(a)) });
+        s.normals.insert(s.normals.end(), { float(std::sin(a)), 0.f, float(std::cos(a)) });
+        s.radii.insert(s.radii.end(), { 0.7f, 0.7f });
+      }
+    }
+    SurfelGraphOptions o;
+    o.PruneLongEdges = false;
+    const SurfelGraph joined = SurfelGraph::build(s.view(), o);
+    EXPECT_EQ(joined.componentCount(), 1u) << "turn " << turn;
+    std::size_t across = 0;
+    joined.forEachEdge([&](std::uint32_t p, std::uint32_t q, float) {
+      if (p % 2 != q % 2)
+      {
+        ++across;
+        // both ends next to the fold line (the first column, 0.5 from it)
+        EXPECT_LT(std::abs(s.points[3 * p]) + std::abs(s.points[3 * p + 2]), 1.5f) << "turn " << turn;
+        EXPECT_LT(std::abs(s.points[3 * q]) + std::abs(s.points[3 * q + 2]), 1.5f) << "turn " << turn;
+      }
+    });
+    EXPECT_GE(across, 6u) << "turn " << turn;
+    o.JoinSharpCreases = false;
+    EXPECT_EQ(SurfelGraph::build(s.view(), o).componentCount(), 2u) << "turn " << turn;
+  }
+}
+
+TEST(SurfelGraph, FlippedCapIsNoCrease)
+{
+  // A coarse sphere whose cap has inward normals: across the cap's rim the normals are
+  // 150-170 degrees apart and each tangent plane meets the other next to both surfels,
+  // as at a crease, but each surfel lies below the other's plane while one normal points
+  // in: the offsets along the normals have one sign, and the cap stays apart (as the
+  // normal test alone leaves it; the orientation warning is what reports it).
+  SurfelSet s;
+  const int n = 300;
+  for (int k = 0; k < n; ++k)
+  {
+    const double z = 1 - (2 * k + 1.0) / n, rho = std::sqrt(1 - z * z), phi = k * M_PI * (3 - std::sqrt(5.0));
+    const float p[3] = { float(rho * std::cos(phi)), float(rho * std::sin(phi)), float(z) };
+    s.points.insert(s.points.end(), p, p + 3);
+    const float sign = z > 0.7 ? -1.f : 1.f;
+    s.normals.insert(s.normals.end(), { sign * p[0], sign * p[1], sign * p[2] });
+    s.radii.push_back(0.05f);
+  }
+  SurfelGraphOptions o;
+  EXPECT_EQ(SurfelGraph::build(s.view(), o).componentCount(), 2u);
+}
+
+TEST(SurfelGraph, KnifeEdgeJoinsOnlyAtItsRim)
+{
+  // A wedge of 20 degrees (normals 160 degrees apart): away from the rim its two sides
+  // are close enough for their spheres to meet, but the line where their planes meet
+  // (the rim) is farther than the spheres reach, so they stay apart there.
+  const double half = 10 * M_PI / 180;
+  SurfelSet s;
+  for (int i = 0; i < 16; ++i)
+  {
+    for (int j = 0; j < 6; ++j)
+    {
+      for (const int side : { 1, -1 })
+      {
+        const double x = 0.5 * i + (side < 0 ? 0.25 : 0.0);
+        s.points.insert(s.points.end(), { float(x * std::cos(half)), float(0.5 * j), float(side * x * std::sin(half)) });
+        s.normals.insert(s.normals.end(), { float(-std::sin(half)), 0.f, float(side * std::cos(half)) });
+        s.radii.push_back(1.f);
+      }
+    }
+  }
+  SurfelGraphOptions o;
+  o.PruneLongEdges = false;
+  const SurfelGraph g = SurfelGraph::build(s.view(), o);
+  EXPECT_EQ(g.componentCount(), 1u);
+  std::size_t across = 0, meetingFar = 0;
+  g.forEachEdge([&](std::uint32_t p, std::uint32_t q, float) {
+    if (p % 2 != q % 2)
+    {
+      ++across;
+      EXPECT_LE(s.points[3 * p], 1.f); // within a radius of the rim
+      EXPECT_LE(s.points[3 * q], 1.f);
+    }
+  });
+  // The sides do meet far from the rim (the test is not passed for want of candidates).
+  for (std::size_t p = 0; p < s.size(); p += 2)
+  {
+    for (std::size_t q = 1; q < s.size(); q += 2)
+    {
+      const float dx = s.points[3 * p] - s.points[3 * q], dy = s.points[3 * p + 1] - s.points[3 * q + 1],
+                  dz = s.points[3 * p + 2] - s.points[3 * q + 2];
+      meetingFar += s.points[3 * p] > 3.f && dx * dx + dy * dy + dz * dz < 2.f * 2.f;
+    }
+  }
+  EXPECT_GT(across, 0u);
+  EXPECT_GT(meetingFar, 0u);
 }
 
 TEST(SurfelGraph, StatisticalPruningDropsTheLongEdge)

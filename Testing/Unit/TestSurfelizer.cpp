@@ -3,9 +3,12 @@
 // full coverage, outward normals however its faces are oriented or its vertices
 // duplicated), the flat square (no crease, 4 boundary edges, no disk over the border by
 // more than e_max), the open cylinder (two boundary loops), broken meshes, colours,
-// target counts, and the quality measures themselves.
+// target counts, the quality measures themselves, and the eSIG of a surfelized
+// tetrahedron across its sharp creases.
 #include "IoTestHelpers.h"
 #include "common/Error.h"
+#include "graph/ShortestPaths.h"
+#include "graph/SurfelGraph.h"
 #include "surfelize/SurfelQuality.h"
 #include "surfelize/Surfelizer.h"
 
@@ -691,4 +694,62 @@ TEST(SurfelQuality, KnownAnswersOnTheSquare)
   q = measureQuality(prepared, one, qo);
   EXPECT_NEAR(q.normalMaxDegrees, 30.0, 1e-3);
   EXPECT_NEAR(q.normalRmsDegrees, 30.0, 1e-3);
+}
+
+TEST(Surfelizer, TetrahedronCreasesJoinTheGraph)
+{
+  // A regular tetrahedron's faces turn by 109.5 degrees at each edge, beyond the eSIG's
+  // MaxNormalAngle (100): the crease rows of two faces meet only through the sharp-crease
+  // test. With it the graph is one piece and the graph distance between points of two
+  // faces is close to the exact one, the straight line over the unfolded pair of faces.
+  Mesh m;
+  const Vector3d corner[4] = { { 1, 1, 1 }, { 1, -1, -1 }, { -1, 1, -1 }, { -1, -1, 1 } };
+  for (const Vector3d& c : corner)
+  {
+    m.point(c.x(), c.y(), c.z());
+  }
+  m.face({ 0, 1, 2 });
+  m.face({ 0, 3, 1 });
+  m.face({ 0, 2, 3 });
+  m.face({ 1, 3, 2 });
+  SurfelizeOptions options;
+  options.LatticeSpacing = 0.02;
+  const SurfelSet surfels = surfelize(m.view(), options).surfels;
+  auto nearest = [&](const Vector3d& q) {
+    std::uint32_t best = 0;
+    for (std::uint32_t i = 1; i < surfels.size(); ++i)
+    {
+      const Vector3d p(surfels.points[3 * i], surfels.points[3 * i + 1], surfels.points[3 * i + 2]);
+      const Vector3d b(surfels.points[3 * best], surfels.points[3 * best + 1], surfels.points[3 * best + 2]);
+      best = (p - q).squaredNorm() < (b - q).squaredNorm() ? i : best;
+    }
+    return best;
+  };
+  auto at = [&](std::uint32_t i) {
+    return Vector3d(surfels.points[3 * i], surfels.points[3 * i + 1], surfels.points[3 * i + 2]);
+  };
+  // Faces 0-1-2 and 0-3-1 share the edge 0-1. Points a third of the way from the
+  // centroids toward their far corners, so that the unfolded straight line crosses the
+  // shared edge inside it.
+  const Vector3d e0 = corner[0], e1 = corner[1];
+  const std::uint32_t s = nearest((corner[0] + corner[1] + 3 * corner[2]) / 5);
+  const std::uint32_t t = nearest((corner[0] + corner[1] + 3 * corner[3]) / 5);
+  // Unfold t's face about the shared edge into the plane of s's face.
+  const Vector3d along = (e1 - e0).normalized();
+  auto offEdge = [&](const Vector3d& p) { return (p - e0) - (p - e0).dot(along) * along; };
+  const Vector3d away = -offEdge(corner[2]).normalized();
+  const Vector3d unfolded = e0 + (at(t) - e0).dot(along) * along + offEdge(at(t)).norm() * away;
+  const double exact = (at(s) - unfolded).norm();
+
+  SurfelGraphOptions go;
+  const SurfelGraph graph = SurfelGraph::build(surfels.view(), go);
+  EXPECT_EQ(graph.componentCount(), 1u);
+  const double length = distanceField(graph, { s })[t];
+  // (chords across a convex crease pass under it, so the graph may also come out short)
+  EXPECT_NEAR(length / exact, 1.0, 0.05) << "exact " << exact << ", graph " << length;
+
+  go.JoinSharpCreases = false; // the thesis' eSIG: each face is a piece of its own
+  const SurfelGraph split = SurfelGraph::build(surfels.view(), go);
+  EXPECT_EQ(split.componentCount(), 4u);
+  EXPECT_TRUE(std::isinf(distanceField(split, { s })[t]));
 }

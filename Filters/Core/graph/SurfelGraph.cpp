@@ -225,6 +225,39 @@ SurfelGraph SurfelGraph::build(
     const double sinLimit = sinHalf * cosMargin + cosHalf * sinMargin;
     return along * along > sinLimit * sinLimit * mean2;
   };
+  // A pair beyond MaxNormalAngle on the two faces of a sharp crease (JoinSharpCreases;
+  // a tetrahedron's normals turn by 109 degrees, the spikes of coarse meshes such as
+  // cow.off by more): each surfel lies below the other's tangent plane (convex) or each
+  // above (concave), so the offsets along the two normals have opposite signs, and each
+  // lies within its sphere of influence of the line where the two tangent planes meet.
+  // The distance of p from that line, in its plane, is its height over the other plane
+  // divided by the sine of the normal angle. Sheets stacked along their normals (a thin
+  // plate's two sides, back to back or facing) pass the sign test too, but their planes
+  // are nearly parallel, which puts the line far off; a flipped normal on a curved sheet
+  // gives offsets of one sign. Normals over 170 degrees apart are left to the normal
+  // test: there the line is too ill-placed to tell a knife edge from a sheet doubled back
+  // on itself (libcgal-demo's cylinder_locally_refined has one, at 179 degrees).
+  const double cosKnife = std::cos(170.0 * M_PI / 180.0);
+  auto onSharpCrease = [cosKnife](const float* a, const float* c, double cosNormals, const float* p,
+                         const float* q, float rp, float rq) {
+    double alongA = 0, alongC = 0;
+    for (int d = 0; d < 3; ++d)
+    {
+      const double step = double(q[d]) - p[d];
+      alongA += a[d] * step;
+      alongC += c[d] * step;
+    }
+    if (!(alongA * alongC < 0))
+    {
+      return false;
+    }
+    const double sine = std::sqrt(std::max(0.0, 1.0 - cosNormals * cosNormals));
+    if (cosNormals < cosKnife)
+    {
+      return false;
+    }
+    return std::abs(alongC) <= double(rp) * sine && std::abs(alongA) <= double(rq) * sine;
+  };
   // Pairs whose spheres meet, and among them the ones side by side on one sheet with
   // opposite normals: normals more than 150 degrees apart, and the chord within 30
   // degrees of both tangent planes. Two sheets of a thin plate, back to back or facing
@@ -279,7 +312,14 @@ SurfelGraph SurfelGraph::build(
             const bool plate = alongA * alongC < 0 && alongA * alongA > plate2 && alongC * alongC > plate2;
             opposite += alongA * alongA <= limit2 && alongC * alongC <= limit2 && !plate;
           }
-          if (cosNormals < cosMax || (checkTilt && tooTilted(a, c, cosNormals, pi, &g.Points[3 * std::size_t(j)])))
+          if (cosNormals < cosMax)
+          {
+            if (!opt.JoinSharpCreases || !onSharpCrease(a, c, cosNormals, pi, &g.Points[3 * std::size_t(j)], ri, rj))
+            {
+              return;
+            }
+          }
+          else if (checkTilt && tooTilted(a, c, cosNormals, pi, &g.Points[3 * std::size_t(j)]))
           {
             return;
           }
