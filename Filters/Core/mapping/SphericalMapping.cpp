@@ -1394,14 +1394,18 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
   // to its eSIG neighbours, and to every disk that reaches its own (|p_i - p_j| <=
   // r_i + r_j). The graph alone misses surface around fine sampling: the long-edge pruning
   // drops a lattice disk beside a row of small crease disks, and the normal test drops
-  // the other face of a crease over MaxNormalAngle. Measured on libcgal-demo's meshes
-  // surfelized to 20,000 surfels: of the 52 closed genus-0 ones in one eSIG component the
-  // graph test alone refused 14 (hand 1,301 boundary surfels, oblong 1,537, part 1,080,
-  // homer 278, bull 97, against 39-63 allowed), both tests refuse 5 (cactus 161, hand
-  // 116, oblong 72, homer 55, icosahedron 40: thin pleats and spikes of coarse meshes).
-  // The meshes with holes or borders are still refused (the fewest: oblong-shuffled 66,
-  // mannequin-devil 133, lion-head 163 of 39-61 allowed), but for ChineseDragon-10kv's
-  // hole of 6 edges, which its disks cover (2 surfels; its 11 components refuse it).
+  // the other face of a crease over MaxNormalAngle where the sharp-crease test does not
+  // see one. Measured on libcgal-demo's meshes surfelized to 20,000 surfels: of the 52
+  // closed genus-0 ones in one eSIG component the graph test alone refused 14 (hand
+  // 1,301 boundary surfels, oblong 1,537, part 1,080, homer 278, bull 97, against 39-63
+  // allowed), both tests refuse 5 (cactus 161, hand 116, oblong 72, homer 55, icosahedron
+  // 40: thin pleats and spikes of coarse meshes). Since the eSIG joins sharp creases
+  // (JoinSharpCreases), 59 closed genus-0 meshes are one component, and both tests refuse
+  // 8: those 5 (hand 113) and cow 76, triceratops 66, u 74, whose spikes had been cut off
+  // before; the tetrahedra, pyramid and spool now pass. The meshes with holes or borders
+  // are still refused (the fewest: oblong-shuffled 66, mannequin-devil 133, lion-head 163
+  // of 39-61 allowed), but for ChineseDragon-10kv's hole of 6 edges, which its disks
+  // cover (2 surfels), now that its 11 components are one.
   const double gapLimit = gapDegrees * M_PI / 180.0;
   std::vector<std::size_t> suspects;
   {
