@@ -40,6 +40,40 @@ void addFieldValue(vtkPolyData* output, const char* name, double value)
   array->InsertNextValue(value);
   output->GetFieldData()->AddArray(array);
 }
+
+// The topology Surfelize Mesh records of the mesh it sampled, when the field data holds
+// it and still describes these points (its SurfelCount is theirs; a filter that drops
+// or adds points keeps field data as it was).
+surfelkit::SourceMeshTopology SourceMeshTopology(vtkPolyData* input)
+{
+  surfelkit::SourceMeshTopology t;
+  vtkFieldData* fd = input->GetFieldData();
+  double value[5];
+  const char* names[5] = { "SurfelCount", "EulerCharacteristic", "MeshComponents", "BoundaryEdges", "NonManifoldEdges" };
+  for (int k = 0; k < 5; ++k)
+  {
+    vtkDataArray* a = fd ? fd->GetArray(names[k]) : nullptr;
+    if (!a || a->GetNumberOfTuples() != 1 || a->GetNumberOfComponents() != 1)
+    {
+      return t;
+    }
+    value[k] = a->GetTuple1(0);
+    if (!(std::abs(value[k]) < 1e15) || value[k] != std::round(value[k]) || (k != 1 && value[k] < 0))
+    {
+      return t;
+    }
+  }
+  if (value[0] != double(input->GetNumberOfPoints()))
+  {
+    return t;
+  }
+  t.Known = true;
+  t.EulerCharacteristic = static_cast<std::int64_t>(value[1]);
+  t.Components = static_cast<std::size_t>(value[2]);
+  t.BoundaryEdges = static_cast<std::size_t>(value[3]);
+  t.NonManifoldEdges = static_cast<std::size_t>(value[4]);
+  return t;
+}
 } // namespace
 
 vtkSphericalMapping::vtkSphericalMapping()
@@ -99,6 +133,10 @@ int vtkSphericalMapping::RequestData(
       faced.faceIndices = indices;
       derived = surfelkit::surfelsFromMesh(faced);
       surfels.View = derived.view();
+    }
+    if (!mesh)
+    {
+      options.SourceMesh = SourceMeshTopology(input);
     }
     result = surfelkit::sphericalMapping(
       surfels.View, options, [this](double f) { this->UpdateProgress(0.98 * f); }, faces.FaceCount ? &faces : nullptr);

@@ -38,7 +38,10 @@
  * Euler characteristic V - E + F is not 2 (handles); without polygons, more than
  * max(8, N / 500) surfels on a boundary (both their eSIG neighbours and the disks reaching
  * theirs leave an angular gap of more than 150 degrees: holes, open surfaces, and a few
- * surfels at sharp corners). Handles of a point set without
+ * surfels at sharp corners); for the output of vtkSurfelizeMesh (its field data
+ * `SurfelCount`, `EulerCharacteristic`, `MeshComponents`, `BoundaryEdges` and
+ * `NonManifoldEdges`, while SurfelCount is the input's point count), the mesh it was made
+ * from instead: not one closed piece of Euler characteristic 2. Handles of a point set without
  * polygons get a warning where the test of surfelkit::findLevelSetHandle sees them (a
  * distance front meeting one piece of the rest in two loops; also an eSIG bridge between
  * parts that nearly touch); others show as folded surfels.

@@ -169,6 +169,9 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
   AddCount(fd, "CreaseEdges", static_cast<double>(result.creaseEdges));
   AddCount(fd, "BoundaryEdges", static_cast<double>(result.boundaryEdges));
   AddCount(fd, "NonManifoldEdges", static_cast<double>(result.nonManifoldEdges));
+  AddCount(fd, "EulerCharacteristic", static_cast<double>(result.eulerCharacteristic));
+  AddCount(fd, "MeshComponents", static_cast<double>(result.components));
+  AddCount(fd, "SurfelCount", static_cast<double>(result.surfels.size()));
   return 1;
 }
 

@@ -25,7 +25,10 @@
  * scalars, interpolated; else the same as cell data, per face), `RGB`. Field data:
  * `LatticeSpacing`, `OverEdgeErrorUsed`, `MaxRadiusUsed` (absolute, the values used),
  * `FeatureRelaxation` (k, 1 unless relaxed), `CreaseEdges`, `BoundaryEdges`,
- * `NonManifoldEdges`.
+ * `NonManifoldEdges`, and the cleaned mesh's `EulerCharacteristic` (V - E + F) and
+ * `MeshComponents`, with `SurfelCount`, the number of surfels they describe: Spherical
+ * Mapping takes the mesh's topology from them (exact, where the point-set tests guess)
+ * while the input still has that many points.
  * Fails with one message for a mesh without faces, NaN/Inf coordinates, a face with an
  * out-of-range vertex id or bad options.
  *

@@ -26,7 +26,9 @@
         neighbourhood comes out mirrored), DistanceScale and ReferenceIds; the second output holds the same surfels placed on the unit sphere.
         The input must be one closed genus-0 surface: several connected components,
         boundaries (holes) and, for meshes, an Euler characteristic other than 2 are
-        refused with an error that says which. A point set whose distance front shows a
+        refused with an error that says which. The output of Surfelize Mesh is checked
+        against the mesh it came from (its field data), exactly, instead of by the
+        point-set boundary and handle tests, which take sharp spikes for holes. A point set whose distance front shows a
         handle (or an eSIG edge bridging parts that nearly touch) is mapped with a warning
         that says where.
       </Documentation>

@@ -12,7 +12,10 @@
         disk in that plane; the rest of every triangle is rasterised on a square lattice:
         one surfel per pixel with radius half the pixel diagonal. Lengths are fractions
         of the bounding-box diagonal. The output has Normals, Radius and, when the mesh
-        has point or cell colours, RGB interpolated at each surfel.
+        has point or cell colours, RGB interpolated at each surfel. Field data records the
+        mesh's crease, boundary and non-manifold edge counts, its Euler characteristic and
+        its number of pieces, which Spherical Mapping uses to check the surfels' topology
+        exactly.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

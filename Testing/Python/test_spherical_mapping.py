@@ -127,6 +127,23 @@ moved.Transform.Translate = [5.0, 0.0, 0.0]
 two = ExtractSurface(Input=AppendDatasets(Input=[SurfelSphere(SubdivisionLevel=3), moved]))
 text = skt.expect_error(lambda: SphericalMapping(Input=two, ReferenceCount=10).UpdatePipeline())
 assert "2 connected components" in text, text
+# Surfelize Mesh's output is checked against its mesh (field data), not by the
+# point-set tests: an open mesh is refused by its boundary edges ...
+text = skt.expect_error(lambda: SphericalMapping(Input=SurfelizeMesh(Input=Plane(), LatticeSpacing=0.02),
+                                                 ReferenceCount=10).UpdatePipeline())
+assert "the mesh the surfels were made from is not a closed surface (4 boundary edges" in text, text
+# ... and a closed one whose spikes the boundary test takes for holes maps (cow.off: 76
+# boundary surfels of 20,000 where 40 are allowed). Once points are dropped the field
+# data no longer describes them, and the point-set test is back.
+cgal = os.environ.get("SURFELKIT_CGAL_DATA")
+if cgal:
+    cow = SurfelizeMesh(Input=OFFReader(FileName=os.path.join(cgal, "meshes", "cow.off")), SpacingMode="TargetCount",
+                        TargetCount=20000)
+    cow_map = skt.fetch(SphericalMapping(Input=cow, ReferenceCount=30))
+    assert field(cow_map, "RMSMappingError") < 0.3, field(cow_map, "RMSMappingError")
+    fewer = MaskPoints(Input=cow, OnRatio=2, GenerateVertices=1, MaximumNumberofPoints=100000)
+    text = skt.expect_error(lambda: SphericalMapping(Input=fewer, ReferenceCount=30).UpdatePipeline())
+    assert "lie on a boundary" in text or "connected components" in text, text
 # Parameters out of range are refused by name, not clamped (3 references gave a degenerate map).
 text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=3).UpdatePipeline())
 assert "ReferenceCount must be at least 4, got 3" in text, text

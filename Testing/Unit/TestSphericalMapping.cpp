@@ -423,7 +423,8 @@ TEST(SphericalMapping, BoundaryTestSeesAcrossCreasesOverNinetyDegrees)
 {
   // Surfelized, each face of a crease gets its own row of disks in its own plane. Seen in
   // a row disk's plane, the other face of a 120-degree bend folds back to the near side,
-  // and the eSIG's normal test (100 degrees) drops it: the graph-only test called 1,474
+  // and the eSIG's normal test (100 degrees) dropped it before the eSIG joined sharp
+  // creases (JoinSharpCreases): the graph-only test then called 1,474
   // of these 9,972 surfels boundary surfels (measured by a helper's reimplementation),
   // where 19 are allowed. What is left (6) sits at its six corners (total angle 240).
   SurfelizeOptions options;
@@ -438,6 +439,62 @@ TEST(SphericalMapping, BoundaryTestSeesAcrossCreasesOverNinetyDegrees)
   EXPECT_GT(openBoundary, 100u) << "of " << open.size();
   EXPECT_NO_THROW(sphericalMapping(closed.view(), denseOptions(10)));
   EXPECT_THROW(sphericalMapping(open.view(), denseOptions(10)), Error);
+}
+
+TEST(SphericalMapping, SurfelsOfAKnownMeshAreCheckedByItsTopology)
+{
+  // Surfels made from a mesh carry its topology (SurfelizeResult), which replaces the
+  // point-set boundary test. That test is made to misread the closed prism here by a
+  // narrow BoundaryGapDegrees, as it misreads the spikes of real closed meshes (cow.off:
+  // 76 boundary surfels of 20,000, 40 allowed).
+  SurfelizeOptions options;
+  options.UseTargetCount = true;
+  options.TargetCount = 5000;
+  const SurfelizeResult closed = surfelize(meshView(trianglePrism(true)), options);
+  const SurfelizeResult open = surfelize(meshView(trianglePrism(false)), options);
+  EXPECT_EQ(closed.eulerCharacteristic, 2);
+  EXPECT_EQ(closed.components, 1u);
+  EXPECT_EQ(open.eulerCharacteristic, 1);
+  EXPECT_EQ(open.boundaryEdges, 3u);
+  auto source = [](const SurfelizeResult& r) {
+    SourceMeshTopology t;
+    t.Known = true;
+    t.EulerCharacteristic = r.eulerCharacteristic;
+    t.Components = r.components;
+    t.BoundaryEdges = r.boundaryEdges;
+    t.NonManifoldEdges = r.nonManifoldEdges;
+    return t;
+  };
+  SphericalMappingOptions o = denseOptions(10);
+  o.BoundaryGapDegrees = 60;
+  const auto message = [&](const SurfelizeResult& r) {
+    try
+    {
+      sphericalMapping(r.surfels.view(), o);
+    }
+    catch (const Error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message(closed).find("lie on a boundary"), std::string::npos);
+  o.SourceMesh = source(closed);
+  EXPECT_EQ(message(closed), "");
+  o.SourceMesh = source(open);
+  EXPECT_NE(message(open).find("the mesh the surfels were made from is not a closed surface (3 boundary edges"),
+    std::string::npos)
+    << message(open);
+  // A closed mesh of genus 1, and two closed pieces, as the surfelizer would report them.
+  o.SourceMesh = source(closed);
+  o.SourceMesh.EulerCharacteristic = 0;
+  EXPECT_NE(message(closed).find("Euler characteristic V - E + F = 0 (a closed surface of genus 1"),
+    std::string::npos)
+    << message(closed);
+  o.SourceMesh.EulerCharacteristic = 4;
+  o.SourceMesh.Components = 2;
+  EXPECT_NE(message(closed).find("the mesh the surfels were made from has 2 pieces"), std::string::npos)
+    << message(closed);
 }
 
 TEST(SphericalMapping, RefusesSeveralComponents)

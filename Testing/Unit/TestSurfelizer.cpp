@@ -261,6 +261,9 @@ TEST(Surfelizer, CubeHasTwelveCreaseEdgesAndFullCoverage)
   EXPECT_EQ(prepared.nonManifoldEdges, 0u);
   EXPECT_EQ(prepared.featureEdges.size(), 12u);
   EXPECT_NEAR(prepared.totalArea, 6.0, 1e-9);
+  EXPECT_EQ(prepared.edgeCount, 18u); // 12 sides and 6 diagonals
+  EXPECT_EQ(prepared.eulerCharacteristic, 2);
+  EXPECT_EQ(prepared.components, 1u);
 
   SurfelizeOptions options;
   options.LatticeSpacing = 0.02;
@@ -332,6 +335,7 @@ TEST(Surfelizer, RandomlyFlippedTorusComesOutOutward)
     const PreparedMesh prepared = prepareMesh(m.view(), 30.0);
     EXPECT_EQ(prepared.boundaryEdges, 0u);
     EXPECT_EQ(prepared.creaseEdges, 0u); // 22.5 degrees between neighbouring tube strips
+    EXPECT_EQ(prepared.eulerCharacteristic, 0); // genus 1
     SurfelizeOptions options;
     options.LatticeSpacing = 0.01;
     const SurfelizeResult result = surfelize(m.view(), options);
@@ -352,6 +356,7 @@ TEST(Surfelizer, DuplicatedVerticesAreWelded)
   EXPECT_EQ(prepared.weldedPoints, 28u);
   EXPECT_EQ(prepared.boundaryEdges, 0u);
   EXPECT_EQ(prepared.creaseEdges, 12u);
+  EXPECT_EQ(prepared.eulerCharacteristic, 2); // the welded cube's, not the soup's 36 - 36 + 12
 }
 
 TEST(Surfelizer, FlatSquareHasNoCreasesAndStaysInside)

@@ -1286,21 +1286,27 @@ std::size_t runFoldRepair(const SurfelGraph& graph, const SurfelView& surfels, s
   return reflected;
 }
 
-void requireGenusZeroMesh(std::size_t vertexCount, const MeshFaces& faces)
+// whose: "the mesh", or "the mesh the surfels were made from"; components 0 when not
+// known (the eSIG's single component then stands for it).
+void requireGenusZero(const MeshTopology& t, std::size_t components, const std::string& whose)
 {
-  const MeshTopology t = meshTopology(vertexCount, faces);
   if (t.BoundaryEdges > 0 || t.NonManifoldEdges > 0)
   {
-    throw Error(std::string(Who) + ": the mesh is not a closed surface (" + std::to_string(t.BoundaryEdges) +
+    throw Error(std::string(Who) + ": " + whose + " is not a closed surface (" + std::to_string(t.BoundaryEdges) +
       " boundary edges, " + std::to_string(t.NonManifoldEdges) +
       " edges shared by more than two faces); spherical mapping needs a closed genus-0 surface.");
+  }
+  if (components > 1)
+  {
+    throw Error(std::string(Who) + ": " + whose + " has " + std::to_string(components) +
+      " pieces; spherical mapping needs one closed genus-0 surface (map each piece apart).");
   }
   if (t.EulerCharacteristic != 2)
   {
     const std::string detail = t.EulerCharacteristic < 2 && t.EulerCharacteristic % 2 == 0
       ? " (a closed surface of genus " + std::to_string((2 - t.EulerCharacteristic) / 2) + ", or several pieces)"
       : " (several pieces, or surfels outside the faces)";
-    throw Error(std::string(Who) + ": the mesh has Euler characteristic V - E + F = " +
+    throw Error(std::string(Who) + ": " + whose + " has Euler characteristic V - E + F = " +
       std::to_string(t.EulerCharacteristic) + detail + "; spherical mapping needs a closed genus-0 surface (2).");
   }
 }
@@ -1602,11 +1608,20 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   };
   SphericalMappingResult result;
   StageClock clock(result.Seconds);
+  const bool sourceKnown = !(faces && faces->FaceCount > 0) && o.SourceMesh.Known;
   if (faces && faces->FaceCount > 0)
   {
-    requireGenusZeroMesh(surfels.count, *faces);
+    requireGenusZero(meshTopology(surfels.count, *faces), 0, "the mesh");
   }
-  else if (o.Bijective)
+  else if (sourceKnown)
+  {
+    MeshTopology t;
+    t.EulerCharacteristic = o.SourceMesh.EulerCharacteristic;
+    t.BoundaryEdges = o.SourceMesh.BoundaryEdges;
+    t.NonManifoldEdges = o.SourceMesh.NonManifoldEdges;
+    requireGenusZero(t, o.SourceMesh.Components, "the mesh the surfels were made from");
+  }
+  if (!(faces && faces->FaceCount > 0) && o.Bijective)
   {
     throw Error(std::string(Who) + ": Bijective needs a mesh (surfels at its vertices, with its faces): its fold-free "
       "start and its orientation guard work on triangles, and a point set has none. Switch Bijective off for point sets.");
@@ -1636,7 +1651,8 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     const std::vector<std::uint8_t> folded = foldedOf(flatten(points));
     return double(std::count(folded.begin(), folded.end(), std::uint8_t(1))) / double(points.size());
   };
-  const std::size_t boundary = checkedMesh ? 0 : countBoundarySurfels(graph, surfels, o.BoundaryGapDegrees);
+  const bool checkedTopology = checkedMesh || sourceKnown;
+  const std::size_t boundary = checkedTopology ? 0 : countBoundarySurfels(graph, surfels, o.BoundaryGapDegrees);
   const std::size_t allowed = std::max<std::size_t>(8, surfels.count / 500);
   if (boundary > allowed)
   {
@@ -1645,7 +1661,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       std::to_string(int(o.BoundaryGapDegrees)) +
       " degrees around them): the surface has holes or is open; spherical mapping needs a closed genus-0 surface.");
   }
-  if (!checkedMesh)
+  if (!checkedTopology)
   {
     // One more shortest-path run besides the n of the references; a warning, not an
     // error, since the test also sees bridges of the graph (LevelSetHandles.h).

@@ -106,6 +106,11 @@
 //   touch. (The Euler characteristic of the eSIG's clique complex would be exact, but
 //   the eSIG is too dense for counting its cliques: over 300 per surfel on most real
 //   models.)
+// - a point set surfelized from a mesh whose topology is given (SourceMesh.Known): that
+//   mesh must be one closed piece of Euler characteristic 2, and the boundary and handle
+//   tests are skipped. They refuse closed meshes whose spikes and thin pleats read as
+//   gaps: of libcgal-demo's 59 closed genus-0 meshes surfelized to 20,000 surfels, 8
+//   (cactus, cow, hand, homer, icosahedron, oblong, triceratops, u).
 #include "common/SurfelSet.h"
 #include "graph/SurfelGraph.h"
 
@@ -122,6 +127,15 @@ enum class SphericalMappingMethod
 {
   Dense,             // this thesis: rectangular n x N stress
   SquareInterpolated // Elad & Kimmel on n references, the rest interpolated
+};
+
+// The topology of the mesh a point set was surfelized from (SurfelizeResult, or the
+// field data of Surfelize Mesh's output), which the point-set tests only guess at.
+struct SourceMeshTopology
+{
+  bool Known = false;
+  std::int64_t EulerCharacteristic = 0;
+  std::size_t Components = 0, BoundaryEdges = 0, NonManifoldEdges = 0;
 };
 
 struct SphericalMappingOptions
@@ -145,6 +159,7 @@ struct SphericalMappingOptions
   int BijectiveRounds = 30;        // its target updates (each one damped Gauss-Newton step, then 3 guarded sweeps)
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
+  SourceMeshTopology SourceMesh;   // point sets: Known replaces the boundary and handle tests (see above)
   SurfelGraphOptions Graph;
 };
 

@@ -446,7 +446,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     struct Found
     {
       std::vector<std::array<std::uint32_t, 2>> edges;
-      std::size_t crease = 0, boundary = 0, nonManifold = 0;
+      std::size_t crease = 0, boundary = 0, nonManifold = 0, all = 0;
     };
     const std::size_t V = m.pointCount;
     std::vector<Found> found(prepareChunks(V, PrepareGrain));
@@ -484,6 +484,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
           ++next;
         }
         const std::uint32_t first = slots[g].slot; // the lowest slot of the edge
+        ++out.all;
         if (next - g == 2)
         {
           const std::uint32_t second = slots[g + 1].slot;
@@ -521,6 +522,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       mesh.creaseEdges += f.crease;
       mesh.boundaryEdges += f.boundary;
       mesh.nonManifoldEdges += f.nonManifold;
+      mesh.edgeCount += f.all;
     }
   }
   std::vector<std::uint8_t> flip(T, 0);
@@ -628,6 +630,49 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     }
   }
   mesh.components = closed.size();
+  {
+    // V counts each vertex once per fan of its triangles (corners joined across manifold
+    // edges), so that a vertex where the surface touches itself, as welding two vertices
+    // of a closed mesh at one spot makes (cow.off has one), is counted as the two it
+    // stands for: the characteristic is that of the surface pulled apart there.
+    std::vector<std::uint32_t> root(3 * T);
+    std::iota(root.begin(), root.end(), 0u);
+    const auto find = [&root](std::uint32_t c) {
+      while (root[c] != c)
+      {
+        c = root[c] = root[root[c]];
+      }
+      return c;
+    };
+    for (std::uint32_t t = 0; t < T; ++t)
+    {
+      for (std::uint32_t k = 0; k < 3; ++k)
+      {
+        const std::uint32_t other = mate[3 * t + k];
+        if (other == None)
+        {
+          continue;
+        }
+        const std::uint32_t u = other / 3;
+        for (const std::uint32_t corner : { k, (k + 1) % 3 })
+        {
+          for (std::uint32_t j = 0; j < 3; ++j)
+          {
+            if (mesh.triangles[u][j] == mesh.triangles[t][corner])
+            {
+              root[find(3 * t + corner)] = find(3 * u + j);
+            }
+          }
+        }
+      }
+    }
+    std::size_t fans = 0;
+    for (std::uint32_t c = 0; c < 3 * T; ++c)
+    {
+      fans += find(c) == c;
+    }
+    mesh.eulerCharacteristic = std::int64_t(fans) - std::int64_t(mesh.edgeCount) + std::int64_t(T);
+  }
   // Whole components: outward when closed (signed volume > 0), else as most of the input.
   std::vector<double> volume(closed.size(), 0.0), flippedArea(closed.size(), 0.0), area(closed.size(), 0.0);
   std::vector<Vec3> origin(closed.size(), Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
@@ -1976,6 +2021,8 @@ SurfelizeResult surfelize(const PreparedMesh& mesh, const MeshView& source, cons
   result.creaseEdges = mesh.creaseEdges;
   result.boundaryEdges = mesh.boundaryEdges;
   result.nonManifoldEdges = mesh.nonManifoldEdges;
+  result.eulerCharacteristic = mesh.eulerCharacteristic;
+  result.components = mesh.components;
   result.surfels.points = std::move(out.points);
   result.surfels.normals = std::move(out.normals);
   result.surfels.radii = std::move(out.radii);

@@ -94,7 +94,9 @@ struct PreparedMesh
   std::size_t creaseEdges = 0, boundaryEdges = 0, nonManifoldEdges = 0;
   std::size_t droppedTriangles = 0; // repeated vertex or zero area
   std::size_t weldedPoints = 0;     // points merged into an earlier one at the same place
-  std::size_t components = 0;
+  std::size_t components = 0; // of triangles joined across manifold edges
+  std::size_t edgeCount = 0;
+  std::int64_t eulerCharacteristic = 0; // V - E + F of the cleaned mesh (V: one per fan of triangles at a vertex)
   double diagonal = 0.0; // of the used points' bounding box
   double totalArea = 0.0;
 };
@@ -127,6 +129,11 @@ struct SurfelizeResult
   std::size_t featureSurfels = 0, vertexSurfels = 0, latticeSurfels = 0;
   std::size_t repeatedCentresDropped = 0; // feature surfels dropped on another's centre (see Surfelizer.cpp)
   std::size_t creaseEdges = 0, boundaryEdges = 0, nonManifoldEdges = 0; // of the mesh
+  // The cleaned mesh's topology, which the surfels alone can only be guessed from
+  // (SphericalMappingOptions::SourceMesh takes it): a closed genus-0 mesh has
+  // eulerCharacteristic 2, one component and no boundary or non-manifold edge.
+  std::int64_t eulerCharacteristic = 0;
+  std::size_t components = 0;
 };
 
 // progress, when given, is called from the calling thread with fractions in [0, 1].
