@@ -5,6 +5,8 @@
 #include "io/Color.h"
 
 #include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
@@ -142,6 +144,17 @@ void vtkSurfelKitConversion::ToSurfelSet(vtkPolyData* input, surfelkit::SurfelSe
     CopyColors(rgb, static_cast<vtkIdType>(n), out.colors);
   }
   CollectFaces(input, out.faceOffsets, out.faceIndices);
+  if (vtkFieldData* fd = input->GetFieldData())
+  {
+    for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = fd->GetArray(a);
+      if (array && array->GetName() && array->GetNumberOfTuples() == 1 && array->GetNumberOfComponents() == 1)
+      {
+        out.fieldValues.emplace_back(array->GetName(), array->GetTuple1(0));
+      }
+    }
+  }
 }
 
 void vtkSurfelKitConversion::CollectFaces(
@@ -220,6 +233,13 @@ vtkSmartPointer<vtkPolyData> vtkSurfelKitConversion::ToPolyData(const surfelkit:
   if (s.hasColors())
   {
     pd->SetScalars(NewPointArray<vtkUnsignedCharArray>("RGB", 3, s.colors));
+  }
+  for (const auto& [name, value] : s.fieldValues)
+  {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name.c_str());
+    array->InsertNextValue(value);
+    output->GetFieldData()->AddArray(array);
   }
   return output;
 }

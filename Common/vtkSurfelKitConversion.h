@@ -43,7 +43,8 @@ public:
   static void Borrow(vtkPolyData* input, BorrowedSurfels& out);
 
   /// A new surfel polydata from a Core set: points, vertex cells (or polygons when the
-  /// set has faces), Normals, Radius and RGB arrays as present.
+  /// set has faces), Normals, Radius and RGB arrays as present, and one double field
+  /// array per field value.
   static vtkSmartPointer<vtkPolyData> ToPolyData(const surfelkit::SurfelSet& surfels);
 
   /// The polygons of a polydata as Core's face lists (offsets: one more than faces),
@@ -51,8 +52,8 @@ public:
   static void CollectFaces(
     vtkPolyData* input, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& indices);
 
-  /// Fills a Core set from a polydata (points, normals, radii, colours, and the faces
-  /// of CollectFaces).
+  /// Fills a Core set from a polydata (points, normals, radii, colours, the faces of
+  /// CollectFaces, and field arrays of one value as field values).
   /// Colours come from the array named `RGB`, else from unsigned-char active scalars
   /// (never from other active scalars, which are data, not colours): integer arrays as
   /// 0..255, floating-point ones as 0..1, clamped, NaN as 0. Throws surfelkit::Error

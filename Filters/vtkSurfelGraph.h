@@ -90,10 +90,13 @@ public:
    * Keep pairs whose normals differ by more than MaxNormalAngle when they lie on the two
    * faces of a sharp crease (default on; not in the thesis): the offsets along the two
    * normals have opposite signs (convex or concave), each surfel lies within its sphere
-   * of influence of the line where the two tangent planes meet, and the normals are at
-   * most 170 degrees apart. Without it a surfelized tetrahedron (normals turning by 109
-   * degrees) falls apart into its four faces; the two sides of a thin plate, whose planes
-   * meet far off if at all, stay apart either way.
+   * of influence of the line where the two tangent planes meet, the normals are at most
+   * 170 degrees apart, and each surfel is flat on its own side (two or more of its
+   * NeighborCount nearest have normals within 30 degrees of its own, and the chords to
+   * them lie within 11.5 degrees of its tangent plane), which noisy normals are not.
+   * Without it a surfelized tetrahedron (normals turning by 109 degrees) falls apart into
+   * its four faces; the two sides of a thin plate, whose planes meet far off if at all,
+   * stay apart either way.
    */
   vtkSetMacro(JoinSharpCreases, bool);
   vtkGetMacro(JoinSharpCreases, bool);

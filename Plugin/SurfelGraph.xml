@@ -53,7 +53,7 @@
       <IntVectorProperty name="JoinSharpCreases" command="SetJoinSharpCreases" number_of_elements="1" default_values="1"
         panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Keep pairs whose normals differ by more than MaxNormalAngle when they lie on the two faces of a sharp crease (not in the thesis): each lies below the other's tangent plane (convex) or each above (concave), each lies within its sphere of influence of the line where the two planes meet, and the normals are at most 170 degrees apart. Without it a surfelized tetrahedron falls apart into its faces; the two sides of a thin plate stay apart either way.</Documentation>
+        <Documentation>Keep pairs whose normals differ by more than MaxNormalAngle when they lie on the two faces of a sharp crease (not in the thesis): each lies below the other's tangent plane (convex) or each above (concave), each lies within its sphere of influence of the line where the two planes meet, the normals are at most 170 degrees apart, and each surfel is flat on its own side (two or more of its nearest neighbours have normals within 30 degrees of its own, and the chords to them lie within 11.5 degrees of its tangent plane), which noisy normals are not. Without it a surfelized tetrahedron falls apart into its faces; the two sides of a thin plate stay apart either way.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="UseNormals" value="1" /></Hints>
       </IntVectorProperty>
       <IntVectorProperty name="PruneLongEdges" command="SetPruneLongEdges" number_of_elements="1" default_values="1"

@@ -8,7 +8,8 @@
         radius the Radius array and red green blue (or diffuse_red ...) the RGB array,
         whatever their PLY types. Other properties and elements are skipped. A face
         element (vertex_indices) becomes polygons; otherwise every point gets a vertex
-        cell. A truncated or corrupt file fails with one error naming the line (ascii)
+        cell. The obj_info lines the Surfel PLY Writer writes become field arrays again.
+        A truncated or corrupt file fails with one error naming the line (ascii)
         or the byte offset (binary) of the problem.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"

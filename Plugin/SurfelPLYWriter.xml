@@ -6,7 +6,8 @@
         long_help="Writes points, Normals, Radius and RGB (and polygons) as a PLY file.">
         Writes x y z, and nx ny nz, radius, red green blue for whichever of the arrays
         Normals, Radius and RGB the input has (float32, colours as uchar); polygons go
-        into a face element. The file is written under a temporary name and renamed
+        into a face element; field arrays of one value (Surfelize Mesh's record of its
+        mesh) go into the header as obj_info lines. The file is written under a temporary name and renamed
         when complete, so a failed write never leaves a partial file and never damages
         an existing one. Surfel PLY Reader reads the result back exactly.
       </Documentation>

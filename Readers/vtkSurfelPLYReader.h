@@ -7,6 +7,8 @@
  * become the points, nx ny nz the `Normals` array, radius the `Radius` array and
  * red green blue the `RGB` array; other properties and elements are skipped. A face
  * element (vertex_indices) becomes polygons, otherwise every point gets a vertex cell.
+ * The `obj_info surfelkit-field NAME VALUE` lines of vtkSurfelPLYWriter become field
+ * arrays (double, one value).
  * A truncated or corrupt file fails with one error naming the line (ascii) or the
  * byte offset (binary) where the problem is.
  *

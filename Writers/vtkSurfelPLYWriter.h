@@ -6,7 +6,9 @@
  * Writes the points as x y z, the `Normals` array as nx ny nz, the `Radius` array as
  * radius and the `RGB` array (or 3-component scalars) as red green blue, all float32
  * except the uchar colours, for whichever of these arrays the input has; polygons go
- * into a face element. The file is written under a temporary name and renamed when
+ * into a face element; field arrays of one value each (e.g. Surfelize Mesh's record of
+ * its mesh) go into the header as `obj_info surfelkit-field NAME VALUE` lines. The file
+ * is written under a temporary name and renamed when
  * complete, so a failed write never leaves a partial file and never damages an
  * existing one. vtkSurfelPLYReader reads the result back exactly.
  *

@@ -94,6 +94,20 @@ with open(default_path, "rb") as f:
 check_surfels(skt.fetch(SurfelPLYReader(FileName=default_path)), "written by default")
 Delete(writer)
 
+# Field data of one value (Surfelize Mesh's record of its mesh) survives the file.
+box = SurfelizeMesh(Input=Box(), LatticeSpacing=0.05)
+fields_path = scratch("written-fields.ply")
+writer = SurfelPLYWriter(Input=box, FileName=fields_path)
+writer.UpdatePipeline()
+back = skt.fetch(SurfelPLYReader(FileName=fields_path))
+for name, value in (("EulerCharacteristic", 2), ("MeshComponents", 1), ("BoundaryEdges", 0),
+                    ("SurfelCount", back.GetNumberOfPoints())):
+    array = back.GetFieldData().GetArray(name)
+    if array is None or array.GetValue(0) != value:
+        raise AssertionError("field %s after the PLY file: %r, expected %r"
+                             % (name, None if array is None else array.GetValue(0), value))
+Delete(writer)
+
 # --- OFF Reader: a closed tetrahedron -----------------------------------------------------
 off = skt.fetch(OFFReader(FileName=data("tetrahedron.off")))
 if off.GetNumberOfPoints() != 4 or off.GetNumberOfPolys() != 4 or off.GetNumberOfVerts() != 0:

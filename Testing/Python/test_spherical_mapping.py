@@ -141,6 +141,12 @@ if cgal:
                         TargetCount=20000)
     cow_map = skt.fetch(SphericalMapping(Input=cow, ReferenceCount=30))
     assert field(cow_map, "RMSMappingError") < 0.3, field(cow_map, "RMSMappingError")
+    # The record survives a surfel PLY file.
+    folder = tempfile.mkdtemp()
+    writer = SurfelPLYWriter(Input=cow, FileName=os.path.join(folder, "cow.ply"))
+    writer.UpdatePipeline()
+    cow_file = SurfelPLYReader(FileName=os.path.join(folder, "cow.ply"))
+    assert field(skt.fetch(SphericalMapping(Input=cow_file, ReferenceCount=30)), "RMSMappingError") < 0.3
     fewer = MaskPoints(Input=cow, OnRatio=2, GenerateVertices=1, MaximumNumberofPoints=100000)
     text = skt.expect_error(lambda: SphericalMapping(Input=fewer, ReferenceCount=30).UpdatePipeline())
     assert "lie on a boundary" in text or "connected components" in text, text

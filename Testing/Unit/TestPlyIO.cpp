@@ -294,6 +294,33 @@ TEST(PlyIO, RoundTripMeshWithLongFace)
   }
 }
 
+TEST(PlyIO, FieldValuesRoundTripAsObjInfoLines)
+{
+  SurfelSet s = awkwardSurfels(true, true, false);
+  s.fieldValues = { { "EulerCharacteristic", -4 }, { "LatticeSpacing", 0.1 + 1e-17 }, { "Tiny", 1e-300 },
+    { "two words", 1 }, { "NotFinite", std::numeric_limits<double>::infinity() } };
+  const std::string path = scratch("fields.ply");
+  for (PlyFormat format : AllFormats)
+  {
+    SCOPED_TRACE(formatName(format));
+    writePly(path, s, format);
+    const SurfelSet read = readPly(path);
+    // Names of more than one word and values that are not finite cannot be read back,
+    // and are left out; the rest come back exactly.
+    const std::vector<std::pair<std::string, double>> kept(s.fieldValues.begin(), s.fieldValues.begin() + 3);
+    EXPECT_EQ(read.fieldValues, kept);
+    expectSameBits(s.points, read.points);
+  }
+  // Other programs' obj_info lines, and a malformed one of ours, are skipped.
+  writeBytes(path, "ply\nformat ascii 1.0\nobj_info num_cols 640\nobj_info surfelkit-field Broken\n"
+                   "obj_info surfelkit-field Bad x\nobj_info surfelkit-field Count 7\nelement vertex 1\n"
+                   "property float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n");
+  const SurfelSet read = readPly(path);
+  ASSERT_EQ(read.fieldValues.size(), 1u);
+  EXPECT_EQ(read.fieldValues[0].first, "Count");
+  EXPECT_EQ(read.fieldValues[0].second, 7.0);
+}
+
 TEST(PlyIO, WritesTheDocumentedAsciiLayout)
 {
   SurfelSet s;

@@ -74,19 +74,39 @@ std::set<Edge> referenceEdges(const SurfelSet& s, const SurfelGraphOptions& o)
     }
     return std::sqrt(d2);
   };
+  auto unitNormal = [&](std::size_t i) {
+    Eigen::Vector3d v(s.normals[3 * i], s.normals[3 * i + 1], s.normals[3 * i + 2]);
+    return Eigen::Vector3d(v.normalized());
+  };
+  auto at = [&](std::size_t i) { return Eigen::Vector3d(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]); };
   std::vector<double> r(n);
+  std::vector<char> flat(n);
   for (std::size_t i = 0; i < n; ++i)
   {
-    std::vector<double> d;
+    std::vector<std::pair<double, std::size_t>> d;
     for (std::size_t j = 0; j < n; ++j)
     {
       if (j != i)
       {
-        d.push_back(dist(i, j));
+        d.push_back({ dist(i, j), j });
       }
     }
     std::sort(d.begin(), d.end());
-    r[i] = d[o.NeighborCount - 1];
+    r[i] = d[o.NeighborCount - 1].first;
+    // Flat on its own side (for the sharp-crease test): two or more of the k nearest with
+    // normals within 30 degrees, every chord to them within asin 0.2 of the tangent plane.
+    int agreeing = 0;
+    bool within = true;
+    for (int m = 0; m < o.NeighborCount; ++m)
+    {
+      const std::size_t j = d[m].second;
+      if (unitNormal(i).dot(unitNormal(j)) >= std::cos(30 * M_PI / 180))
+      {
+        ++agreeing;
+        within = within && std::abs(unitNormal(i).dot(at(j) - at(i))) <= 0.2 * d[m].first;
+      }
+    }
+    flat[i] = agreeing >= 2 && within;
     if (o.UseSurfelRadius)
     {
       r[i] = std::max(r[i], double(s.radii[i]));
@@ -121,7 +141,7 @@ std::set<Edge> referenceEdges(const SurfelSet& s, const SurfelGraphOptions& o)
       // the line where the tangent planes meet, on opposite sides of each other's planes
       // (convex or concave), normals at most 170 degrees apart.
       bool crease = false;
-      if (o.JoinSharpCreases && dot >= std::cos(170 * M_PI / 180))
+      if (o.JoinSharpCreases && flat[i] && flat[j] && dot >= std::cos(170 * M_PI / 180))
       {
         Eigen::Vector3d pi, pj, ni, nj;
         for (int c = 0; c < 3; ++c)
@@ -370,6 +390,44 @@ TEST(SurfelGraph, FlippedCapIsNoCrease)
   }
   SurfelGraphOptions o;
   EXPECT_EQ(SurfelGraph::build(s.view(), o).componentCount(), 2u);
+}
+
+TEST(SurfelGraph, NoisyNormalsAreNoCreases)
+{
+  // A plane with position noise of 5 % of the spacing and one normal in seven turned at
+  // random by more than MaxNormalAngle, no two of them side by side: geometrically many
+  // such pairs look like the two faces of a crease, but a surfel whose neighbours
+  // disagree with its normal is not flat on its own side, and no edge beyond
+  // MaxNormalAngle is kept. (A strip of flipped normals is flat on its own side, and
+  // its rim can be joined to the rest: the two lie side by side on one sheet.)
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  SurfelSet s;
+  for (int i = 0; i < 30; ++i)
+  {
+    for (int j = 0; j < 30; ++j)
+    {
+      s.points.insert(s.points.end(), { i + 0.05f * u(rng), j + 0.05f * u(rng), 0.05f * u(rng) });
+      Eigen::Vector3f normal(0, 0, 1);
+      if ((i * 30 + j) % 7 == 3)
+      {
+        do
+        {
+          normal = Eigen::Vector3f(u(rng), u(rng), u(rng));
+        } while (normal.norm() > 1 || normal.normalized().z() > std::cos(110 * M_PI / 180));
+        normal.normalize();
+      }
+      s.normals.insert(s.normals.end(), { normal.x(), normal.y(), normal.z() });
+      s.radii.push_back(0.8f);
+    }
+  }
+  SurfelGraphOptions o;
+  std::size_t beyond = 0;
+  SurfelGraph::build(s.view(), o).forEachEdge([&](std::uint32_t p, std::uint32_t q, float) {
+    beyond += s.normals[3 * p] * s.normals[3 * q] + s.normals[3 * p + 1] * s.normals[3 * q + 1] +
+        s.normals[3 * p + 2] * s.normals[3 * q + 2] < std::cos(100 * M_PI / 180);
+  });
+  EXPECT_EQ(beyond, 0u);
 }
 
 TEST(SurfelGraph, KnifeEdgeJoinsOnlyAtItsRim)

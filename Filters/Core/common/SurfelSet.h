@@ -5,6 +5,8 @@
 // (the VTK wrappers point it at vtkFloatArray storage, so algorithms run zero-copy).
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace surfelkit
@@ -27,6 +29,9 @@ struct SurfelSet
   // indexing into faceIndices (empty for point sets).
   std::vector<std::int64_t> faceOffsets;
   std::vector<std::int64_t> faceIndices;
+  // Named numbers about the whole set (VTK field data of one value each), e.g. the
+  // topology Surfelize Mesh records of its mesh; PLY files keep them (PlyIO.h).
+  std::vector<std::pair<std::string, double>> fieldValues;
 
   std::size_t size() const { return points.size() / 3; }
   bool hasNormals() const { return !normals.empty(); }

@@ -146,8 +146,13 @@ SurfelGraph SurfelGraph::build(
   const KdTree tree(g.Points.data(), n);
   report(0.25);
 
-  // Sphere-of-influence radii; a zero nearest distance is a duplicate point.
+  // Sphere-of-influence radii; a zero nearest distance is a duplicate point. The same
+  // neighbours say which surfels are flat on their own side, as the two faces of a crease
+  // are and noisy ones are not (the sharp-crease test below).
   const std::size_t k = static_cast<std::size_t>(opt.NeighborCount);
+  const bool joinCreases = opt.UseNormals && opt.JoinSharpCreases;
+  std::vector<char> flat(joinCreases ? n : 0, 0);
+  const float CosAgreeing = float(std::cos(30.0 * M_PI / 180.0)), FlatSine = 0.2f;
   std::vector<std::array<Index, 2>> duplicates(workerCount(n), { 0, 0 });
   std::vector<char> hasDuplicate(duplicates.size(), 0);
   parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned t) {
@@ -171,6 +176,29 @@ SurfelGraph SurfelGraph::build(
       {
         hasDuplicate[t] = 1;
         duplicates[t] = { static_cast<Index>(i), other };
+      }
+      if (joinCreases)
+      {
+        // Flat on its own side: at least two of the k nearest whose normals are within 30
+        // degrees of its own, and every such chord within about 11.5 degrees (sine 0.2)
+        // of its tangent plane.
+        const float* a = &normals[3 * i];
+        int agreeing = 0;
+        bool flatSide = true;
+        for (std::size_t r = 0; r < found; ++r)
+        {
+          const float* c = &normals[3 * std::size_t(idx[r])];
+          if (idx[r] == i || a[0] * c[0] + a[1] * c[1] + a[2] * c[2] < CosAgreeing)
+          {
+            continue;
+          }
+          ++agreeing;
+          const float* q = &g.Points[3 * std::size_t(idx[r])];
+          const float* p = &g.Points[3 * i];
+          const float along = a[0] * (q[0] - p[0]) + a[1] * (q[1] - p[1]) + a[2] * (q[2] - p[2]);
+          flatSide = flatSide && along * along <= FlatSine * FlatSine * d2[r];
+        }
+        flat[i] = agreeing >= 2 && flatSide;
       }
       float r = std::sqrt(d2[found - 1]);
       if (opt.UseSurfelRadius)
@@ -236,7 +264,11 @@ SurfelGraph SurfelGraph::build(
   // are nearly parallel, which puts the line far off; a flipped normal on a curved sheet
   // gives offsets of one sign. Normals over 170 degrees apart are left to the normal
   // test: there the line is too ill-placed to tell a knife edge from a sheet doubled back
-  // on itself (libcgal-demo's cylinder_locally_refined has one, at 179 degrees).
+  // on itself (libcgal-demo's cylinder_locally_refined has one, at 179 degrees). Both
+  // surfels must also be flat on their own side (see the radii above): with noisy
+  // normals the planes of neighbours cross near them by chance, and without that gate
+  // the test added 5 % more edges to blobby.xyz's estimated surfels (3,664), one of
+  // them on the eSIG path whose MLS geodesic it then led 14 % longer; with it, none.
   const double cosKnife = std::cos(170.0 * M_PI / 180.0);
   auto onSharpCrease = [cosKnife](const float* a, const float* c, double cosNormals, const float* p,
                          const float* q, float rp, float rq) {
@@ -314,7 +346,8 @@ SurfelGraph SurfelGraph::build(
           }
           if (cosNormals < cosMax)
           {
-            if (!opt.JoinSharpCreases || !onSharpCrease(a, c, cosNormals, pi, &g.Points[3 * std::size_t(j)], ri, rj))
+            if (!joinCreases || !flat[i] || !flat[j] ||
+              !onSharpCrease(a, c, cosNormals, pi, &g.Points[3 * std::size_t(j)], ri, rj))
             {
               return;
             }

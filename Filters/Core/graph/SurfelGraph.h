@@ -44,7 +44,7 @@ struct SurfelGraphOptions
   bool PruneLongEdges = true;    // per-vertex Q3 + f * IQR pruning
   double IQRFactor = 1.0;        // f (thesis: 1)
   double MaxChordTilt = 45.0;    // the margin in degrees of the tilt test; 90 turns it off
-  bool JoinSharpCreases = true; // keep pairs beyond MaxNormalAngle that lie on the two faces of a crease
+  bool JoinSharpCreases = true; // keep pairs beyond MaxNormalAngle on the two flat faces of a crease (.cpp)
 };
 
 class SurfelGraph

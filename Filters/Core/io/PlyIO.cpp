@@ -11,6 +11,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <iomanip>
@@ -102,7 +103,12 @@ struct Header
   std::vector<Element> elements;
   std::size_t bodyOffset = 0;
   std::size_t bodyLine = 0;
+  std::vector<std::pair<std::string, double>> fieldValues;
 };
+
+// obj_info lines "obj_info surfelkit-field NAME VALUE" hold SurfelSet::fieldValues;
+// other obj_info lines are other programs' and are skipped.
+constexpr const char* FieldValueTag = "surfelkit-field";
 
 std::vector<std::string_view> splitWords(std::string_view line)
 {
@@ -167,6 +173,15 @@ Header parseHeader(std::string_view content, const std::string& name)
       continue;
     }
     const std::string_view keyword = words[0];
+    if (keyword == "obj_info" && words.size() == 4 && words[1] == FieldValueTag)
+    {
+      double value = 0;
+      if (parseNumber(words[3], value))
+      {
+        header.fieldValues.emplace_back(std::string(words[2]), value);
+      }
+      continue;
+    }
     if (keyword == "comment" || keyword == "obj_info")
     {
       continue;
@@ -779,6 +794,7 @@ SurfelSet parsePly(std::string_view content, const std::string& name)
     BinaryBody body(content, header, name);
     readBody(body, header, remaining, out, name);
   }
+  out.fieldValues = header.fieldValues;
   return out;
 }
 
@@ -810,7 +826,20 @@ void writePly(const std::string& path, const SurfelSet& s, PlyFormat format)
   header += format == PlyFormat::Ascii ? "ascii"
     : format == PlyFormat::BinaryLittleEndian ? "binary_little_endian"
                                               : "binary_big_endian";
-  header += " 1.0\ncomment SurfelKit surfel set\nelement vertex " + std::to_string(n) + "\n";
+  header += " 1.0\ncomment SurfelKit surfel set\n";
+  for (const auto& [name, value] : s.fieldValues)
+  {
+    // One word per name, so that the line reads back; others are left out.
+    const bool oneWord = !name.empty() &&
+      std::all_of(name.begin(), name.end(), [](char c) { return c > ' ' && c < 127; });
+    if (oneWord && std::isfinite(value))
+    {
+      char number[32];
+      std::snprintf(number, sizeof number, "%.17g", value);
+      header += std::string("obj_info ") + FieldValueTag + " " + name + " " + number + "\n";
+    }
+  }
+  header += "element vertex " + std::to_string(n) + "\n";
   header += "property float x\nproperty float y\nproperty float z\n";
   if (s.hasNormals())
   {

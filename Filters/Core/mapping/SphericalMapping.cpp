@@ -1407,7 +1407,7 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
   // allowed), both tests refuse 5 (cactus 161, hand 116, oblong 72, homer 55, icosahedron
   // 40: thin pleats and spikes of coarse meshes). Since the eSIG joins sharp creases
   // (JoinSharpCreases), 59 closed genus-0 meshes are one component, and both tests refuse
-  // 8: those 5 (hand 113) and cow 76, triceratops 66, u 74, whose spikes had been cut off
+  // 8: those 5 (hand 113) and cow 76, triceratops 66, u 79, whose spikes had been cut off
   // before; the tetrahedra, pyramid and spool now pass. The meshes with holes or borders
   // are still refused (the fewest: oblong-shuffled 66, mannequin-devil 133, lion-head 163
   // of 39-61 allowed), but for ChineseDragon-10kv's hole of 6 edges, which its disks
