@@ -272,6 +272,10 @@ SurfelGraph SurfelGraph::build(
   const double cosKnife = std::cos(170.0 * M_PI / 180.0);
   auto onSharpCrease = [cosKnife](const float* a, const float* c, double cosNormals, const float* p,
                          const float* q, float rp, float rq) {
+    if (cosNormals < cosKnife)
+    {
+      return false;
+    }
     double alongA = 0, alongC = 0;
     for (int d = 0; d < 3; ++d)
     {
@@ -284,10 +288,6 @@ SurfelGraph SurfelGraph::build(
       return false;
     }
     const double sine = std::sqrt(std::max(0.0, 1.0 - cosNormals * cosNormals));
-    if (cosNormals < cosKnife)
-    {
-      return false;
-    }
     return std::abs(alongC) <= double(rp) * sine && std::abs(alongA) <= double(rq) * sine;
   };
   // Pairs whose spheres meet, and among them the ones side by side on one sheet with
