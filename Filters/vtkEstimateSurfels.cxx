@@ -57,6 +57,8 @@ int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inpu
   {
     vtkWarningMacro(<< measured.Warning);
   }
+  surfels.fieldValues = { { "NeighborCountUsed", double(measured.NeighborCountUsed) },
+    { "MedianThickness", measured.MedianThickness } };
   output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(surfels));
 
   // Keep what the input carried, except what this filter replaces.

@@ -15,7 +15,8 @@
  * the disks cover the sampled surface without holes even for irregular samplings.
  *
  * The output has the input's points (as floats) and point arrays plus `Normals`
- * (active normals) and `Radius`, and one vertex cell per point. Fails with one message
+ * (active normals) and `Radius`, one vertex cell per point, and the field arrays
+ * `NeighborCountUsed` and `MedianThickness` (see below). Fails with one message
  * for an empty input, NaN/Inf coordinates, fewer points than NeighborCount or duplicate
  * points (naming their ids). Warns when the neighbourhoods are at the median more than
  * 0.6 times as thick across their fitted planes as they are wide: the points then
@@ -49,7 +50,12 @@ public:
   ///@{
   /**
    * k: points in each PCA neighbourhood, the point itself included. Default 10; raise it
-   * on point clouds whose noise is about their spacing (see the class warning).
+   * on point clouds whose noise is about their spacing (see the class warning), or set 0
+   * to have it chosen from the points: the smallest of 10, 20, 40, 80 and 160 (at most
+   * a few per cent of the points) whose neighbourhoods are at the median no more than 0.6
+   * times as thick as wide (libcgal-demo's sphere_20k.xyz: 80, normals 45 -> 7 degrees
+   * off on average; clean scans and meshes: 10). Field data `NeighborCountUsed` says
+   * which.
    */
   vtkSetMacro(NeighborCount, int);
   vtkGetMacro(NeighborCount, int);

@@ -127,6 +127,12 @@ noisy.CellDataArrays = []
 text = skt.messages(lambda: EstimateSurfels(Input=noisy).UpdatePipeline())
 assert "the normals are unreliable: the neighbourhoods of NeighborCount 10 points" in text, text
 assert "unreliable" not in skt.messages(lambda: EstimateSurfels(Input=tagged).UpdatePipeline())
+# NeighborCount 0 chooses a count from the points: more on the noisy sphere (whose
+# thickness then drops under the warning's 0.6), 10 on the clean one.
+chosen = skt.fetch(EstimateSurfels(Input=noisy, NeighborCount=0))
+used = chosen.GetFieldData().GetArray("NeighborCountUsed").GetValue(0)
+assert used > 10 and chosen.GetFieldData().GetArray("MedianThickness").GetValue(0) <= 0.6, used
+assert skt.fetch(EstimateSurfels(Input=tagged, NeighborCount=0)).GetFieldData().GetArray("NeighborCountUsed").GetValue(0) == 10
 
 # Errors: too few points for the neighbourhood, and a bad generator parameter.
 few = SurfelSphere(SubdivisionLevel=0)  # 6 points

@@ -146,8 +146,18 @@ TEST(EstimateSurfels, NoiseOfTheSpacingIsReported)
   EXPECT_LT(report.MedianThickness, 0.6);
   EXPECT_TRUE(report.Warning.empty()) << report.Warning;
   EXPECT_LT(meanError(fitted), 8.0);
-  // The same points without the noise read as clean.
-  estimateSurfels(sphere.view(), {}, {}, &report);
+  // NeighborCount 0 finds such a count itself: the first of 10, 20, 40, 80, 160 that
+  // reads thin enough.
+  EstimateSurfelsOptions chosen;
+  chosen.NeighborCount = 0;
+  const SurfelSet automatic = estimateSurfels(viewOf(points), chosen, {}, &report);
+  EXPECT_GE(report.NeighborCountUsed, 40);
+  EXPECT_LE(report.MedianThickness, 0.6);
+  EXPECT_TRUE(report.Warning.empty()) << report.Warning;
+  EXPECT_LT(meanError(automatic), 10.0);
+  // The same points without the noise read as clean, and keep 10 neighbours.
+  estimateSurfels(sphere.view(), chosen, {}, &report);
+  EXPECT_EQ(report.NeighborCountUsed, 10);
   EXPECT_LT(report.MedianThickness, 0.1);
   EXPECT_TRUE(report.Warning.empty());
 }

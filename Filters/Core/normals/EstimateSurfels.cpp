@@ -245,13 +245,90 @@ Eigen::Vector3d quadricNormal(const float* points, std::size_t i, const std::uin
 }
 } // namespace
 
+namespace
+{
+// sqrt(lambda_0 / lambda_1) of the covariance of the points ids[0 .. count) (1 when
+// lambda_1 = 0: collinear neighbours leave the plane's normal arbitrary, as thick as can
+// be), and the eigen decomposition for the caller's normal.
+double neighbourhoodThickness(const float* points, const std::uint32_t* ids, std::size_t count,
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& solver)
+{
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t m = 0; m < count; ++m)
+  {
+    const float* q = points + 3 * ids[m];
+    mean += Eigen::Vector3d(q[0], q[1], q[2]);
+  }
+  mean /= double(count);
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::size_t m = 0; m < count; ++m)
+  {
+    const float* q = points + 3 * ids[m];
+    const Eigen::Vector3d d = Eigen::Vector3d(q[0], q[1], q[2]) - mean;
+    covariance.noalias() += d * d.transpose();
+  }
+  // The closed-form 3x3 solver: eigenvalues ascending, so column 0 is the normal.
+  solver.computeDirect(covariance);
+  const Eigen::Vector3d spread = solver.eigenvalues();
+  return spread[1] > 0 ? std::sqrt(std::max(0.0, spread[0]) / spread[1]) : 1.0;
+}
+
+// NeighborCount 0: the smallest of 10, 20, 40, 80, 160 (those at most n / 8, so that a
+// neighbourhood stays a small part of the shape; 10 always) whose median thickness over
+// up to 2,000 points spread through the Morton order is at most the warning's 0.6; where
+// none is, the thinnest. Noise of about the spacing reads thick at first and thinner
+// only past a few dozen neighbours (sphere_20k.xyz: 0.67 at 10, 0.70 at 40, 0.59 at 80),
+// so every candidate is probed rather than stopping at the first rise.
+std::size_t automaticNeighborCount(const float* points, std::size_t n, const KdTree& tree)
+{
+  std::vector<std::size_t> candidates = { 10 };
+  for (std::size_t k = 20; k <= 160 && k <= n / 8; k *= 2)
+  {
+    candidates.push_back(k);
+  }
+  const std::size_t samples = std::min<std::size_t>(n, 2000);
+  std::vector<std::vector<float>> thickness(candidates.size(), std::vector<float>(samples));
+  parallelChunks(samples, [&](std::size_t begin, std::size_t end, unsigned) {
+    std::vector<std::uint32_t> ids(candidates.back());
+    std::vector<float> d2(candidates.back());
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    for (std::size_t s = begin; s < end; ++s)
+    {
+      const std::size_t i = s * n / samples;
+      const std::size_t found = tree.knn(points + 3 * i, candidates.back(), ids.data(), d2.data());
+      for (std::size_t c = 0; c < candidates.size(); ++c)
+      {
+        thickness[c][s] = float(neighbourhoodThickness(points, ids.data(), std::min(found, candidates[c]), solver));
+      }
+    }
+  });
+  std::size_t best = 0;
+  float bestMedian = std::numeric_limits<float>::infinity();
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+  {
+    std::nth_element(thickness[c].begin(), thickness[c].begin() + samples / 2, thickness[c].end());
+    const float median = thickness[c][samples / 2];
+    if (median <= 0.6f)
+    {
+      return candidates[c];
+    }
+    if (median < bestMedian)
+    {
+      bestMedian = median;
+      best = c;
+    }
+  }
+  return candidates[best];
+}
+} // namespace
+
 SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions& options,
   const std::function<void(double)>& progress, EstimateSurfelsReport* diagnostics)
 {
   requirePoints(cloud, Who);
-  if (options.NeighborCount < 3)
+  if (options.NeighborCount < 3 && options.NeighborCount != 0)
   {
-    throw Error(std::string(Who) + ": the neighbour count must be at least 3, got " +
+    throw Error(std::string(Who) + ": the neighbour count must be at least 3 (or 0: chosen from the points), got " +
       std::to_string(options.NeighborCount) + ".");
   }
   if (options.RadiusNeighbor < 1)
@@ -260,12 +337,13 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
       std::to_string(options.RadiusNeighbor) + ".");
   }
   const std::size_t n = cloud.count;
-  const std::size_t k = static_cast<std::size_t>(options.NeighborCount);
+  const bool automatic = options.NeighborCount == 0;
   const std::size_t kr = static_cast<std::size_t>(options.RadiusNeighbor);
-  if (n < k || n < kr + 1)
+  if (n < (automatic ? 10 : std::size_t(options.NeighborCount)) || n < kr + 1)
   {
     throw Error(std::string(Who) + ": the input has " + std::to_string(n) + " points, fewer than the " +
-      std::to_string(std::max(k, kr + 1)) + " the neighbourhoods need.");
+      std::to_string(std::max<std::size_t>(automatic ? 10 : options.NeighborCount, kr + 1)) +
+      " the neighbourhoods need.");
   }
   if (n > std::numeric_limits<std::uint32_t>::max() - 1)
   {
@@ -287,6 +365,7 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
   }
   const float* points = sorted.data();
   const KdTree tree(points, n);
+  const std::size_t k = automatic ? automaticNeighborCount(points, n, tree) : std::size_t(options.NeighborCount);
   report(0.1);
 
   std::vector<float> normals(3 * n), radii(n);
@@ -321,31 +400,13 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
       // kr-th nearest other point.
       radii[i] = std::sqrt(d2[kr]);
 
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (std::size_t m = 0; m < k; ++m)
-      {
-        const float* q = points + 3 * ids[m];
-        mean += Eigen::Vector3d(q[0], q[1], q[2]);
-      }
-      mean /= double(k);
-      Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-      for (std::size_t m = 0; m < k; ++m)
-      {
-        const float* q = points + 3 * ids[m];
-        const Eigen::Vector3d d = Eigen::Vector3d(q[0], q[1], q[2]) - mean;
-        covariance.noalias() += d * d.transpose();
-      }
-      // The closed-form 3x3 solver: eigenvalues ascending, so column 0 is the normal.
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-      solver.computeDirect(covariance);
+      thickness[i] = static_cast<float>(neighbourhoodThickness(points, ids.data(), k, solver));
       Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
       if (quadric)
       {
         normal = quadricNormal(points, i, ids.data(), quadricPoints, normal);
       }
-      const Eigen::Vector3d spread = solver.eigenvalues();
-      // Collinear neighbours (lambda_1 = 0) leave the plane's normal arbitrary: as thick as can be.
-      thickness[i] = spread[1] > 0 ? static_cast<float>(std::sqrt(std::max(0.0, spread[0]) / spread[1])) : 1.f;
       for (int c = 0; c < 3; ++c)
       {
         normals[3 * i + c] = static_cast<float>(normal[c]);
@@ -363,6 +424,7 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
   report(0.6);
   if (diagnostics)
   {
+    diagnostics->NeighborCountUsed = int(k);
     std::nth_element(thickness.begin(), thickness.begin() + n / 2, thickness.end());
     diagnostics->MedianThickness = thickness[n / 2];
     diagnostics->Warning.clear();
@@ -370,13 +432,16 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
     {
       char shown[16];
       std::snprintf(shown, sizeof shown, "%.2f", diagnostics->MedianThickness);
-      diagnostics->Warning = std::string(Who) + ": the normals are unreliable: the neighbourhoods of NeighborCount " +
-        std::to_string(options.NeighborCount) + " points are " + shown +
+      diagnostics->Warning = std::string(Who) + ": the normals are unreliable: the neighbourhoods of " +
+        (automatic ? "the " + std::to_string(k) + " points chosen as NeighborCount (0: automatic; the thinnest of "
+                     "the counts tried, all thicker than 0.6)"
+                   : "NeighborCount " + std::to_string(k) + " points") +
+        " are " + shown +
         " times as thick across their PCA planes as they are wide at the median (clean scans read under 0.1, "
         "coarse meshes under 0.45). Either the points scatter across the surface by about their spacing (noise), "
         "or they are too few to sample its shape. For noise, raise NeighborCount: on libcgal-demo's "
         "sphere_20k.xyz, 120 instead of 10 takes the normals from 42 to 4 degrees off at the median (the warning "
-        "clears near 80).";
+        "clears near 80), and NeighborCount 0 chooses 80 there.";
     }
   }
 

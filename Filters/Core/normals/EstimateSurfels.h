@@ -59,7 +59,7 @@ enum class NormalFit
 
 struct EstimateSurfelsOptions
 {
-  int NeighborCount = 10;    // k >= 3: PCA neighbourhood, the point itself included
+  int NeighborCount = 10;    // k >= 3: PCA neighbourhood, the point itself included; 0: chosen (below)
   NormalFit Fit = NormalFit::Quadric;
   int RadiusNeighbor = 9;    // k_r >= 1: the radius reaches the k_r-th nearest other point
   bool OrientOutward = true; // per component, outward for closed surfaces (see above)
@@ -82,6 +82,11 @@ struct EstimateSurfelsReport
   // the warning clears near 80. Meshes of at most 90 vertices read
   // 0.69-0.92 too (the icosahedron 0.81): 10 neighbours span the whole shape.
   double MedianThickness = 0;
+  // The k used: NeighborCount, or with NeighborCount 0 the smallest of 10, 20, 40, 80,
+  // 160 (at most N / 8; 10 always) whose MedianThickness, probed on up to 2,000 points,
+  // is at most 0.6, else the thinnest (sphere_20k.xyz: 80; clean scans and coarse
+  // meshes: 10).
+  int NeighborCountUsed = 0;
   // Non-empty when MedianThickness is over 0.6: the message for the user.
   std::string Warning;
 };
