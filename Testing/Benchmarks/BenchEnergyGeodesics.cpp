@@ -27,13 +27,14 @@
 // the two noisy surfel centres onto the noise-free surface.
 //
 // With --cgal-data DIR (libcgal-demo's data, as scripts/fetch-cgal-data.sh unpacks it),
-// two rows on a real file with a known answer: points_3/sphere_20k.xyz, 21,000 points of
+// three rows on a real file with a known answer: points_3/sphere_20k.xyz, 21,000 points of
 // the unit sphere with Gaussian radial noise of about 0.04 (1.6 sample spacings; the
 // radius has median 1.001, 1st and 99th percentiles 0.90 and 1.10), turned into surfels
 // by estimateSurfels (the file's own normals are left aside). With the default
 // NeighborCount 10 the noise swamps the PCA (normals 42 degrees off the radial line at
 // the median, oriented no better than chance), and a row shows what that does;
-// NeighborCount 120 gives 4 at the median. A third row is clean: points_3/
+// NeighborCount 120 gives 4 at the median, and NeighborCount 0 (chosen from the points,
+// 80 here) 6. A fourth row is clean: points_3/
 // sphere926.pwn, a latitude-longitude grid of the sphere of radius 10 (21 rings of 44
 // points and the poles), at the default NeighborCount. The exact geodesic is the great-circle arc between the radial
 // projections.
@@ -623,14 +624,15 @@ int main(int argc, char* argv[])
   }
   if (!cgalData.empty())
   {
-    for (int neighbours : { 120, 10 })
+    for (int neighbours : { 120, 10, 0 })
     {
       Row scan;
       scan.Surface = Kind::SphereScan;
       scan.A = neighbours;
       scan.File = cgalData + "/points_3/sphere_20k.xyz";
       scan.Table = "real data (libcgal-demo)";
-      scan.Name = "sphere_20k.xyz (Gaussian noise), NeighborCount " + std::to_string(neighbours);
+      scan.Name = "sphere_20k.xyz (Gaussian noise), NeighborCount " +
+        (neighbours ? std::to_string(neighbours) : std::string("0 (chosen from the points)"));
       // The default neighbourhood's failure is shown for the Energy model and Dijkstra
       // only: Energy on MLS takes ~14 s per path on those surfels.
       scan.AllMethods = neighbours != 10;
