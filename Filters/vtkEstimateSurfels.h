@@ -52,7 +52,7 @@ public:
    * k: points in each PCA neighbourhood, the point itself included. Default 10; raise it
    * on point clouds whose noise is about their spacing (see the class warning), or set 0
    * to have it chosen from the points: the smallest of 10, 20, 40, 80 and 160 (at most
-   * a few per cent of the points) whose neighbourhoods are at the median no more than 0.6
+   * N / 8) whose neighbourhoods are at the median no more than 0.6
    * times as thick as wide (libcgal-demo's sphere_20k.xyz: 80, normals 45 -> 7 degrees
    * off on average; clean scans and meshes: 10). Field data `NeighborCountUsed` says
    * which.

@@ -527,6 +527,44 @@ TEST(SurfelGraph, MatchesBruteForceOnRandomSurfels)
   }
 }
 
+TEST(SurfelGraph, MatchesBruteForceAcrossRandomFolds)
+{
+  // Two half-planes meeting at a random fold of 100-178 degrees, convex or concave, with
+  // jittered normals and radii of either side's own size: the sharp-crease rule (line
+  // distances with each end's own radius, the sign test, the 170-degree limit, the
+  // flatness gate) against the reference's independent construction.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::size_t creaseEdges = 0;
+  for (int trial = 0; trial < 12; ++trial)
+  {
+    const double turn = (100 + 78 * u(rng)) * M_PI / 180 * (trial % 2 ? 1 : -1);
+    SurfelSet s;
+    for (int i = 0; i < 300; ++i)
+    {
+      const bool far = i % 2;
+      const double along = 0.02 + 0.5 * u(rng), across = u(rng);
+      const Eigen::Vector3d p = far ? Eigen::Vector3d(along * std::cos(turn), across, -along * std::sin(turn))
+                                    : Eigen::Vector3d(-along, across, 0);
+      Eigen::Vector3d n = far ? Eigen::Vector3d(std::sin(turn), 0, std::cos(turn)) : Eigen::Vector3d(0, 0, 1);
+      n += 0.03 * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+      s.points.insert(s.points.end(), { float(p.x()), float(p.y()), float(p.z()) });
+      s.normals.insert(s.normals.end(), { float(n.x()), float(n.y()), float(n.z()) });
+      s.radii.push_back(float((far ? 0.04 : 0.08) * (0.5 + u(rng))));
+    }
+    SurfelGraphOptions o;
+    o.NeighborCount = 3 + trial % 5;
+    o.PruneLongEdges = trial % 3 != 0;
+    const std::set<Edge> reference = referenceEdges(s, o);
+    EXPECT_EQ(difference(edgesOf(SurfelGraph::build(s.view(), o)), reference), "") << "trial " << trial;
+    for (const Edge& e : reference)
+    {
+      creaseEdges += (e.first % 2) != (e.second % 2);
+    }
+  }
+  EXPECT_GT(creaseEdges, 100u); // the rule is exercised, not only the normal test
+}
+
 TEST(SurfelGraph, FromEdgesKeepsExactlyThoseEdges)
 {
   SurfelSet s = flatSet({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } }, 1.f);

@@ -11,7 +11,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <iomanip>
@@ -834,9 +833,10 @@ void writePly(const std::string& path, const SurfelSet& s, PlyFormat format)
       std::all_of(name.begin(), name.end(), [](char c) { return c > ' ' && c < 127; });
     if (oneWord && std::isfinite(value))
     {
+      // The shortest text that reads back to the same double, whatever the locale.
       char number[32];
-      std::snprintf(number, sizeof number, "%.17g", value);
-      header += std::string("obj_info ") + FieldValueTag + " " + name + " " + number + "\n";
+      const auto written = std::to_chars(number, number + sizeof number, value);
+      header += std::string("obj_info ") + FieldValueTag + " " + name + " " + std::string(number, written.ptr) + "\n";
     }
   }
   header += "element vertex " + std::to_string(n) + "\n";

@@ -34,7 +34,8 @@ bool canReadPly(const std::string& path);
 SurfelSet parsePly(std::string_view content, const std::string& name);
 
 // The set's fieldValues go into the header as "obj_info surfelkit-field NAME VALUE"
-// lines (names of one word; the value to 17 digits), which readPly reads back.
+// lines (names of one word; the value as the shortest text that reads back exactly),
+// which readPly reads back.
 void writePly(const std::string& path, const SurfelSet& surfels,
   PlyFormat format = PlyFormat::BinaryLittleEndian);
 } // namespace surfelkit

@@ -1305,7 +1305,7 @@ void requireGenusZero(const MeshTopology& t, std::size_t components, const std::
   {
     const std::string detail = t.EulerCharacteristic < 2 && t.EulerCharacteristic % 2 == 0
       ? " (a closed surface of genus " + std::to_string((2 - t.EulerCharacteristic) / 2) + ", or several pieces)"
-      : " (several pieces, or surfels outside the faces)";
+      : components > 0 ? "" : " (several pieces, or surfels outside the faces)";
     throw Error(std::string(Who) + ": " + whose + " has Euler characteristic V - E + F = " +
       std::to_string(t.EulerCharacteristic) + detail + "; spherical mapping needs a closed genus-0 surface (2).");
   }
@@ -1408,10 +1408,12 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
   // 40: thin pleats and spikes of coarse meshes). Since the eSIG joins sharp creases
   // (JoinSharpCreases), 59 closed genus-0 meshes are one component, and both tests refuse
   // 8: those 5 (hand 113) and cow 76, triceratops 66, u 79, whose spikes had been cut off
-  // before; the tetrahedra, pyramid and spool now pass. The meshes with holes or borders
-  // are still refused (the fewest: oblong-shuffled 66, mannequin-devil 133, lion-head 163
-  // of 39-61 allowed), but for ChineseDragon-10kv's hole of 6 edges, which its disks
-  // cover (2 surfels), now that its 11 components are one.
+  // before; the tetrahedra, pyramid and spool now pass. oblong-shuffled (66) is refused
+  // too, though it is closed once its seam is welded. The meshes with holes or borders
+  // are still refused (the fewest: mannequin-devil 133, lion-head 163 of 39-61 allowed),
+  // but for ChineseDragon-10kv's hole of 6 edges, which its disks cover (2 surfels), now
+  // that its 11 components are one. Surfels made by the surfelizer are checked against
+  // their mesh instead (SourceMesh), which is exact for all of these.
   const double gapLimit = gapDegrees * M_PI / 180.0;
   std::vector<std::size_t> suspects;
   {

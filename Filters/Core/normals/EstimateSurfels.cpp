@@ -433,8 +433,7 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
       char shown[16];
       std::snprintf(shown, sizeof shown, "%.2f", diagnostics->MedianThickness);
       diagnostics->Warning = std::string(Who) + ": the normals are unreliable: the neighbourhoods of " +
-        (automatic ? "the " + std::to_string(k) + " points chosen as NeighborCount (0: automatic; the thinnest of "
-                     "the counts tried, all thicker than 0.6)"
+        (automatic ? "the " + std::to_string(k) + " points chosen for NeighborCount 0 (automatic)"
                    : "NeighborCount " + std::to_string(k) + " points") +
         " are " + shown +
         " times as thick across their PCA planes as they are wide at the median (clean scans read under 0.1, "
