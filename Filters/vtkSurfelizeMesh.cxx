@@ -8,8 +8,6 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkDoubleArray.h>
-#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -67,14 +65,6 @@ std::vector<std::uint8_t> FaceColors(vtkPolyData* mesh)
     }
   }
   return colors;
-}
-
-void AddCount(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
 }
 } // namespace
 
@@ -160,18 +150,13 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
                       << " (lattice radius RadiusRange[0]; a smaller RadiusRange[0] allows more)");
     }
   }
+  result.surfels.fieldValues = { { "LatticeSpacing", result.latticeSpacing },
+    { "OverEdgeErrorUsed", result.overEdgeError }, { "MaxRadiusUsed", result.maxRadius },
+    { "FeatureRelaxation", result.featureRelaxation }, { "CreaseEdges", double(result.creaseEdges) },
+    { "BoundaryEdges", double(result.boundaryEdges) }, { "NonManifoldEdges", double(result.nonManifoldEdges) },
+    { "EulerCharacteristic", double(result.eulerCharacteristic) }, { "MeshComponents", double(result.components) },
+    { "SurfelCount", double(result.surfels.size()) } };
   output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(result.surfels));
-  vtkFieldData* fd = output->GetFieldData();
-  AddCount(fd, "LatticeSpacing", result.latticeSpacing);
-  AddCount(fd, "OverEdgeErrorUsed", result.overEdgeError);
-  AddCount(fd, "MaxRadiusUsed", result.maxRadius);
-  AddCount(fd, "FeatureRelaxation", result.featureRelaxation);
-  AddCount(fd, "CreaseEdges", static_cast<double>(result.creaseEdges));
-  AddCount(fd, "BoundaryEdges", static_cast<double>(result.boundaryEdges));
-  AddCount(fd, "NonManifoldEdges", static_cast<double>(result.nonManifoldEdges));
-  AddCount(fd, "EulerCharacteristic", static_cast<double>(result.eulerCharacteristic));
-  AddCount(fd, "MeshComponents", static_cast<double>(result.components));
-  AddCount(fd, "SurfelCount", static_cast<double>(result.surfels.size()));
   return 1;
 }
 
