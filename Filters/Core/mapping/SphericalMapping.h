@@ -110,7 +110,8 @@
 //   mesh must be one closed piece of Euler characteristic 2, and the boundary and handle
 //   tests are skipped. They refuse closed meshes whose spikes and thin pleats read as
 //   gaps: of libcgal-demo's 59 closed genus-0 meshes surfelized to 20,000 surfels, 8
-//   (cactus, cow, hand, homer, icosahedron, oblong, triceratops, u).
+//   (cactus, cow, hand, homer, icosahedron, oblong, triceratops, u), and oblong-shuffled,
+//   whose seam only the surfelizer's welding closes.
 #include "common/SurfelSet.h"
 #include "graph/SurfelGraph.h"
 

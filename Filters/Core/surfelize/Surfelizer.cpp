@@ -637,7 +637,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     // stands for: the characteristic is that of the surface pulled apart there.
     std::vector<std::uint32_t> root(3 * T);
     std::iota(root.begin(), root.end(), 0u);
-    const auto find = [&root](std::uint32_t c) {
+    const auto rootOf = [&root](std::uint32_t c) {
       while (root[c] != c)
       {
         c = root[c] = root[root[c]];
@@ -660,7 +660,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
           {
             if (mesh.triangles[u][j] == mesh.triangles[t][corner])
             {
-              root[find(3 * t + corner)] = find(3 * u + j);
+              root[rootOf(3 * t + corner)] = rootOf(3 * u + j);
             }
           }
         }
@@ -669,7 +669,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
     std::size_t fans = 0;
     for (std::uint32_t c = 0; c < 3 * T; ++c)
     {
-      fans += find(c) == c;
+      fans += rootOf(c) == c;
     }
     mesh.eulerCharacteristic = std::int64_t(fans) - std::int64_t(mesh.edgeCount) + std::int64_t(T);
   }
