@@ -6,6 +6,7 @@
 #include "vtkSurfelKitConversion.h"
 
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
@@ -79,6 +80,19 @@ int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inpu
     if (scalars->GetName() && out->GetArray(scalars->GetName()))
     {
       out->SetActiveScalars(scalars->GetName());
+    }
+  }
+  // The input's field data too (the points are the same, so e.g. Surfelize Mesh's record
+  // of its mesh still holds), but for this filter's own arrays.
+  if (vtkFieldData* fields = input->GetFieldData())
+  {
+    for (int a = 0; a < fields->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = fields->GetAbstractArray(a);
+      if (array && array->GetName() && !output->GetFieldData()->GetAbstractArray(array->GetName()))
+      {
+        output->GetFieldData()->AddArray(array);
+      }
     }
   }
   return 1;

@@ -14,9 +14,9 @@
  * Radius is the distance to the RadiusNeighbor-th nearest other point, chosen so that
  * the disks cover the sampled surface without holes even for irregular samplings.
  *
- * The output has the input's points (as floats) and point arrays plus `Normals`
- * (active normals) and `Radius`, one vertex cell per point, and the field arrays
- * `NeighborCountUsed` and `MedianThickness` (see below). Fails with one message
+ * The output has the input's points (as floats), point arrays and field arrays plus
+ * `Normals` (active normals) and `Radius`, one vertex cell per point, and the field
+ * arrays `NeighborCountUsed` and `MedianThickness` (see below). Fails with one message
  * for an empty input, NaN/Inf coordinates, fewer points than NeighborCount or duplicate
  * points (naming their ids). Warns when the neighbourhoods are at the median more than
  * 0.6 times as thick across their fitted planes as they are wide: the points then

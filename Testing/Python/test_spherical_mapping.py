@@ -147,6 +147,9 @@ if cgal:
     writer.UpdatePipeline()
     cow_file = SurfelPLYReader(FileName=os.path.join(folder, "cow.ply"))
     assert field(skt.fetch(SphericalMapping(Input=cow_file, ReferenceCount=30)), "RMSMappingError") < 0.3
+    # Normals estimated again keep the points, and with them the record.
+    reestimated = EstimateSurfels(Input=cow, NeighborCount=20)
+    assert skt.fetch(reestimated).GetFieldData().GetArray("EulerCharacteristic").GetValue(0) == 2
     fewer = MaskPoints(Input=cow, OnRatio=2, GenerateVertices=1, MaximumNumberofPoints=100000)
     text = skt.expect_error(lambda: SphericalMapping(Input=fewer, ReferenceCount=30).UpdatePipeline())
     assert "lie on a boundary" in text or "connected components" in text, text
