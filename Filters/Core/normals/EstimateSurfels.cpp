@@ -338,12 +338,12 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
   }
   const std::size_t n = cloud.count;
   const bool automatic = options.NeighborCount == 0;
+  const std::size_t fewestNeighbours = automatic ? 10 : std::size_t(options.NeighborCount); // the smallest candidate
   const std::size_t kr = static_cast<std::size_t>(options.RadiusNeighbor);
-  if (n < (automatic ? 10 : std::size_t(options.NeighborCount)) || n < kr + 1)
+  if (n < fewestNeighbours || n < kr + 1)
   {
     throw Error(std::string(Who) + ": the input has " + std::to_string(n) + " points, fewer than the " +
-      std::to_string(std::max<std::size_t>(automatic ? 10 : options.NeighborCount, kr + 1)) +
-      " the neighbourhoods need.");
+      std::to_string(std::max(fewestNeighbours, kr + 1)) + " the neighbourhoods need.");
   }
   if (n > std::numeric_limits<std::uint32_t>::max() - 1)
   {
