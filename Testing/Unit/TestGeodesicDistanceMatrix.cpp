@@ -63,7 +63,6 @@ TEST(FarthestPointSampling, SpreadsEvenlyAndIsSeeded)
   // sqrt(4 pi / 40) = 0.56 apart; random points would come much closer.
   EXPECT_GT(smallestSeparation(g, a), 0.35);
   // The second point is the farthest from the first: about antipodal.
-  EXPECT_GT(pointOf(sphere, a[0]).dot(pointOf(sphere, a[1])), -1.01);
   EXPECT_LT(pointOf(sphere, a[0]).dot(pointOf(sphere, a[1])), -0.95);
   iotest::expectError([&] { farthestPointSampling(g, 0, 1); }, { "at least one" });
   iotest::expectError([&] { farthestPointSampling(g, 5000, 1); }, { "only 4098 surfels" });

@@ -5,6 +5,7 @@
 #include "SurfaceTestHelpers.h"
 
 #include "common/Error.h"
+#include "graph/ShortestPaths.h"
 #include "graph/SurfelGraph.h"
 #include "io/OffIO.h"
 #include "mapping/SphericalMapping.h"
@@ -100,6 +101,49 @@ TEST(SphericalMapping, SphereMapsToItselfUpToRotation)
     worst = std::max(worst, (rotation * point(sphere.points, i) - point(r.SphereCoordinates, i)).norm());
   }
   EXPECT_LT(worst, 0.03) << "largest distance from a rotation of the input";
+}
+
+// Eq. 3.3 recomputed from its definition (SphericalMapping.h) with nothing of the
+// mapping code but the result: the eSIG's distance fields from the error samples, the
+// scale D as twice their mean, d the arc between the mapped points over pi. Every
+// threshold on RMSMappingError in these tests and the benchmark rests on this.
+TEST(SphericalMapping, MappingErrorMatchesItsDefinition)
+{
+  const SurfelSet ellipsoid = makeEllipsoid(4, 1.5, 1.0, 0.5);
+  SphericalMappingOptions o = denseOptions(20);
+  o.ErrorSampleCount = 40;
+  const SphericalMappingResult r = sphericalMapping(ellipsoid.view(), o);
+  ASSERT_EQ(r.ErrorSamples.size(), 40u);
+  const std::size_t N = ellipsoid.size();
+  const SurfelGraph graph = SurfelGraph::build(ellipsoid.view(), o.Graph);
+  std::vector<std::vector<double>> fields;
+  double sum = 0;
+  for (const std::uint32_t s : r.ErrorSamples)
+  {
+    fields.push_back(distanceField(graph, { s }));
+    for (const double g : fields.back())
+    {
+      sum += g;
+    }
+  }
+  const double scale = 2 * sum / double(N * r.ErrorSamples.size());
+  EXPECT_NEAR(r.DistanceScale, scale, 1e-6 * scale);
+  double squares = 0;
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    double num = 0, den = 0;
+    for (std::size_t k = 0; k < r.ErrorSamples.size(); ++k)
+    {
+      const SpherePoint a = point(r.SphereCoordinates, i), b = point(r.SphereCoordinates, r.ErrorSamples[k]);
+      const double d = std::atan2(a.cross(b).norm(), a.dot(b)) / M_PI, delta = fields[k][i] / scale;
+      num += (d - delta) * (d - delta);
+      den += delta * delta;
+    }
+    const double eps = std::sqrt(num / den);
+    ASSERT_NEAR(r.MappingError[i], eps, 1e-5 * eps + 1e-7) << "surfel " << i;
+    squares += eps * eps;
+  }
+  EXPECT_NEAR(r.RMSMappingError, std::sqrt(squares / double(N)), 1e-6);
 }
 
 TEST(SphericalMapping, SquareStressGradientMatchesFiniteDifferences)
@@ -240,15 +284,16 @@ TEST(SphericalMapping, RelaxationIsCheckedOnHeldOutSurfels)
   EXPECT_FALSE(unguarded.RelaxationRejected);
   EXPECT_EQ(unguarded.ValidationError, 0.0);
   EXPECT_GE(unguarded.OuterIterations, 1);
-  // A round is only kept when it lowered the held-out error, so the guarded mapping
-  // is never worse on it than the unguarded one by more than noise.
+  // A round is only kept when it lowered the held-out error.
   o.ValidationSampleCount = 16;
   o.Iterations = 1;
+  // Seed 0 is one where the first round raised the held-out error (measured 8 of seeds
+  // 0-15; against 1000 partners the guard is within noise here, +-0.0006).
+  o.Seed = 0;
   const SphericalMappingResult one = sphericalMapping(ellipsoid.view(), o);
-  if (one.RelaxationRejected)
-  {
-    EXPECT_EQ(one.OuterIterations, 0);
-  }
+  EXPECT_TRUE(one.RelaxationRejected);
+  EXPECT_EQ(one.OuterIterations, 0);
+  o.Seed = denseOptions(20).Seed;
   o.Method = SphericalMappingMethod::SquareInterpolated;
   o.ReferenceCount = 100;
   const SphericalMappingResult square = sphericalMapping(ellipsoid.view(), o);
@@ -257,43 +302,52 @@ TEST(SphericalMapping, RelaxationIsCheckedOnHeldOutSurfels)
 }
 
 // Step 6 fits the surfels to random partners at distances estimated through the
-// references. The held-out check never lets it raise the validation error; on the
-// level-5 ellipsoid with n = 100 its round is kept with no fold; unchecked, every round
-// is kept and the averaged moves leave the mapping (nearly) fold-free.
-TEST(SphericalMapping, PartnerRoundsLowerTheHeldOutError)
+// references. It is judged here against 1000 partners, not on the 16 held-out surfels
+// that decide whether a round is kept (a kept round lowers their error by construction).
+// On the level-5 ellipsoid under the uniform stress, unchecked rounds lower eq. 3.3
+// (measured 0.125821 -> 0.125510 -> 0.125464) and leave the mapping nearly fold-free.
+// Under the default weights they do not help here (0.125320 -> 0.125331), and the
+// held-out check undoes the round: the map is then the one without step 6, bit for bit.
+TEST(SphericalMapping, PartnerRoundsLowerTheErrorAgainstManyPartners)
 {
   const SurfelSet ellipsoid = makeEllipsoid(5, 1.5, 1.0, 0.5);
   const MeshFaces faces = facesOf(ellipsoid);
   SphericalMappingOptions o = denseOptions(100);
-  // The uniform stress, as measured below (the weights are tested apart).
   o.CellWeights = false;
   o.ErrorWeights = false;
+  o.ErrorSampleCount = 1000;
+  o.ValidationSampleCount = 0;
   o.PartnerRounds = 0;
   const SphericalMappingResult without = sphericalMapping(ellipsoid.view(), o, {}, &faces);
   EXPECT_EQ(without.PartnerRoundsKept, 0);
   o.PartnerRounds = 1;
-  const SphericalMappingResult with = sphericalMapping(ellipsoid.view(), o, {}, &faces);
-  EXPECT_EQ(with.PartnerRoundsKept, 1);
-  EXPECT_LT(with.ValidationError, without.ValidationError);
-  // The check sees |V| = 16 surfels, so the error against S_r need not follow it
-  // (measured here: 0.126163 -> 0.126176), but it stays close.
-  EXPECT_NEAR(with.RMSMappingError, without.RMSMappingError, 0.002);
-  EXPECT_EQ(with.FoldedFraction, 0.0);
-  expectTrianglesAgree(ellipsoid, with.SphereCoordinates);
+  const SphericalMappingResult one = sphericalMapping(ellipsoid.view(), o, {}, &faces);
+  EXPECT_EQ(one.PartnerRoundsKept, 1);
+  EXPECT_EQ(one.ErrorSamples, without.ErrorSamples);
+  EXPECT_LT(one.RMSMappingError, without.RMSMappingError - 1e-4);
   o.PartnerRounds = 2;
-  o.ValidationSampleCount = 0;
-  const SphericalMappingResult unchecked = sphericalMapping(ellipsoid.view(), o, {}, &faces);
-  EXPECT_EQ(unchecked.PartnerRoundsKept, 2);
-  EXPECT_FALSE(unchecked.PartnerRejected);
-  // Not quite fold-free on the faces (measured: 7 of 8,192 after 3 unchecked rounds);
-  // FoldedFraction counts the surfels on them (16 of 4,098 here).
-  EXPECT_LT(foldedFaces(faces, unchecked.SphereCoordinates).Folded, faces.FaceCount / 500);
-  EXPECT_GT(unchecked.FoldedFraction, 0.0);
-  EXPECT_LT(unchecked.FoldedFraction, 0.01);
-  const std::vector<std::uint8_t> onFolded = foldedFaces(faces, unchecked.SphereCoordinates).OnFoldedFace;
-  EXPECT_EQ(unchecked.Folded, onFolded);
-  EXPECT_EQ(unchecked.FoldedFraction,
+  const SphericalMappingResult two = sphericalMapping(ellipsoid.view(), o, {}, &faces);
+  EXPECT_EQ(two.PartnerRoundsKept, 2);
+  EXPECT_FALSE(two.PartnerRejected);
+  EXPECT_LT(two.RMSMappingError, one.RMSMappingError);
+  // Not quite fold-free on the faces (measured: 0.46 % of the surfels on folded faces,
+  // 0.63 % without step 6); FoldedFraction counts the surfels on them.
+  EXPECT_LT(foldedFaces(faces, two.SphereCoordinates).Folded, faces.FaceCount / 500);
+  EXPECT_LE(two.FoldedFraction, without.FoldedFraction);
+  const std::vector<std::uint8_t> onFolded = foldedFaces(faces, two.SphereCoordinates).OnFoldedFace;
+  EXPECT_EQ(two.Folded, onFolded);
+  EXPECT_EQ(two.FoldedFraction,
     double(std::count(onFolded.begin(), onFolded.end(), std::uint8_t(1))) / double(ellipsoid.size()));
+  // The defaults: weights on, 100 partners, the held-out check.
+  SphericalMappingOptions d = denseOptions(100);
+  d.PartnerRounds = 0;
+  const SphericalMappingResult noStep6 = sphericalMapping(ellipsoid.view(), d, {}, &faces);
+  d.PartnerRounds = 1;
+  const SphericalMappingResult checked = sphericalMapping(ellipsoid.view(), d, {}, &faces);
+  EXPECT_TRUE(checked.PartnerRejected);
+  EXPECT_EQ(checked.PartnerRoundsKept, 0);
+  EXPECT_EQ(checked.SphereCoordinates, noStep6.SphereCoordinates);
+  EXPECT_EQ(checked.ValidationError, noStep6.ValidationError);
 }
 
 // The weights of steps 3-6 aim at the expectation of eq. 3.3 over its random partners, so
