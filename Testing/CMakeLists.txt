@@ -56,6 +56,8 @@ foreach (test_script IN LISTS surfelkit_python_tests)
     set_tests_properties("Python.${runner}.${test_name}" PROPERTIES
       ENVIRONMENT "SURFELKIT_PLUGIN=$<TARGET_FILE:SurfelKit>;SURFELKIT_TEST_OUTPUT=${SURFELKIT_TEST_OUTPUT}/${runner};SURFELKIT_BASELINE_DIR=${SURFELKIT_BASELINE_DIR};SURFELKIT_DATA_DIR=${SURFELKIT_DATA_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python"
       TIMEOUT 300
+      # A script whose data is not there (surfelkit_testing.cgal_data) says so.
+      SKIP_RETURN_CODE 77
       # Two OpenGL clients opening windows on one Xvfb at once can fail to connect
       # (and one alone now and then does: the launcher).
       RESOURCE_LOCK x_display)

@@ -11,6 +11,23 @@ BASELINE_DIR = os.environ.get("SURFELKIT_BASELINE_DIR", ".")
 DATA_DIR = os.environ.get("SURFELKIT_DATA_DIR", ".")
 
 
+# The exit code of a script whose data is not there; ctest reports it as skipped.
+SKIPPED = 77
+
+
+def cgal_data():
+    """The data folder of libcgal-demo (SURFELKIT_CGAL_DATA, set by scripts/test.sh after
+    scripts/fetch-cgal-data.sh). Exits with SKIPPED when the variable is not set; fails
+    when it names no folder."""
+    root = os.environ.get("SURFELKIT_CGAL_DATA")
+    if not root:
+        print("skipped: SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)")
+        sys.exit(SKIPPED)
+    if not os.path.isdir(os.path.join(root, "meshes")):
+        sys.exit("SURFELKIT_CGAL_DATA=%r has no meshes folder" % root)
+    return root
+
+
 def load_plugin(namespace):
     """Loads SurfelKit into the caller's namespace (pass globals())."""
     from paraview.simple import LoadPlugin

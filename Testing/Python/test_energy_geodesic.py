@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the Energy Geodesic proxy: every SurfaceModel x Method against the
 exact great-circle distance, batches of id pairs, the trivial path and bad input."""
-import os
 
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403
@@ -158,27 +157,4 @@ no_radii = PassArrays(Input=sphere, PointDataArrays=["Normals"])
 text = skt.expect_error(lambda: EnergyGeodesic(Input=no_radii, StartId=0, EndId=1).UpdatePipeline())
 assert "radi" in text.lower(), text
 
-# Real noisy data (when scripts/test.sh has fetched libcgal-demo's): blobby.xyz measures a
-# noise level of 0.78. Without noise handling, on plane-fit normals, the MLS model leads a
-# path 2.3 times as long as its eSIG path, which is reported; on the default quadric
-# normals, fitted to the noise-averaged surfels, it gives 1.08 times, and the surfel
-# disks 1.22 times (that eSIG path cuts across a gap). The MLS runs skip the
-# multi-resolution rounds (seconds instead of 12 s).
-cgal = os.environ.get("SURFELKIT_CGAL_DATA")
-if cgal:
-    reader = PWNReader(FileName=os.path.join(cgal, "points_3", "blobby.xyz"))
-    blobby = EstimateSurfels(Input=reader)
-    # On the plane-fit normals: the quadric ones steady the raw MLS surface to 1.12 times.
-    raw = EnergyGeodesic(Input=EstimateSurfels(Input=reader, NormalFit="Plane"), StartId=0, EndId=3287,
-                         SurfaceModel="MLS", NoiseThreshold=-1, MultiResolution=0)
-    text = skt.messages(lambda: raw.UpdatePipeline())
-    assert "1 of 1 paths came out more than 1.5 times as long as their eSIG initial path" in text, text
-    for model in ("MLS", "Surfels"):
-        g = EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel=model, MultiResolution=model == "Surfels")
-        text = skt.messages(lambda: g.UpdatePipeline())
-        assert "times as long" not in text, (model, text)
-        path = skt.fetch(g)
-        ratio = field(path, "Length") / field(path, "InitialLength")
-        # Measured 1.08 (MLS; 1.30 when it widened its bandwidth instead) and 1.22 (Surfels).
-        assert 1.0 < ratio < (1.2 if model == "MLS" else 1.4), (model, ratio)
 print("ok")

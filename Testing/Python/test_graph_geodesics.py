@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the Surfel Graph and Graph Geodesics proxies."""
-import math
 
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403
@@ -62,7 +61,11 @@ assert ids[0] == 0 and ids[-1] == target
 # Several sources: the distance is to the nearest.
 geo2 = GraphGeodesics(Input=sphere, SourceIds=[0, target])
 d2 = np.asarray(skt.point_array(skt.fetch(geo2, 0), "GeodesicDistance"))
-assert d2[target] == 0 and d2.max() < 0.55 * math.pi + 0.1, d2.max()
+nearest = np.minimum(exact, np.arccos(np.clip(points @ points[target], -1, 1)))
+assert d2[0] == 0 and d2[target] == 0
+mask = nearest > 0
+rel2 = (d2[mask] - nearest[mask]) / nearest[mask]
+assert rel2.min() > -0.02 and np.sqrt(np.mean(rel2 ** 2)) < 0.05, (rel2.min(), np.sqrt(np.mean(rel2 ** 2)))
 
 # Bad input: one clear error naming the problem.
 text = skt.expect_error(lambda: GraphGeodesics(Input=sphere, SourceIds=[5000]).UpdatePipeline())

@@ -132,27 +132,15 @@ assert "2 connected components" in text, text
 text = skt.expect_error(lambda: SphericalMapping(Input=SurfelizeMesh(Input=Plane(), LatticeSpacing=0.02),
                                                  ReferenceCount=10).UpdatePipeline())
 assert "the mesh the surfels were made from is not a closed surface (4 boundary edges" in text, text
-# ... and a closed one whose spikes the boundary test takes for holes maps (cow.off: 76
-# boundary surfels of 20,000 where 40 are allowed). Once points are dropped the field
-# data no longer describes them, and the point-set test is back.
-cgal = os.environ.get("SURFELKIT_CGAL_DATA")
-if cgal:
-    cow = SurfelizeMesh(Input=OFFReader(FileName=os.path.join(cgal, "meshes", "cow.off")), SpacingMode="TargetCount",
-                        TargetCount=20000)
-    cow_map = skt.fetch(SphericalMapping(Input=cow, ReferenceCount=30))
-    assert field(cow_map, "RMSMappingError") < 0.3, field(cow_map, "RMSMappingError")
-    # The record survives a surfel PLY file.
-    folder = tempfile.mkdtemp()
-    writer = SurfelPLYWriter(Input=cow, FileName=os.path.join(folder, "cow.ply"))
-    writer.UpdatePipeline()
-    cow_file = SurfelPLYReader(FileName=os.path.join(folder, "cow.ply"))
-    assert field(skt.fetch(SphericalMapping(Input=cow_file, ReferenceCount=30)), "RMSMappingError") < 0.3
-    # Normals estimated again keep the points, and with them the record.
-    reestimated = EstimateSurfels(Input=cow, NeighborCount=20)
-    assert skt.fetch(reestimated).GetFieldData().GetArray("EulerCharacteristic").GetValue(0) == 2
-    fewer = MaskPoints(Input=cow, OnRatio=2, GenerateVertices=1, MaximumNumberofPoints=100000)
-    text = skt.expect_error(lambda: SphericalMapping(Input=fewer, ReferenceCount=30).UpdatePipeline())
-    assert "lie on a boundary" in text or "connected components" in text, text
+# ... and a closed one maps, also after its normals are estimated again: the points are
+# the same, so the record still holds (test_cgal_data.py: cow.off, whose spikes the
+# point-set test takes for holes).
+box = SurfelizeMesh(Input=Box(), LatticeSpacing=0.05)
+assert field(skt.fetch(SphericalMapping(Input=box, ReferenceCount=10)), "RMSMappingError") < 0.2
+reestimated = EstimateSurfels(Input=box, NeighborCount=20)
+assert field(skt.fetch(reestimated), "EulerCharacteristic") == 2
+assert field(skt.fetch(reestimated), "SurfelCount") == skt.fetch(box).GetNumberOfPoints()
+assert field(skt.fetch(SphericalMapping(Input=reestimated, ReferenceCount=10)), "RMSMappingError") < 0.2
 # Parameters out of range are refused by name, not clamped (3 references gave a degenerate map).
 text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=3).UpdatePipeline())
 assert "ReferenceCount must be at least 4, got 3" in text, text
