@@ -64,12 +64,25 @@ foreach (test_script IN LISTS surfelkit_python_tests)
   endforeach ()
 endforeach ()
 
-# Benchmarks print one JSON object each; they are programs, never pass/fail tests.
+# Benchmarks print one JSON object each; they are programs, never pass/fail on speed.
+# Their --quick runs are checked for valid JSON only, so that a benchmark that breaks or
+# prints NaN does not go unnoticed (BenchRealMeshGeodesics needs CGAL's ground truth
+# files first: scripts/bench-real-meshes.sh).
 file(GLOB surfelkit_benchmarks CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/*.cpp")
 foreach (bench_source IN LISTS surfelkit_benchmarks)
   get_filename_component(bench_name "${bench_source}" NAME_WE)
   add_executable(${bench_name} "${bench_source}")
   target_link_libraries(${bench_name} PRIVATE SurfelKitCore)
+endforeach ()
+set(surfelkit_quick_benchmarks
+  "BenchGraphGeodesics" "BenchEnergyGeodesics" "BenchRetrieval" "BenchSphericalMapping"
+  "BenchSurfelizer --cgal-data ${CMAKE_BINARY_DIR}/cgal-data/data")
+foreach (bench IN LISTS surfelkit_quick_benchmarks)
+  separate_arguments(bench_args UNIX_COMMAND "${bench}")
+  list(POP_FRONT bench_args bench_name)
+  add_test(NAME "Benchmark.${bench_name}.json"
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check-benchmark-json.sh" $<TARGET_FILE:${bench_name}> --quick ${bench_args})
+  set_tests_properties("Benchmark.${bench_name}.json" PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endforeach ()
 
 # Exact polyhedral geodesics on real meshes (ground truth for BenchRealMeshGeodesics),

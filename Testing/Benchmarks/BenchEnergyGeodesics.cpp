@@ -131,6 +131,7 @@ struct Row
   int Pairs = 0;
   int MlsPairs = 0; // Energy on MLS is 10-100x slower: it scores the first MlsPairs pairs only
   bool AllMethods = true;
+  std::string Note; // what the row's thesis_* figures are of, where the row only stands in for it
 };
 
 struct Scene
@@ -409,10 +410,16 @@ std::string runRow(const Row& row)
     << ", \"noise_percent\": " << row.Perturb.NoiseLevel << ", \"normal_jitter_deg\": " << row.Perturb.NormalJitter
     << ", \"outlier_fraction\": " << row.Perturb.OutlierFraction << ", \"pairs\": " << pairs.size()
     << ", \"eSIG_edges_per_surfel\": " << double(graph.edgeCount()) / view.count;
+  if (!row.Note.empty())
+  {
+    o << ", \"note\": \"" << row.Note << "\"";
+  }
   for (const Method& m : methods)
   {
-    const bool hp = m.Options.Method == GeodesicMethod::HoferPottmann;
-    const bool surfels = !hp && m.Options.Surface == SurfaceModel::Surfels;
+    // The thesis' HP ran on a plane-fit MLS: its figures go beside that baseline only, not
+    // beside HP on this project's sphere-fit operator.
+    const bool hp = m.Options.Method == GeodesicMethod::HoferPottmann && m.Options.Mls.Fit == MlsFit::Plane;
+    const bool surfels = m.Options.Method == GeodesicMethod::Energy && m.Options.Surface == SurfaceModel::Surfels;
     // The thesis has Energy figures for surfels only; its MLS variant has no table.
     o << ",\n      \"" << m.Name << "\": "
       << m.Result.json(hp ? th.HpEG : surfels ? th.EnergyEG : -1, hp ? th.HpEP : surfels ? th.EnergyEP : -1,
@@ -668,6 +675,7 @@ int main(int argc, char* argv[])
     igea.Published.DijkstraSeconds = 0.129;
     igea.AllMethods = false;
     igea.Pairs = quick ? 3 : std::max(1, pairs / 5);
+    igea.Note = "a flat plane, the easy case (no refinement round fires); thesis_s_per_path is of its Igea scan";
     timing.push_back(igea);
     if (!quick)
     {
@@ -678,6 +686,7 @@ int main(int argc, char* argv[])
       dragon.Published.HpSeconds = 19.13;
       dragon.Published.DijkstraSeconds = 0.218;
       dragon.Pairs = std::max(1, pairs / 10);
+      dragon.Note = "a flat plane, the easy case (no refinement round fires); thesis_s_per_path is of its Dragon scan";
       timing.push_back(dragon);
     }
     // Planes are the easy case (no refinement round fires): curved, noisy spheres of the
@@ -689,6 +698,7 @@ int main(int argc, char* argv[])
     curved.Perturb.NormalJitter = 10;
     curved.Perturb.Seed = 11;
     curved.Name = "sphere level 8 (262,146), 100 % noise: curved stand-in for Igea";
+    curved.Note = "thesis_s_per_path is of its Igea scan (134,345 surfels)";
     timing.push_back(curved);
     if (!quick)
     {
@@ -696,6 +706,7 @@ int main(int argc, char* argv[])
       curvedLarge.A = 9;
       curvedLarge.Name = "sphere level 9 (1,048,578), 100 % noise: curved stand-in for Dragon";
       curvedLarge.Published = timing[1].Published;
+      curvedLarge.Note = "thesis_s_per_path is of its Dragon scan (1,279,519 surfels)";
       curvedLarge.Pairs = std::max(1, pairs / 10);
       timing.push_back(curvedLarge);
     }

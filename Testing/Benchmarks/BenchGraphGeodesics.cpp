@@ -89,7 +89,7 @@ std::string performance(const Dataset& d, int repeats, int pairs)
     << ", \"edges_per_surfel\": " << double(graph.edgeCount()) / view.count
     << ", \"components\": " << graph.componentCount() << ", \"one_to_all_s\": " << median(oneToAll)
     << ", \"point_to_point_ms\": " << 1e3 * p2p / pairs << ", \"point_to_point_settled_fraction\": "
-    << settled / pairs / view.count << ", \"peak_bytes_per_surfel_graph_and_distances\": " << bytes / view.count
+    << settled / pairs / view.count << ", \"estimated_peak_bytes_per_surfel_graph_and_distances\": " << bytes / view.count
     << "}";
   return o.str();
 }
@@ -107,7 +107,7 @@ std::string accuracy(const std::string& name, const SurfelSet& s, double thesis,
     return Eigen::Vector3d(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
   };
   double sum2 = 0, maxErr = 0;
-  std::size_t count = 0;
+  std::size_t count = 0, unreachable = 0;
   for (int k = 0; k < sources; ++k)
   {
     const std::uint32_t src = pick(rng);
@@ -119,6 +119,11 @@ std::string accuracy(const std::string& name, const SurfelSet& s, double thesis,
       {
         continue;
       }
+      if (!std::isfinite(d[v]))
+      {
+        ++unreachable; // another eSIG component: counted apart, not as an infinite error
+        continue;
+      }
       const double e = (d[v] - g) / g;
       sum2 += e * e;
       maxErr = std::max(maxErr, std::abs(e));
@@ -127,8 +132,9 @@ std::string accuracy(const std::string& name, const SurfelSet& s, double thesis,
   }
   std::ostringstream o;
   o << "{\"name\": \"" << name << "\", \"surfels\": " << s.size() << ", \"neighbor_count\": " << k
-    << ", \"sources\": " << sources
-    << ", \"rms_relative_error\": " << std::sqrt(sum2 / count) << ", \"max_relative_error\": " << maxErr
+    << ", \"sources\": " << sources << ", \"unreachable_pairs\": " << unreachable
+    << ", \"rms_relative_error\": " << (count ? std::to_string(std::sqrt(sum2 / count)) : std::string("null"))
+    << ", \"max_relative_error\": " << maxErr
     << ", \"thesis_rms\": " << thesis << ", \"edges_per_surfel\": " << double(graph.edgeCount()) / s.size()
     << "}";
   return o.str();

@@ -223,7 +223,8 @@ bool unitSphere = false;             // --unit-sphere: also score against great-
 
 // Pass 1 of --surfelize: the surfels nearest to each vertex pair's two vertices, as
 // `source target sx sy sz tx ty tz` for ExactMeshGeodesics --points.
-void writeSurfelPairs(const SurfelSet& mesh, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
+// Returns how many pairs were left out because both vertices are nearest to one surfel.
+std::size_t writeSurfelPairs(const SurfelSet& mesh, const SurfelSet& surfels, const std::vector<ExactPair>& pairs)
 {
   std::FILE* out = std::fopen(writePoints.c_str(), "w");
   if (!out)
@@ -234,6 +235,7 @@ void writeSurfelPairs(const SurfelSet& mesh, const SurfelSet& surfels, const std
   const double radius = meanRadius(surfels.view());
   double largestOffset = 0;
   int written = 0;
+  std::size_t dropped = 0;
   std::fprintf(out, "source\ttarget\tsx\tsy\tsz\ttx\tty\ttz\n");
   for (const ExactPair& p : pairs)
   {
@@ -247,6 +249,7 @@ void writeSurfelPairs(const SurfelSet& mesh, const SurfelSet& surfels, const std
     }
     if (ends[0] == ends[1])
     {
+      ++dropped;
       continue;
     }
     const float* a = tree.point(ends[0]);
@@ -258,6 +261,7 @@ void writeSurfelPairs(const SurfelSet& mesh, const SurfelSet& surfels, const std
   std::fclose(out);
   std::fprintf(stderr, "  %d surfel pairs written to %s (vertex to nearest surfel centre: at most %.3g mean radii)\n",
     written, writePoints.c_str(), largestOffset);
+  return dropped;
 }
 
 // --write-sphere-mesh: the unit sphere of the synthetic tables (makeSphere's subdivided
@@ -397,7 +401,7 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
     << ", \"noise_averaged\": " << (solver.noiseAveraged() ? "true" : "false") << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
     << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
     << ", \"dijkstra_over_energy_EG\": "
-    << (energy.Sum2 > 0 ? std::sqrt(dijkstra.Sum2 / energy.Sum2) : std::numeric_limits<double>::infinity())
+    << (energy.Sum2 > 0 ? std::to_string(std::sqrt(dijkstra.Sum2 / energy.Sum2)) : std::string("null"))
     << ", \"left_surface_pairs\": " << leftSurface << ", \"shortcut_pairs\": " << shortcuts
     << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
     << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}";
@@ -571,9 +575,10 @@ int main(int argc, char* argv[])
       }
       if (surfelizeMode && !writePoints.empty())
       {
-        writeSurfelPairs(mesh, surfelized.surfels, pairs);
+        const std::size_t dropped = writeSurfelPairs(mesh, surfelized.surfels, pairs);
         rows.push_back("{\"mesh\": \"" + base + "\", \"surfels\": " + std::to_string(set.size()) + ", \"points_file\": \"" +
-          writePoints + "\"}");
+          writePoints + "\", \"pairs_written\": " + std::to_string(pairs.size() - dropped) +
+          ", \"pairs_on_one_surfel_dropped\": " + std::to_string(dropped) + "}");
         continue;
       }
       if (surfelizeMode)

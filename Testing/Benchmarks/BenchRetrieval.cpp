@@ -102,9 +102,11 @@ std::string evaluate(const DescriptorDatabase& db, const std::vector<int>& class
     image = imagePrefix + "-" + label + ".pgm";
     writePgm(image, distanceMatrixImage(matrix, classes));
   }
+  // The pairs run on all threads: the wall time per pair is throughput, not the latency
+  // of one match (one_pair_M256_B16_ms below).
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
-    "\"all_pairs_s\": %.3f, \"pairs\": %zu, \"match_ms_per_pair_wall\": %.3f, \"image\": \"%s\"", wall, pairs,
+    "\"all_pairs_s\": %.3f, \"pairs\": %zu, \"all_pairs_wall_ms_per_pair\": %.3f, \"image\": \"%s\"", wall, pairs,
     1e3 * wall / double(pairs), image.c_str());
   return "{\"config\": \"" + label + "\", \"distance\": \"" + distanceName(distance) + "\", " + scoresJson(s) +
     bentOnly + ", " + buffer + "}";
@@ -245,15 +247,21 @@ int main(int argc, char* argv[])
     GdmOptions o256;
     std::vector<double> descriptorRuns, descriptorCpu;
     GdmDescriptor query;
+    std::size_t graphSurfels = 0, fullGraphSurfels = 0;
     for (int r = 0; r < 3; ++r)
     {
       const double cpu0 = cpuSeconds();
-      descriptorRuns.push_back(seconds([&] { query = computeGeodesicDistanceMatrix(large.view(), o256).Descriptor; }));
+      descriptorRuns.push_back(seconds([&] {
+        GdmResult d = computeGeodesicDistanceMatrix(large.view(), o256);
+        query = std::move(d.Descriptor);
+        graphSurfels = d.SurfelsUsed;
+      }));
       descriptorCpu.push_back(cpuSeconds() - cpu0);
     }
     GdmOptions fullGraph = o256;
     fullGraph.GraphSurfelLimit = 0;
-    const double fullGraphRun = seconds([&] { computeGeodesicDistanceMatrix(large.view(), fullGraph); });
+    const double fullGraphRun =
+      seconds([&] { fullGraphSurfels = computeGeodesicDistanceMatrix(large.view(), fullGraph).SurfelsUsed; });
 
     std::vector<double> pairChi, pairScale;
     for (int r = 0; r < 21; ++r)
@@ -267,8 +275,9 @@ int main(int argc, char* argv[])
       }
     }
 
-    // 1,000 stored descriptors (the collection's, repeated: matching cost does not depend
-    // on the content), written as a database folder and queried with the large model.
+    // 1,000 stored descriptors, written as a database folder and queried with the large
+    // model: the collection's, repeated (stored_distinct in the JSON), so the ranking
+    // matches the same cost matrices many times over.
     const std::size_t stored = quick ? 100 : 1000;
     const std::string folder =
       (std::filesystem::temp_directory_path() / ("surfelkit-bench-db-" + std::to_string(::getpid()))).string();
@@ -309,14 +318,17 @@ int main(int argc, char* argv[])
       std::printf("    %s%s\n", descriptorTimes[k].c_str(), k + 1 < descriptorTimes.size() ? "," : "");
     }
     std::printf("  ],\n  \"bar\": {\n");
-    std::printf("    \"descriptor_M256_large_model\": {\"surfels\": %zu, \"median_s\": %.3f, \"median_cpu_s\": %.3f, "
-                "\"full_graph_s\": %.3f},\n",
-      large.size(), median(descriptorRuns), median(descriptorCpu), fullGraphRun);
+    // The default thins the graph (GraphSurfelLimit): the median is for that graph, the
+    // one full-graph run for every surfel.
+    std::printf("    \"descriptor_M256_large_model\": {\"surfels\": %zu, \"graph_surfels\": %zu, \"median_s\": %.3f, "
+                "\"median_cpu_s\": %.3f, \"full_graph_surfels\": %zu, \"full_graph_s\": %.3f},\n",
+      large.size(), graphSurfels, median(descriptorRuns), median(descriptorCpu), fullGraphSurfels, fullGraphRun);
     std::printf("    \"one_pair_M256_B16_ms\": {\"ChiSquare\": %.3f, \"ScaleSearch\": %.3f},\n", 1e3 * median(pairChi),
       1e3 * median(pairScale));
-    std::printf("    \"query_against_stored\": {\"stored\": %zu, \"load_s\": %.3f, \"rank_s\": %.3f, "
-                "\"describe_query_s\": %.3f, \"total_s\": %.3f},\n",
-      stored, load, rank, median(descriptorRuns), load + rank + median(descriptorRuns));
+    std::printf("    \"query_against_stored\": {\"stored\": %zu, \"stored_distinct\": %zu, \"load_s\": %.3f, "
+                "\"rank_s\": %.3f, \"describe_query_s\": %.3f, \"total_s\": %.3f},\n",
+      stored, std::min(stored, db256.Descriptors.size()), load, rank, median(descriptorRuns),
+      load + rank + median(descriptorRuns));
     std::printf("    \"all_queries_over_collection_s\": %.3f\n  }\n}\n", allQueries);
   }
   catch (const std::exception& e)

@@ -583,7 +583,9 @@ int main(int argc, char* argv[])
     }
     return s;
   };
-  std::printf("{\"benchmark\": \"spherical_mapping\", \"seed\": %llu, \"error_samples\": %d,\n  \"models\": [%s],\n"
+  std::printf("{\"benchmark\": \"spherical_mapping\", \"seed\": %llu, \"error_samples\": %d,\n"
+              "  \"notes\": \"rms_mapping_error is eq. 3.3 against the eSIG's shortest-path distances (the ones both methods "
+              "fit), not exact geodesics\",\n  \"models\": [%s],\n"
               "  \"skipped\": [%s],\n  \"timing\": [%s]}\n",
     (unsigned long long)Seed, ErrorSamples, list(rows).c_str(), list(skipped).c_str(), list(timing).c_str());
   return 0;

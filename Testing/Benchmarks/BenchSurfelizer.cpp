@@ -272,10 +272,11 @@ int main(int argc, char* argv[])
     const Timing t = timed(repeats, [&] { direct = surfelize(meshView(mesh), spacing); });
     std::printf("  \"thesis_like\": {\"name\": \"%s\", \"load_average\": %.2f, \"target\": %zu, "
                 "\"surfels\": %zu, \"search_seconds\": %.4f, \"search_cpu_seconds\": %.4f, \"lattice_spacing\": %.4g, "
-                "\"seconds\": %.4f, \"cpu_seconds\": %.4f, \"surfels_per_second\": %.0f, \"thesis_surfels\": 283604, "
-                "\"thesis_seconds\": 2.18},\n",
+                "\"seconds\": %.4f, \"cpu_seconds\": %.4f, \"surfels_per_second\": %.0f%s},\n",
       thesisMesh.c_str(), loadBefore, options.TargetCount, direct.surfels.size(), search.wall, search.cpu,
-      spacing.LatticeSpacing, t.wall, t.cpu, direct.surfels.size() / t.wall);
+      spacing.LatticeSpacing, t.wall, t.cpu, direct.surfels.size() / t.wall,
+      // The thesis' figures are for its Bunny: beside bunny00 only (--quick runs another mesh).
+      thesisMesh == "bunny00" ? ", \"thesis_surfels\": 283604, \"thesis_seconds\": 2.18" : "");
     std::fflush(stdout);
   }
   // Throughput on a large output: the largest mesh at a fine lattice.
