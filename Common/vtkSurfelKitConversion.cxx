@@ -17,6 +17,8 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cstdint>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 namespace
@@ -261,9 +263,19 @@ void vtkSurfelKitConversion::AddVertexCells(vtkPolyData* output)
   output->SetVerts(verts);
 }
 
+std::string vtkSurfelKitConversion::ErrorText(const std::exception& error)
+{
+  if (dynamic_cast<const std::bad_alloc*>(&error) || dynamic_cast<const std::length_error*>(&error))
+  {
+    return std::string("not enough memory for this input with these settings (") + error.what() +
+      "): a smaller input, count or resolution needs less";
+  }
+  return error.what();
+}
+
 std::string vtkSurfelKitConversion::ErrorText(const char* filterName, const std::exception& error)
 {
-  const std::string text = error.what();
+  const std::string text = ErrorText(error);
   return text.rfind(filterName, 0) == 0 ? text : std::string(filterName) + ": " + text;
 }
 

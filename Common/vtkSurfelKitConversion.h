@@ -76,8 +76,13 @@ public:
   /// One vertex cell per point, so that a point set renders.
   static void AddVertexCells(vtkPolyData* output);
 
-  /// A Core error as the filter reports it: prefixed with the filter's name unless
-  /// Core's input checks already named it.
+  /// What an algorithm reports for an exception from Core or the conversion, so that
+  /// none escapes into ParaView (which aborts on it): a Core error's own words, or for
+  /// an allocation that failed (std::bad_alloc, std::length_error) that the input and
+  /// settings need more memory than there is.
+  static std::string ErrorText(const std::exception& error);
+
+  /// The same, prefixed with the filter's name unless Core's input checks already named it.
   static std::string ErrorText(const char* filterName, const std::exception& error);
 
   /// Throws surfelkit::Error "property must be 0 (a), 1 (b) or 2 (c), got v" unless

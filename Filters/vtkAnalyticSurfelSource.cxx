@@ -22,20 +22,20 @@ int vtkAnalyticSurfelSource::RequestData(vtkInformation*, vtkInformationVector**
   perturbation.NormalJitter = this->NormalJitter;
   perturbation.OutlierFraction = this->OutlierFraction;
   perturbation.Seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed));
-  surfelkit::SurfelSet surfels;
   try
   {
+    surfelkit::SurfelSet surfels;
     this->Generate(perturbation, surfels);
+    // The generating triangulation stays in Core: the output is a surfel set of vertex cells.
+    surfels.faceOffsets.clear();
+    surfels.faceIndices.clear();
+    output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(surfels));
   }
-  catch (const surfelkit::Error& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(e));
     return 0;
   }
-  // The generating triangulation stays in Core: the output is a surfel set of vertex cells.
-  surfels.faceOffsets.clear();
-  surfels.faceIndices.clear();
-  output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(surfels));
   this->UpdateProgress(1.0);
   return 1;
 }

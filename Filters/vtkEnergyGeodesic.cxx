@@ -271,7 +271,7 @@ int vtkEnergyGeodesic::RequestData(
     output->GetCellData()->AddArray(endIds);
     initial.fill(initialOutput);
   }
-  catch (const surfelkit::Error& error)
+  catch (const std::exception& error)
   {
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;

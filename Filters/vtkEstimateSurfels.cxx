@@ -49,9 +49,9 @@ int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inpu
     surfels =
       surfelkit::estimateSurfels(borrowed.View, options, [this](double f) { this->UpdateProgress(f); }, &measured);
   }
-  catch (const surfelkit::Error& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(e));
     return 0;
   }
   if (!measured.Warning.empty())

@@ -174,7 +174,7 @@ int vtkGDMDissimilarity::RequestData(
     }
     output->GetFieldData()->AddArray(dissimilarity);
   }
-  catch (const surfelkit::Error& error)
+  catch (const std::exception& error)
   {
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;

@@ -153,7 +153,7 @@ int vtkGeodesicDistanceMatrix::RequestData(
       surfelkit::writeGdmDescriptor(this->DescriptorFileName, result.Descriptor);
     }
   }
-  catch (const surfelkit::Error& error)
+  catch (const std::exception& error)
   {
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     this->FailedAt = now;

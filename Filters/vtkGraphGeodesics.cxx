@@ -218,7 +218,7 @@ int vtkGraphGeodesics::RequestData(
       pathOutput->GetFieldData()->AddArray(length);
     }
   }
-  catch (const surfelkit::Error& error)
+  catch (const std::exception& error)
   {
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;

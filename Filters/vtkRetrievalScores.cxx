@@ -197,7 +197,7 @@ int vtkRetrievalScores::RequestData(
     }
     image->GetFieldData()->AddArray(order);
   }
-  catch (const surfelkit::Error& error)
+  catch (const std::exception& error)
   {
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;

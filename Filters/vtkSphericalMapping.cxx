@@ -141,7 +141,7 @@ int vtkSphericalMapping::RequestData(
     result = surfelkit::sphericalMapping(
       surfels.View, options, [this](double f) { this->UpdateProgress(0.98 * f); }, faces.FaceCount ? &faces : nullptr);
   }
-  catch (const surfelkit::Error& error)
+  catch (const std::exception& error)
   {
     // Core's messages name the filter; the conversion's do not.
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));

@@ -90,9 +90,9 @@ int vtkSurfelGraph::RequestData(vtkInformation*, vtkInformationVector** inputVec
       vtkWarningMacro(<< orientation);
     }
   }
-  catch (const surfelkit::Error& error)
+  catch (const std::exception& error)
   {
-    vtkErrorMacro(<< error.what());
+    vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(error));
     return 0;
   }
   this->UpdateProgress(1.0);

@@ -127,9 +127,9 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
     view.faceColors = faceColors.empty() ? nullptr : faceColors.data();
     result = surfelkit::surfelize(view, options, [this](double f) { this->UpdateProgress(f); });
   }
-  catch (const surfelkit::Error& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(e));
     return 0;
   }
   if (options.UseTargetCount &&

@@ -39,7 +39,7 @@ int vtkSurfelFileReader::RequestData(
   catch (const std::exception& error)
   {
     // surfelkit::Error for bad files; std::bad_alloc for files too large for memory.
-    vtkErrorMacro(<< error.what());
+    vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(error));
     return 0;
   }
   return 1;

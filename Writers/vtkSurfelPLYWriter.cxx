@@ -70,7 +70,7 @@ void vtkSurfelPLYWriter::WriteData()
   }
   catch (const std::exception& error)
   {
-    vtkErrorMacro(<< error.what());
+    vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(error));
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
   }
 }

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -78,10 +80,10 @@ void checkPerturbation(const SurfacePerturbation& p, const char* who)
       std::string(who) + ": NormalJitter must be between 0 and 180 degrees, got " +
       std::to_string(p.NormalJitter) + ".");
   }
-  if (!(p.OutlierFraction >= 0.0) || !std::isfinite(p.OutlierFraction))
+  if (!(p.OutlierFraction >= 0.0 && p.OutlierFraction <= 10.0))
   {
     throw Error(
-      std::string(who) + ": OutlierFraction must be a non-negative fraction, got " +
+      std::string(who) + ": OutlierFraction must be between 0 and 10 (outliers per sample), got " +
       std::to_string(p.OutlierFraction) + ".");
   }
 }
@@ -159,11 +161,48 @@ void applyPerturbation(SurfelSet& s, const SurfacePerturbation& p)
   }
 }
 
-void finish(SurfelSet& s, const std::vector<std::uint32_t>& triangles, const SurfacePerturbation& p)
+// Sizes and noise levels are only checked to be finite, so the set made from them must
+// still be one every algorithm accepts (common/Validate.h): a size of 1e39 gave infinite
+// single-precision coordinates, one of 1e-50 radii of 0, and both went out silently.
+void requireRepresentable(const SurfelSet& s, const char* who)
+{
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i < s.size(); ++i)
+  {
+    const Vec3 p(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
+    const float r = s.radii.empty() ? 1.f : s.radii[i];
+    if (!p.allFinite() || !std::isfinite(r) || !(r > 0.f))
+    {
+      throw Error(std::string(who) + ": the size or NoiseLevel puts surfel " + std::to_string(i) +
+        " beyond single precision (a coordinate or radius " + (p.allFinite() && std::isfinite(r) ? "of 0" : "not finite") +
+        "); choose a size between about 1e-12 and 1e15.");
+    }
+    box.extend(p);
+  }
+  const double diagonal = s.size() > 1 ? box.diagonal().norm() : 0.0;
+  if (diagonal > 1e18 || (s.size() > 1 && diagonal < 1e-15))
+  {
+    throw Error(std::string(who) + ": the size or NoiseLevel gives the surfels a bounding-box diagonal of " +
+      std::to_string(diagonal) + ", outside the 1e-15 .. 1e18 the algorithms handle in single precision.");
+  }
+}
+
+// Surfel ids and the triangles' corners are 32-bit.
+void requireCount(std::uint64_t surfels, const char* who)
+{
+  if (surfels > std::numeric_limits<std::uint32_t>::max())
+  {
+    throw Error(std::string(who) + ": the resolution asks for " + std::to_string(surfels) +
+      " surfels, more than the 4,294,967,295 that 32-bit ids can name.");
+  }
+}
+
+void finish(SurfelSet& s, const std::vector<std::uint32_t>& triangles, const SurfacePerturbation& p, const char* who)
 {
   radiiFromTriangles(s, triangles);
   storeTriangles(s, triangles);
   applyPerturbation(s, p);
+  requireRepresentable(s, who);
 }
 
 void checkSamples(int samples, const char* who)
@@ -303,7 +342,7 @@ SurfelSet makeSphere(int level, double radius, const SurfacePerturbation& pertur
       s.normals[3 * v + c] = static_cast<float>(vertices[v][c]);
     }
   }
-  finish(s, faces, perturb);
+  finish(s, faces, perturb, who);
   return s;
 }
 
@@ -378,6 +417,7 @@ SurfelSet makePlane(int nx, int ny, double size, const SurfacePerturbation& pert
   }
   requirePositive(size, who, "the size");
   checkPerturbation(perturb, who);
+  requireCount(static_cast<std::uint64_t>(nx) * std::uint64_t(ny), who);
 
   const double h = size / (std::max(nx, ny) - 1);
   const double x0 = -0.5 * h * (nx - 1), y0 = -0.5 * h * (ny - 1);
@@ -408,7 +448,7 @@ SurfelSet makePlane(int nx, int ny, double size, const SurfacePerturbation& pert
       triangles.insert(triangles.end(), { a, b, c, a, c, d });
     }
   }
-  finish(s, triangles, perturb);
+  finish(s, triangles, perturb, who);
   return s;
 }
 
@@ -423,6 +463,7 @@ SurfelSet makeCylinder(int nAround, int nAlong, double diameter, double height, 
   requirePositive(diameter, who, "the diameter");
   requirePositive(height, who, "the height");
   checkPerturbation(perturb, who);
+  requireCount(static_cast<std::uint64_t>(nAround) * std::uint64_t(nAlong), who);
 
   const double r = 0.5 * diameter;
   SurfelSet s;
@@ -457,7 +498,7 @@ SurfelSet makeCylinder(int nAround, int nAlong, double diameter, double height, 
       triangles.insert(triangles.end(), { a, b, c, a, c, d });
     }
   }
-  finish(s, triangles, perturb);
+  finish(s, triangles, perturb, who);
   return s;
 }
 
