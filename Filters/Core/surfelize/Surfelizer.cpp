@@ -1811,7 +1811,11 @@ void run(const Setup& s, double h, Sink& out, const std::function<void(double)>&
   // 16. Each batch waits for its last chunk, so no more than that.
   const std::size_t batches = std::min<std::size_t>(
     16, std::max<std::size_t>({ 1, T / 262144, static_cast<std::size_t>(latticeExpected / 65536.0) }));
-  const std::size_t perChunk = static_cast<std::size_t>(latticeExpected * TriangleGrain / double(T)) + 16;
+  // A chunk holds at most a grain of its batch's triangles: on a mesh of fewer triangles
+  // than a grain, the whole expected count (cube.off's 12 at 1e8 surfels asked 21 times
+  // that of every chunk, 66 GB, and failed).
+  const std::size_t chunkTriangles = std::min(TriangleGrain, std::max<std::size_t>(1, (T + batches - 1) / batches));
+  const std::size_t perChunk = static_cast<std::size_t>(latticeExpected * double(chunkTriangles) / double(T)) + 16;
   for (std::size_t b = 0; b < batches; ++b)
   {
     emitInOrder(T * b / batches, T * (b + 1) / batches, TriangleGrain, perChunk, out, local, [&](std::size_t t,
