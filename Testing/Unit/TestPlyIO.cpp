@@ -478,6 +478,10 @@ TEST(PlyIO, AsciiBodyErrorsNameTheLine)
   expectError([&] { parsePly(text + "3 0 -1 2\n", "neg.ply"); }, { "line 14", "vertex index -1", "out of range" });
   expectError([&] { parsePly(text + "2 0 1\n", "short.ply"); }, { "line 14", "at least 3" });
   expectError([&] { parsePly(text + "3 0 1.5 2\n", "frac.ply"); }, { "line 14", "vertex index 1.5" });
+  // A count no count type holds (ascii values are not held to their type): the cast to
+  // a 64-bit count was undefined for 1e19 and gave -9223372036854775808 for 1e300.
+  expectError([&] { parsePly(text + "1e19 0 1 2\n", "huge.ply"); }, { "line 14", "invalid list length 1e+19" });
+  expectError([&] { parsePly(text + "1e300 0 1 2\n", "huge.ply"); }, { "line 14", "invalid list length 1.0000000000000001e+300" });
 }
 
 TEST(PlyIO, BinaryBodyErrorsNameTheByteOffset)

@@ -38,8 +38,7 @@ TEST(PwnIO, LeadingCountLine)
   const SurfelSet s = parsePwn("2\n1 2 3 0 0 1\n4 5 6 0 1 0\n", "c.xyz");
   EXPECT_EQ(s.points, (std::vector<float>{ 1, 2, 3, 4, 5, 6 }));
   EXPECT_EQ(s.normals, (std::vector<float>{ 0, 0, 1, 0, 1, 0 }));
-  EXPECT_EQ(parsePwn("0\n", "empty.xyz").size(), 0u);
-  EXPECT_EQ(parsePwn("", "empty.xyz").size(), 0u);
+  EXPECT_EQ(parsePwn("0\n", "empty.xyz").size(), 0u); // said so: no points (a file without lines is refused below)
 }
 
 TEST(PwnIO, NaNIsReadForTheFiltersToReject)
@@ -64,6 +63,9 @@ TEST(PwnIO, ErrorsNameTheLine)
   expectError([] { parsePwn("1 2 3\n1 2\n", "t.xyz"); }, { "line 2", "2 values" });
   expectError([] { parsePwn("1 2 3\n\n1 2 x\n", "t.xyz"); }, { "line 3", "point 1", "'x'" });
   expectError([] { parsePwn("1 2 3\n1 2 3\n5\n", "t.xyz"); }, { "line 3", "1 values" });
+  // As the OFF and PLY readers say (an empty file read as 0 points before).
+  expectError([] { parsePwn("", "e.xyz"); }, { "e.xyz", "empty file" });
+  expectError([] { parsePwn("# only a comment\n\n", "e.xyz"); }, { "e.xyz", "empty file" });
 }
 
 TEST(PwnIO, FilesOnDisk)

@@ -245,6 +245,15 @@ TEST(GdmDescriptorFile, RoundTripIsExactAndCorruptionIsNamed)
   iotest::expectError([&] { readGdmDescriptor(iotest::scratchFile("short.gdm", bytes.substr(0, 40))); },
     { "short.gdm", "truncated" });
   iotest::expectError([&] { readGdmDescriptor(iotest::scratchFile("bad.gdm", "hello")); }, { "bad.gdm", "header" });
+  // Counts whose product wraps in 64 bits times 4 (2^31 x 2^31 x 4 = 2^64) once matched a
+  // header-only file and threw std::length_error on the resize.
+  std::string wrapped = bytes.substr(0, 32);
+  for (const int at : { 16, 20 })
+  {
+    wrapped.replace(at, 4, std::string("\0\0\0\x80", 4)); // 2^31, little-endian
+  }
+  iotest::expectError([&] { readGdmDescriptor(iotest::scratchFile("wrapped.gdm", wrapped)); },
+    { "wrapped.gdm", "truncated or corrupt", "2147483648 x 2147483648" });
   d.Histograms.pop_back();
   iotest::expectError([&] { writeGdmDescriptor(iotest::scratch("never.gdm"), d); }, { "expected M x B = 6" });
 }

@@ -523,8 +523,10 @@ std::string formatNumber(double value)
 template <class Body>
 std::int64_t readCount(Body& body, const Property& property, const Context& context)
 {
+  // Ascii values are not held to their declared type: 1e19 for a uchar count would
+  // overflow the cast below. No count type holds more than 2^32 - 1.
   const double count = body.read(property.countType, context);
-  if (!(count >= 0) || count != std::floor(count))
+  if (!(count >= 0 && count <= 4294967295.0) || count != std::floor(count))
   {
     body.failAtValue("invalid list length " + formatNumber(count) + " in " + context.describe());
   }

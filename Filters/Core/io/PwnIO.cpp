@@ -61,6 +61,10 @@ SurfelSet parsePwn(std::string_view content, const std::string& name)
     throw Error(name + ", line " + std::to_string(announcedAt) + ": the count line announces " +
       std::to_string(announced) + " points, the file has " + std::to_string(out.size()));
   }
+  if (first)
+  {
+    throw Error(name + ": empty file, expected lines of 'x y z [nx ny nz]'");
+  }
   return out;
 }
 

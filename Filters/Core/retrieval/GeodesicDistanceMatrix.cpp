@@ -365,15 +365,19 @@ GdmDescriptor readGdmDescriptor(const std::string& path)
   }
   std::size_t at = sizeof(Magic) - 1;
   GdmDescriptor d;
-  d.ReferenceCount = static_cast<int>(getLittleEndian<std::uint32_t>(bytes, at));
-  d.BinCount = static_cast<int>(getLittleEndian<std::uint32_t>(bytes, at));
+  // In 64 bits, so that corrupt counts cannot wrap the expected size round to the real one.
+  const std::uint64_t m = getLittleEndian<std::uint32_t>(bytes, at), b = getLittleEndian<std::uint32_t>(bytes, at);
   d.HistogramRange = getLittleEndian<double>(bytes, at);
-  const std::size_t values = std::size_t(d.ReferenceCount) * std::size_t(d.BinCount);
-  if (bytes.size() != header + 4 * values)
+  const std::uint64_t values = m * b;
+  if (m > std::uint64_t(std::numeric_limits<int>::max()) || b > std::uint64_t(std::numeric_limits<int>::max()) ||
+    bytes.size() - header != 4 * values)
   {
-    throw Error(path + ": truncated or corrupt GDM descriptor (" + std::to_string(bytes.size()) + " bytes, expected " +
+    throw Error(path + ": truncated or corrupt GDM descriptor (" + std::to_string(bytes.size()) + " bytes for " +
+      std::to_string(m) + " x " + std::to_string(b) + " histogram values, which take " +
       std::to_string(header + 4 * values) + ").");
   }
+  d.ReferenceCount = static_cast<int>(m);
+  d.BinCount = static_cast<int>(b);
   d.Histograms.resize(values);
   for (float& v : d.Histograms)
   {
