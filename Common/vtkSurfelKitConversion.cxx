@@ -16,6 +16,7 @@
 #include <vtkTriangleStrip.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <cmath>
 #include <cstdint>
 #include <new>
 #include <stdexcept>
@@ -56,7 +57,15 @@ const float* FloatStorage(vtkDataArray* array, const char* name, int components,
   {
     for (int c = 0; c < components; ++c)
     {
-      copy[i * components + c] = static_cast<float>(array->GetComponent(i, c));
+      const double value = array->GetComponent(i, c);
+      copy[i * components + c] = static_cast<float>(value);
+      if (std::isfinite(value) && !std::isfinite(copy[i * components + c]))
+      {
+        // Infinity in the data stays for the checks to name; a finite value must not
+        // silently become one.
+        throw surfelkit::Error(std::string("the '") + name + "' array holds " + std::to_string(value) + " at point " +
+          std::to_string(i) + ", beyond single precision (+-3.4e38), which SurfelKit works in");
+      }
     }
   }
   return copy.data();

@@ -6,12 +6,15 @@
 #include "common/Error.h"
 #include "io/PlyIO.h"
 
+#include <vtkDataArray.h>
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <exception>
+#include <string>
 
 vtkStandardNewMacro(vtkSurfelPLYWriter);
 
@@ -59,6 +62,21 @@ void vtkSurfelPLYWriter::WriteData()
                   << this->FileType << ": nothing written to " << this->FileName);
     this->SetErrorCode(vtkErrorCode::UserError);
     return;
+  }
+  // The conversion leaves an array of another shape out, and the file would go without
+  // it unsaid (the filters refuse such input too).
+  vtkPointData* pd = input->GetPointData();
+  for (vtkDataArray* array : { pd->GetArray("Normals"), pd->GetNormals(), pd->GetArray("Radius") })
+  {
+    const int components = array && std::string(array->GetName() ? array->GetName() : "") == "Radius" ? 1 : 3;
+    if (array && array->GetNumberOfComponents() != components)
+    {
+      vtkErrorMacro(<< "The '" << (array->GetName() ? array->GetName() : "normals") << "' array has "
+                    << array->GetNumberOfComponents() << " components, not " << components
+                    << ": nothing written to " << this->FileName);
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return;
+    }
   }
   try
   {

@@ -189,4 +189,39 @@ expect_in("FileType must be 1 (ASCII) or 2 (binary), got 3", text, "writer FileT
 if os.path.exists(bad_type):
     raise AssertionError("the writer wrote a file with a bad FileType")
 
+# What the file could not hold is refused, not dropped or changed: a Normals array of 2
+# components, a double coordinate beyond single precision.
+from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
+
+
+def producer(points, normal_components=None):
+    data = vtkPolyData()
+    p = vtkPoints()
+    p.SetDataTypeToDouble()
+    for xyz in points:
+        p.InsertNextPoint(*xyz)
+    data.SetPoints(p)
+    if normal_components:
+        n = vtkFloatArray()
+        n.SetName("Normals")
+        n.SetNumberOfComponents(normal_components)
+        for _ in points:
+            n.InsertNextTuple([0.0] * normal_components)
+        data.GetPointData().AddArray(n)
+    source = TrivialProducer()
+    source.GetClientSideObject().SetOutput(data)
+    return source
+
+
+flat = os.path.join(OUT, "flat-normals.ply")
+text = skt.expect_error(lambda: SurfelPLYWriter(Input=producer([(0, 0, 0), (1, 0, 0)], 2), FileName=flat).UpdatePipeline())
+expect_in("'Normals' array has 2 components, not 3", text, "writer, 2-component normals")
+far = os.path.join(OUT, "far.ply")
+text = skt.expect_error(lambda: SurfelPLYWriter(Input=producer([(0, 0, 0), (1e300, 0, 0)]), FileName=far).UpdatePipeline())
+expect_in("beyond single precision", text, "writer, coordinate beyond float")
+for path in (flat, far):
+    if os.path.exists(path):
+        raise AssertionError("the writer left %s" % path)
+
 print("test_io: all checks passed")

@@ -556,6 +556,11 @@ TEST(PlyIO, WriterRejectsInconsistentArraysAndKeepsTheOldFile)
   badOffsets.faceOffsets = { 0, 3 };
   badOffsets.faceIndices = { 0, 1 };
   expectError([&] { writePly(path, badOffsets); }, { "face offsets" });
+  // A file the reader would refuse is not written (it needs 3 corners a face).
+  SurfelSet edge = awkwardSurfels(false, false, false);
+  edge.faceOffsets = { 0, 2 };
+  edge.faceIndices = { 0, 1 };
+  expectError([&] { writePly(path, edge); }, { "face 0 has 2 vertices", "at least 3" });
 
   EXPECT_EQ(readBytes(path), before);
   EXPECT_EQ(iotest::temporaryFilesBeside(path), 0);

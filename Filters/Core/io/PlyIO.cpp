@@ -925,6 +925,11 @@ void writePly(const std::string& path, const SurfelSet& s, PlyFormat format)
     {
       const std::int64_t begin = s.faceOffsets[f], end = s.faceOffsets[f + 1];
       const std::int64_t count = end - begin;
+      if (count < 3)
+      {
+        throw Error("cannot write '" + path + "': face " + std::to_string(f) + " has " + std::to_string(count) +
+          " vertices, and a face needs at least 3 (as the reader requires)");
+      }
       if (ascii)
       {
         chunk += std::to_string(count);
