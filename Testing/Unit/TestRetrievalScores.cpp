@@ -127,6 +127,11 @@ TEST(RetrievalScores, SmallClassesAreSkippedButStillRanked)
   std::vector<double> bad = sixObjects();
   bad[1] = std::nan("");
   iotest::expectError([&] { evaluateRetrieval(bad, SixClasses); }, { "NaN" });
+  bad[1] = -0.5;
+  iotest::expectError([&] { evaluateRetrieval(bad, SixClasses); }, { "negative entry (-0.5" });
+  RetrievalOptions steps;
+  steps.RecallSteps = 10001;
+  iotest::expectError([&] { evaluateRetrieval(sixObjects(), SixClasses, steps); }, { "at most 10000, got 10001" });
 }
 
 TEST(RetrievalScores, SelfIsExcludedEvenWhenOthersAreAtZero)

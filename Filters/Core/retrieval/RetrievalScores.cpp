@@ -27,6 +27,12 @@ std::size_t checkedSize(const std::vector<double>& distances, const std::vector<
     {
       throw Error("retrieval scores: the distance matrix has a NaN or infinite entry.");
     }
+    if (d < 0)
+    {
+      // A negated matrix (similarities for distances) would rank every list backwards.
+      throw Error("retrieval scores: the distance matrix has a negative entry (" + std::to_string(d) +
+        "); distances are at least 0 (a similarity matrix is not a distance matrix).");
+    }
   }
   return n;
 }
@@ -125,6 +131,11 @@ RetrievalScores evaluateRetrieval(
   if (options.RecallSteps < 1 || options.EMeasureDepth < 1 || options.MinOtherMembers < 1)
   {
     throw Error("retrieval scores: RecallSteps, EMeasureDepth and MinOtherMembers must be at least 1.");
+  }
+  if (options.RecallSteps > 10000)
+  {
+    // Each step scans every query's ranking: 1e8 steps on 9 models took 78 s.
+    throw Error("retrieval scores: RecallSteps must be at most 10000, got " + std::to_string(options.RecallSteps) + ".");
   }
   std::map<int, int> classSize;
   for (int c : classOf)
