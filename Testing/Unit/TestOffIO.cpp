@@ -107,6 +107,10 @@ TEST(OffIO, ErrorsNameTheLine)
   expectError([] { parseOff("OFF BINARY\n", "e.off"); }, { "line 1", "binary OFF" });
   expectError([] { parseOff("nOFF\n4\n", "e.off"); }, { "line 1", "nOFF" });
   expectError([] { parseOff("XOFF\n1 0 0\n0 0 0\n", "e.off"); }, { "line 1", "unknown OFF variant 'XOFF'" });
+  // A finite value that single precision cannot hold is refused, not read as infinity.
+  expectError([] { parseOff("OFF\n3 1 0\n0 0 0\n1e39 0 0\n0 1 0\n3 0 1 2\n", "far.off"); },
+    { "line 4", "vertex 1", "1e+39 is beyond single precision" });
+  expectError([] { parseOff("NOFF\n1 0 0\n0 0 0 0 -1e300 0\n", "far.off"); }, { "line 3", "normal", "-1e+300" });
 
   const std::string head = "OFF\n# comment\n3 1 0\n";
   expectError([&] { parseOff(head + "0 0 0\n1 0 0\n", "cut.off"); },

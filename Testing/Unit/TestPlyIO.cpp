@@ -481,6 +481,11 @@ TEST(PlyIO, AsciiBodyErrorsNameTheLine)
   // A count no count type holds (ascii values are not held to their type): the cast to
   // a 64-bit count was undefined for 1e19 and gave -9223372036854775808 for 1e300.
   expectError([&] { parsePly(text + "1e19 0 1 2\n", "huge.ply"); }, { "line 14", "invalid list length 1e+19" });
+  // A finite coordinate that single precision cannot hold is refused, not read as
+  // infinity (nan and inf in the file are read: NaNCoordinatesAreReadForTheFiltersToReject).
+  std::string far = text + "3 0 1 2\n";
+  far.replace(far.find("\n1 0 0\n"), 7, "\n1e39 0 0\n");
+  expectError([&] { parsePly(far, "far.ply"); }, { "line 11", "vertex 1 of 3", "property 'x'", "e+38 is beyond single precision" });
   expectError([&] { parsePly(text + "1e300 0 1 2\n", "huge.ply"); }, { "line 14", "invalid list length 1.0000000000000001e+300" });
 }
 

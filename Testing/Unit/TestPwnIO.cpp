@@ -65,6 +65,8 @@ TEST(PwnIO, ErrorsNameTheLine)
   expectError([] { parsePwn("1 2 3\n1 2 3\n5\n", "t.xyz"); }, { "line 3", "1 values" });
   // As the OFF and PLY readers say (an empty file read as 0 points before).
   expectError([] { parsePwn("", "e.xyz"); }, { "e.xyz", "empty file" });
+  // A finite value that single precision cannot hold is refused, not read as infinity.
+  expectError([] { parsePwn("0 0 0\n1e39 0 0\n", "far.xyz"); }, { "line 2", "point 1", "1e39 is beyond single precision" });
   expectError([] { parsePwn("# only a comment\n\n", "e.xyz"); }, { "e.xyz", "empty file" });
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 namespace surfelkit
@@ -60,6 +61,19 @@ double number(const TextLines& lines, std::string_view token, const std::string&
     lines.fail("expected a number for " + what + ", got '" + std::string(token) + "'");
   }
   return value;
+}
+
+// A value stored in single precision (see toSingle).
+float single(const TextLines& lines, double value, const std::string& what)
+{
+  float stored;
+  if (!toSingle(value, stored))
+  {
+    std::ostringstream text;
+    text << value;
+    lines.fail(what + ": " + text.str() + " is beyond single precision (+-3.4e38)");
+  }
+  return stored;
 }
 } // namespace
 
@@ -153,14 +167,14 @@ SurfelSet parseOff(std::string_view content, const std::string& name)
     }
     for (int c = 0; c < 3; ++c)
     {
-      out.points.push_back(static_cast<float>(xyzw[c] / xyzw[3]));
+      out.points.push_back(single(lines, xyzw[c] / xyzw[3], what));
     }
     std::size_t next = coordinates;
     if (variant.normals)
     {
       for (int c = 0; c < 3; ++c)
       {
-        out.normals.push_back(static_cast<float>(number(lines, tokens[next++], what + " normal")));
+        out.normals.push_back(single(lines, number(lines, tokens[next++], what + " normal"), what + " normal"));
       }
     }
     if (variant.colors)

@@ -650,28 +650,36 @@ void readBody(Body& body, const Header& header, std::size_t remainingBytes, Surf
         {
           continue;
         }
+        const auto single = [&] {
+          float stored;
+          if (!toSingle(value, stored))
+          {
+            body.failAtValue(context.describe() + ": " + formatNumber(value) + " is beyond single precision (+-3.4e38)");
+          }
+          return stored;
+        };
         switch (role)
         {
           case Role::X:
-            point[0] = static_cast<float>(value);
+            point[0] = single();
             break;
           case Role::Y:
-            point[1] = static_cast<float>(value);
+            point[1] = single();
             break;
           case Role::Z:
-            point[2] = static_cast<float>(value);
+            point[2] = single();
             break;
           case Role::NX:
-            normal[0] = static_cast<float>(value);
+            normal[0] = single();
             break;
           case Role::NY:
-            normal[1] = static_cast<float>(value);
+            normal[1] = single();
             break;
           case Role::NZ:
-            normal[2] = static_cast<float>(value);
+            normal[2] = single();
             break;
           case Role::Radius:
-            radius = static_cast<float>(value);
+            radius = single();
             break;
           case Role::Red:
             color[0] = toColor(value, property.type);

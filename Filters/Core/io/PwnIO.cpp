@@ -53,7 +53,12 @@ SurfelSet parsePwn(std::string_view content, const std::string& name)
       {
         lines.fail(what + ": expected a number, got '" + std::string(tokens[c]) + "'");
       }
-      (c < 3 ? out.points : out.normals).push_back(static_cast<float>(value));
+      float stored;
+      if (!toSingle(value, stored))
+      {
+        lines.fail(what + ": " + std::string(tokens[c]) + " is beyond single precision (+-3.4e38)");
+      }
+      (c < 3 ? out.points : out.normals).push_back(stored);
     }
   }
   if (announced >= 0 && static_cast<long long>(out.size()) != announced)

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -147,6 +148,12 @@ bool parseNumber(std::string_view token, double& value)
   const char* end = token.data() + token.size();
   const auto result = std::from_chars(token.data(), end, value);
   return result.ec == std::errc() && result.ptr == end;
+}
+
+bool toSingle(double value, float& single)
+{
+  single = static_cast<float>(value);
+  return std::isfinite(single) || !std::isfinite(value);
 }
 
 bool parseInteger(std::string_view token, long long& value)
