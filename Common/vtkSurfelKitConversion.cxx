@@ -2,6 +2,7 @@
 #include "vtkSurfelKitConversion.h"
 
 #include "common/Error.h"
+#include "common/Validate.h"
 #include "io/Color.h"
 
 #include <vtkCellArray.h>
@@ -16,10 +17,8 @@
 #include <vtkTriangleStrip.h>
 #include <vtkUnsignedCharArray.h>
 
-#include <cmath>
 #include <cstdint>
 #include <new>
-#include <stdexcept>
 #include <string>
 
 namespace
@@ -58,13 +57,10 @@ const float* FloatStorage(vtkDataArray* array, const char* name, int components,
     for (int c = 0; c < components; ++c)
     {
       const double value = array->GetComponent(i, c);
-      copy[i * components + c] = static_cast<float>(value);
-      if (std::isfinite(value) && !std::isfinite(copy[i * components + c]))
+      if (!surfelkit::toSingle(value, copy[i * components + c]))
       {
-        // Infinity in the data stays for the checks to name; a finite value must not
-        // silently become one.
-        throw surfelkit::Error(std::string("the '") + name + "' array holds " + std::to_string(value) + " at point " +
-          std::to_string(i) + ", beyond single precision (+-3.4e38), which SurfelKit works in");
+        throw surfelkit::Error(std::string("the '") + name + "' array holds " + surfelkit::shortNumber(value) +
+          " at point " + std::to_string(i) + ", beyond single precision (+-3.4e38), which SurfelKit works in");
       }
     }
   }
@@ -274,7 +270,7 @@ void vtkSurfelKitConversion::AddVertexCells(vtkPolyData* output)
 
 std::string vtkSurfelKitConversion::ErrorText(const std::exception& error)
 {
-  if (dynamic_cast<const std::bad_alloc*>(&error) || dynamic_cast<const std::length_error*>(&error))
+  if (dynamic_cast<const std::bad_alloc*>(&error))
   {
     return std::string("not enough memory for this input with these settings (") + error.what() +
       "): a smaller input, count or resolution needs less";

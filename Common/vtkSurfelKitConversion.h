@@ -78,8 +78,8 @@ public:
 
   /// What an algorithm reports for an exception from Core or the conversion, so that
   /// none escapes into ParaView (which aborts on it): a Core error's own words, or for
-  /// an allocation that failed (std::bad_alloc, std::length_error) that the input and
-  /// settings need more memory than there is.
+  /// an allocation that failed (std::bad_alloc) that the input and settings need more
+  /// memory than there is.
   static std::string ErrorText(const std::exception& error);
 
   /// The same, prefixed with the filter's name unless Core's input checks already named it.

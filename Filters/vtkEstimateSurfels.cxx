@@ -33,8 +33,6 @@ int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inpu
   // The bridge reads polydata; any point set shares its points with a bare one.
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(input ? input->GetPoints() : nullptr);
-  vtkSurfelKitConversion::BorrowedSurfels borrowed;
-  vtkSurfelKitConversion::Borrow(cloud, borrowed);
 
   surfelkit::EstimateSurfelsOptions options;
   options.NeighborCount = this->NeighborCount;
@@ -46,8 +44,13 @@ int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inpu
   try
   {
     vtkSurfelKitConversion::RequireChoice("NormalFit", this->NormalFit, { "Plane", "Quadric" });
+    vtkSurfelKitConversion::BorrowedSurfels borrowed;
+    vtkSurfelKitConversion::Borrow(cloud, borrowed);
     surfels =
       surfelkit::estimateSurfels(borrowed.View, options, [this](double f) { this->UpdateProgress(f); }, &measured);
+    surfels.fieldValues = { { "NeighborCountUsed", double(measured.NeighborCountUsed) },
+      { "MedianThickness", measured.MedianThickness } };
+    output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(surfels));
   }
   catch (const std::exception& e)
   {
@@ -58,9 +61,6 @@ int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inpu
   {
     vtkWarningMacro(<< measured.Warning);
   }
-  surfels.fieldValues = { { "NeighborCountUsed", double(measured.NeighborCountUsed) },
-    { "MedianThickness", measured.MedianThickness } };
-  output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(surfels));
 
   // Keep what the input carried, except what this filter replaces.
   vtkPointData* in = input->GetPointData();

@@ -156,7 +156,15 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
     { "BoundaryEdges", double(result.boundaryEdges) }, { "NonManifoldEdges", double(result.nonManifoldEdges) },
     { "EulerCharacteristic", double(result.eulerCharacteristic) }, { "MeshComponents", double(result.components) },
     { "SurfelCount", double(result.surfels.size()) } };
-  output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(result.surfels));
+  try
+  {
+    output->ShallowCopy(vtkSurfelKitConversion::ToPolyData(result.surfels));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(e));
+    return 0;
+  }
   return 1;
 }
 

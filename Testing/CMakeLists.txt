@@ -74,15 +74,17 @@ foreach (bench_source IN LISTS surfelkit_benchmarks)
   add_executable(${bench_name} "${bench_source}")
   target_link_libraries(${bench_name} PRIVATE SurfelKitCore)
 endforeach ()
-set(surfelkit_quick_benchmarks
-  "BenchGraphGeodesics" "BenchEnergyGeodesics" "BenchRetrieval" "BenchSphericalMapping"
-  "BenchSurfelizer --cgal-data ${CMAKE_BINARY_DIR}/cgal-data/data")
-foreach (bench IN LISTS surfelkit_quick_benchmarks)
-  separate_arguments(bench_args UNIX_COMMAND "${bench}")
-  list(POP_FRONT bench_args bench_name)
+find_program(SURFELKIT_PYTHON3 NAMES python3 REQUIRED)
+foreach (bench_name IN ITEMS BenchGraphGeodesics BenchEnergyGeodesics BenchRetrieval BenchSphericalMapping BenchSurfelizer)
+  # BenchSurfelizer reads CGAL's meshes: SURFELKIT_CGAL_DATA, or skipped.
+  set(data_option "")
+  if (bench_name STREQUAL "BenchSurfelizer")
+    set(data_option "--cgal-data")
+  endif ()
   add_test(NAME "Benchmark.${bench_name}.json"
-    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check-benchmark-json.sh" $<TARGET_FILE:${bench_name}> --quick ${bench_args})
-  set_tests_properties("Benchmark.${bench_name}.json" PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check-benchmark-json.sh" ${data_option} $<TARGET_FILE:${bench_name}> --quick)
+  set_tests_properties("Benchmark.${bench_name}.json" PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+    ENVIRONMENT "SURFELKIT_PYTHON3=${SURFELKIT_PYTHON3}")
 endforeach ()
 
 # Exact polyhedral geodesics on real meshes (ground truth for BenchRealMeshGeodesics),

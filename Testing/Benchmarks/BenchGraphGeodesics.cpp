@@ -132,11 +132,16 @@ std::string accuracy(const std::string& name, const SurfelSet& s, double thesis,
   }
   std::ostringstream o;
   o << "{\"name\": \"" << name << "\", \"surfels\": " << s.size() << ", \"neighbor_count\": " << k
-    << ", \"sources\": " << sources << ", \"unreachable_pairs\": " << unreachable
-    << ", \"rms_relative_error\": " << (count ? std::to_string(std::sqrt(sum2 / count)) : std::string("null"))
-    << ", \"max_relative_error\": " << maxErr
-    << ", \"thesis_rms\": " << thesis << ", \"edges_per_surfel\": " << double(graph.edgeCount()) / s.size()
-    << "}";
+    << ", \"sources\": " << sources << ", \"unreachable_pairs\": " << unreachable;
+  if (count)
+  {
+    o << ", \"rms_relative_error\": " << std::sqrt(sum2 / count) << ", \"max_relative_error\": " << maxErr;
+  }
+  else
+  {
+    o << ", \"rms_relative_error\": null, \"max_relative_error\": null";
+  }
+  o << ", \"thesis_rms\": " << thesis << ", \"edges_per_surfel\": " << double(graph.edgeCount()) / s.size() << "}";
   return o.str();
 }
 

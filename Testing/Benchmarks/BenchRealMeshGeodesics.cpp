@@ -396,12 +396,20 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   {
     std::fclose(dump);
   }
+  std::ostringstream ratio; // null when Energy is exact on every pair
+  if (energy.Sum2 > 0)
+  {
+    ratio << std::sqrt(dijkstra.Sum2 / energy.Sum2);
+  }
+  else
+  {
+    ratio << "null";
+  }
   std::ostringstream o;
   o << "\"" << name << "\": {\"setup_s\": " << setup << ", \"noise_level\": " << solver.noiseLevel()
     << ", \"noise_averaged\": " << (solver.noiseAveraged() ? "true" : "false") << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
     << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
-    << ", \"dijkstra_over_energy_EG\": "
-    << (energy.Sum2 > 0 ? std::to_string(std::sqrt(dijkstra.Sum2 / energy.Sum2)) : std::string("null"))
+    << ", \"dijkstra_over_energy_EG\": " << ratio.str()
     << ", \"left_surface_pairs\": " << leftSurface << ", \"shortcut_pairs\": " << shortcuts
     << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
     << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}";

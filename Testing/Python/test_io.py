@@ -223,5 +223,9 @@ expect_in("beyond single precision", text, "writer, coordinate beyond float")
 for path in (flat, far):
     if os.path.exists(path):
         raise AssertionError("the writer left %s" % path)
+# The same refusal reaches a filter as one error (it once escaped Estimate Surfels'
+# error handling and aborted pvpython).
+text = skt.expect_error(lambda: EstimateSurfels(Input=producer([(0, 0, 0), (1e300, 0, 0)])).UpdatePipeline())
+expect_in("beyond single precision", text, "Estimate Surfels, coordinate beyond float")
 
 print("test_io: all checks passed")

@@ -146,13 +146,14 @@ assert "same position" in text and "points 0 and 6" in text, text
 for make, expected in [
         (lambda: SurfelSphere(SubdivisionLevel=12), "subdivision level must be between 0 and 9, got 12"),
         (lambda: SurfelSphere(Radius=0), "radius must be a positive finite number, got 0"),
-        (lambda: SurfelSphere(NoiseLevel=-5), "NoiseLevel must be a non-negative percentage, got -5"),
+        (lambda: SurfelSphere(NoiseLevel=-5), "NoiseLevel must be between 0 and 1000 %, got -5"),
         (lambda: SurfelSphere(NormalJitter=200), "NormalJitter must be between 0 and 180 degrees, got 200"),
         (lambda: SurfelPlane(OutlierFraction=-0.5), "OutlierFraction must be between 0 and 10 (outliers per sample), got -0.5"),
         (lambda: SurfelSphere(OutlierFraction=1e9), "OutlierFraction must be between 0 and 10"),
-        (lambda: SurfelPlane(Size=1e39), "beyond single precision (a coordinate or radius not finite)"),
-        (lambda: SurfelPlane(Size=1e-50), "beyond single precision (a coordinate or radius of 0)"),
-        (lambda: SurfelSphere(NoiseLevel=1e300), "beyond single precision"),
+        (lambda: SurfelPlane(Size=1e39), "infinite coordinate; the size or NoiseLevel puts the surfels beyond single"),
+        (lambda: SurfelPlane(Size=1e-50), "not a positive finite number; the size or NoiseLevel puts the surfels beyond"),
+        (lambda: SurfelPlane(Size=1e-20), "diagonal of 1.41e-20, outside 1e-15 .. 1e18"),
+        (lambda: SurfelSphere(NoiseLevel=1e6), "NoiseLevel must be between 0 and 1000 %, got 1e+06"),
         (lambda: SurfelPlane(Size=-1), "size must be a positive finite number, got -1"),
         (lambda: SurfelCylinder(ResolutionAround=2), "at least 3 samples around"),
         (lambda: SurfelCylinder(Height=0), "height must be a positive finite number, got 0")]:

@@ -132,15 +132,15 @@ assert "2 connected components" in text, text
 text = skt.expect_error(lambda: SphericalMapping(Input=SurfelizeMesh(Input=Plane(), LatticeSpacing=0.02),
                                                  ReferenceCount=10).UpdatePipeline())
 assert "the mesh the surfels were made from is not a closed surface (4 boundary edges" in text, text
-# ... and a closed one maps, also after its normals are estimated again: the points are
-# the same, so the record still holds (test_cgal_data.py: cow.off, whose spikes the
-# point-set test takes for holes).
+# ... and a closed one maps. Its normals estimated again keep the points, and with them
+# the record. (A box passes the point-set tests as well; that the record replaces them
+# is shown on cow.off, whose spikes those tests take for holes, in test_cgal_data.py,
+# and on a prism in the unit tests.)
 box = SurfelizeMesh(Input=Box(), LatticeSpacing=0.05)
-assert field(skt.fetch(SphericalMapping(Input=box, ReferenceCount=10)), "RMSMappingError") < 0.2
-reestimated = EstimateSurfels(Input=box, NeighborCount=20)
-assert field(skt.fetch(reestimated), "EulerCharacteristic") == 2
-assert field(skt.fetch(reestimated), "SurfelCount") == skt.fetch(box).GetNumberOfPoints()
-assert field(skt.fetch(SphericalMapping(Input=reestimated, ReferenceCount=10)), "RMSMappingError") < 0.2
+assert field(skt.fetch(SphericalMapping(Input=box, ReferenceCount=10)), "RMSMappingError") < 0.05  # measured 0.043
+reestimated = skt.fetch(EstimateSurfels(Input=box, NeighborCount=20))
+assert field(reestimated, "EulerCharacteristic") == 2
+assert field(reestimated, "SurfelCount") == reestimated.GetNumberOfPoints() == skt.fetch(box).GetNumberOfPoints()
 # Parameters out of range are refused by name, not clamped (3 references gave a degenerate map).
 text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=3).UpdatePipeline())
 assert "ReferenceCount must be at least 4, got 3" in text, text

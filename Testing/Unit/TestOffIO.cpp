@@ -111,6 +111,7 @@ TEST(OffIO, ErrorsNameTheLine)
   expectError([] { parseOff("OFF\n3 1 0\n0 0 0\n1e39 0 0\n0 1 0\n3 0 1 2\n", "far.off"); },
     { "line 4", "vertex 1", "1e+39 is beyond single precision" });
   expectError([] { parseOff("NOFF\n1 0 0\n0 0 0 0 -1e300 0\n", "far.off"); }, { "line 3", "normal", "-1e+300" });
+  expectError([] { parseOff("4OFF\n1 0 0\n1e300 0 0 1e-300\n", "far.off"); }, { "line 3", "1e+300 / 1e-300 is beyond single" });
 
   const std::string head = "OFF\n# comment\n3 1 0\n";
   expectError([&] { parseOff(head + "0 0 0\n1 0 0\n", "cut.off"); },

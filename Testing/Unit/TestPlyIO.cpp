@@ -485,7 +485,7 @@ TEST(PlyIO, AsciiBodyErrorsNameTheLine)
   // infinity (nan and inf in the file are read: NaNCoordinatesAreReadForTheFiltersToReject).
   std::string far = text + "3 0 1 2\n";
   far.replace(far.find("\n1 0 0\n"), 7, "\n1e39 0 0\n");
-  expectError([&] { parsePly(far, "far.ply"); }, { "line 11", "vertex 1 of 3", "property 'x'", "e+38 is beyond single precision" });
+  expectError([&] { parsePly(far, "far.ply"); }, { "line 11", "vertex 1 of 3", "property 'x'", "1e+39 is beyond single precision" });
   expectError([&] { parsePly(text + "1e300 0 1 2\n", "huge.ply"); }, { "line 14", "invalid list length 1.0000000000000001e+300" });
 }
 

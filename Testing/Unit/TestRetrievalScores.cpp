@@ -258,7 +258,7 @@ TEST(GdmDescriptorFile, RoundTripIsExactAndCorruptionIsNamed)
     wrapped.replace(at, 4, std::string("\0\0\0\x80", 4)); // 2^31, little-endian
   }
   iotest::expectError([&] { readGdmDescriptor(iotest::scratchFile("wrapped.gdm", wrapped)); },
-    { "wrapped.gdm", "truncated or corrupt", "2147483648 x 2147483648" });
+    { "wrapped.gdm", "truncated or corrupt", "32 bytes; its header's 2147483648 x 2147483648 histogram values need 32 + 4 x" });
   d.Histograms.pop_back();
   iotest::expectError([&] { writeGdmDescriptor(iotest::scratch("never.gdm"), d); }, { "expected M x B = 6" });
 }

@@ -3,6 +3,7 @@
 // The one way Core reports bad input: throw surfelkit::Error with a message that names
 // the problem (and, for files, the line or byte offset). The VTK wrappers catch it and
 // turn it into a single vtkErrorMacro, so a user sees exactly one clear message.
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -13,4 +14,13 @@ class Error : public std::runtime_error
 public:
   using std::runtime_error::runtime_error;
 };
+
+// A number as a message shows it: 3 significant digits ("1e-09", "2.5e+39"), where
+// std::to_string prints 0.000000 for the one and 40 digits for the other.
+inline std::string shortNumber(double x)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
 } // namespace surfelkit

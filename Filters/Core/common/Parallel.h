@@ -19,7 +19,9 @@ inline unsigned workerCount(std::size_t n, std::size_t minPerThread = 4096)
   return static_cast<unsigned>(std::min<std::size_t>(hw, byWork));
 }
 
-// Calls body(begin, end, thread) on contiguous chunks of [0, n).
+// Calls body(begin, end, thread) on contiguous chunks of [0, n). The first exception of
+// any chunk is rethrown here once all have ended: one escaping a worker thread would
+// end the process (a std::bad_alloc in a chunk took ParaView down with it).
 template <class Body>
 void parallelChunks(std::size_t n, Body&& body, std::size_t minPerThread = 4096)
 {
@@ -29,16 +31,34 @@ void parallelChunks(std::size_t n, Body&& body, std::size_t minPerThread = 4096)
     body(std::size_t(0), n, 0u);
     return;
   }
+  std::exception_ptr failure;
+  std::atomic<bool> failed{ false };
   std::vector<std::thread> pool;
   pool.reserve(threads);
   for (unsigned t = 0; t < threads; ++t)
   {
     std::size_t b = n * t / threads, e = n * (t + 1) / threads;
-    pool.emplace_back([&body, b, e, t] { body(b, e, t); });
+    pool.emplace_back([&, b, e, t] {
+      try
+      {
+        body(b, e, t);
+      }
+      catch (...)
+      {
+        if (!failed.exchange(true))
+        {
+          failure = std::current_exception();
+        }
+      }
+    });
   }
   for (auto& th : pool)
   {
     th.join();
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
   }
 }
 

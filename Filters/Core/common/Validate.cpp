@@ -23,16 +23,9 @@ double boundingDiagonal(const SurfelView& s)
   return std::sqrt((high[0] - low[0]) * (high[0] - low[0]) + (high[1] - low[1]) * (high[1] - low[1]) +
     (high[2] - low[2]) * (high[2] - low[2]));
 }
-
-std::string shortNumber(double x)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", x);
-  return text;
-}
 } // namespace
 
-void requirePoints(const SurfelView& s, const std::string& who)
+void requirePoints(const SurfelView& s, const std::string& who, const std::string& hint)
 {
   if (s.count == 0 || !s.points)
   {
@@ -42,15 +35,16 @@ void requirePoints(const SurfelView& s, const std::string& who)
   {
     if (!std::isfinite(s.points[i]))
     {
-      throw Error(who + ": point " + std::to_string(i / 3) + " has a NaN or infinite coordinate.");
+      throw Error(who + ": point " + std::to_string(i / 3) + " has a NaN or infinite coordinate" +
+        (hint.empty() ? std::string(".") : "; " + hint + "."));
     }
   }
   const double diagonal = boundingDiagonal(s);
   if (diagonal > 1e18 || (diagonal > 0.0 && diagonal < 1e-15))
   {
     throw Error(who + ": the points span a bounding-box diagonal of " + shortNumber(diagonal) +
-      ", outside 1e-15 .. 1e18, where squared distances in single precision overflow or underflow; "
-      "rescale the input (a Transform filter).");
+      ", outside 1e-15 .. 1e18, where squared distances in single precision overflow or underflow; " +
+      (hint.empty() ? std::string("rescale the input (a Transform filter)") : hint) + ".");
   }
 }
 
@@ -82,7 +76,7 @@ void requireRadii(const SurfelView& s, const std::string& who, const std::string
   {
     if (!(s.radii[i] > 0.f) || !std::isfinite(s.radii[i]))
     {
-      throw Error(who + ": the radius of point " + std::to_string(i) + " is not a positive finite number.");
+      throw Error(who + ": the radius of point " + std::to_string(i) + " is not a positive finite number; " + hint + ".");
     }
   }
   // A disk far wider than the whole set cannot be one of its surfels (measured: radii of

@@ -4,6 +4,7 @@
 // offending surfel, so a filter reports one clear message instead of a wrong answer.
 #include "SurfelSet.h"
 
+#include <cmath>
 #include <string>
 
 namespace surfelkit
@@ -14,7 +15,19 @@ namespace surfelkit
 // lost 60 % of its edges) and lose precision below (at 1e-25 it called neighbours
 // duplicates; at 1e-15 a hundred million surfels are still about 1e-19 apart, squared
 // 1e-38, the smallest normal float).
-void requirePoints(const SurfelView& surfels, const std::string& who);
+// value in single precision, the storage of every surfel set; false when a finite value
+// lies beyond its range (+-3.4e38) and would turn into infinity, which the readers and
+// the VTK conversion refuse rather than change the data. NaN and infinity themselves
+// pass, for the checks below to name.
+inline bool toSingle(double value, float& single)
+{
+  single = static_cast<float>(value);
+  return std::isfinite(single) || !std::isfinite(value);
+}
+
+// hint, when given, says what to change (for a source: its size), in place of rescaling
+// the input.
+void requirePoints(const SurfelView& surfels, const std::string& who, const std::string& hint = {});
 
 // Normals present, finite and of non-zero length. hint names a filter that makes them.
 void requireNormals(const SurfelView& surfels, const std::string& who,

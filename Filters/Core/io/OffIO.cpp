@@ -4,10 +4,10 @@
 #include "Color.h"
 #include "TextFile.h"
 #include "common/Error.h"
+#include "common/Validate.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 namespace surfelkit
@@ -69,9 +69,7 @@ float single(const TextLines& lines, double value, const std::string& what)
   float stored;
   if (!toSingle(value, stored))
   {
-    std::ostringstream text;
-    text << value;
-    lines.fail(what + ": " + text.str() + " is beyond single precision (+-3.4e38)");
+    lines.fail(what + ": " + shortNumber(value) + " is beyond single precision (+-3.4e38)");
   }
   return stored;
 }
@@ -167,7 +165,14 @@ SurfelSet parseOff(std::string_view content, const std::string& name)
     }
     for (int c = 0; c < 3; ++c)
     {
-      out.points.push_back(single(lines, xyzw[c] / xyzw[3], what));
+      const double coordinate = xyzw[c] / xyzw[3];
+      if (std::isfinite(xyzw[c]) && !std::isfinite(coordinate))
+      {
+        // A 4OFF quotient (1e300 / 1e-300) that overflows even double.
+        lines.fail(what + ": " + shortNumber(xyzw[c]) + " / " + shortNumber(xyzw[3]) +
+          " is beyond single precision (+-3.4e38)");
+      }
+      out.points.push_back(single(lines, coordinate, what));
     }
     std::size_t next = coordinates;
     if (variant.normals)

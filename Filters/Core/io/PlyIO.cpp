@@ -6,6 +6,7 @@
 #include "Endian.h"
 #include "TextFile.h"
 #include "common/Error.h"
+#include "common/Validate.h"
 
 #include <algorithm>
 #include <array>
@@ -654,7 +655,7 @@ void readBody(Body& body, const Header& header, std::size_t remainingBytes, Surf
           float stored;
           if (!toSingle(value, stored))
           {
-            body.failAtValue(context.describe() + ": " + formatNumber(value) + " is beyond single precision (+-3.4e38)");
+            body.failAtValue(context.describe() + ": " + shortNumber(value) + " is beyond single precision (+-3.4e38)");
           }
           return stored;
         };

@@ -3,6 +3,7 @@
 
 #include "TextFile.h"
 #include "common/Error.h"
+#include "common/Validate.h"
 
 #include <vector>
 

@@ -150,12 +150,6 @@ bool parseNumber(std::string_view token, double& value)
   return result.ec == std::errc() && result.ptr == end;
 }
 
-bool toSingle(double value, float& single)
-{
-  single = static_cast<float>(value);
-  return std::isfinite(single) || !std::isfinite(value);
-}
-
 bool parseInteger(std::string_view token, long long& value)
 {
   if (token.size() > 1 && token[0] == '+')

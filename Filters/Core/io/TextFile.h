@@ -52,9 +52,4 @@ private:
 // the C locale, which could otherwise turn "0.5" into 0 in a German ParaView session.
 bool parseNumber(std::string_view token, double& value);
 bool parseInteger(std::string_view token, long long& value);
-
-// value in single precision, the readers' storage; false when a finite value lies beyond
-// its range (+-3.4e38) and would turn into infinity, which the readers refuse rather than
-// change the data. NaN and infinity in a file pass, for the filters to name.
-bool toSingle(double value, float& single);
 } // namespace surfelkit

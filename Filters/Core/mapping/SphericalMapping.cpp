@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <optional>
 #include <random>
@@ -228,10 +229,23 @@ GeodesicData measureGeodesics(const SurfelGraph& graph, const SphericalMappingOp
       }
     }
   };
+  // An exception must not leave the other thread (it would end the process): kept, and
+  // rethrown here after the join.
+  std::exception_ptr errorThreadFailure;
   std::thread errorThread;
   if (twoThreads)
   {
-    errorThread = std::thread(errorFields);
+    errorThread = std::thread([&] {
+      try
+      {
+        errorFields();
+      }
+      catch (...)
+      {
+        errorThreadFailure = std::current_exception();
+        stop = true;
+      }
+    });
   }
 
   data.IsReference.assign(N, 0);
@@ -301,6 +315,10 @@ GeodesicData measureGeodesics(const SurfelGraph& graph, const SphericalMappingOp
   if (errorThread.joinable())
   {
     errorThread.join();
+  }
+  if (errorThreadFailure)
+  {
+    std::rethrow_exception(errorThreadFailure);
   }
   // The normalisation: twice the mean geodesic distance from the (random) error samples,
   // so that the mean distance maps to a quarter great circle, as it is on a sphere (where

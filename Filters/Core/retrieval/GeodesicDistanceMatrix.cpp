@@ -372,9 +372,9 @@ GdmDescriptor readGdmDescriptor(const std::string& path)
   if (m > std::uint64_t(std::numeric_limits<int>::max()) || b > std::uint64_t(std::numeric_limits<int>::max()) ||
     bytes.size() - header != 4 * values)
   {
-    throw Error(path + ": truncated or corrupt GDM descriptor (" + std::to_string(bytes.size()) + " bytes for " +
-      std::to_string(m) + " x " + std::to_string(b) + " histogram values, which take " +
-      std::to_string(header + 4 * values) + ").");
+    throw Error(path + ": truncated or corrupt GDM descriptor (" + std::to_string(bytes.size()) + " bytes; its header's " +
+      std::to_string(m) + " x " + std::to_string(b) + " histogram values need " + std::to_string(header) + " + 4 x " +
+      std::to_string(m) + " x " + std::to_string(b) + ").");
   }
   d.ReferenceCount = static_cast<int>(m);
   d.BinCount = static_cast<int>(b);

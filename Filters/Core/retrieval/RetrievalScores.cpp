@@ -30,7 +30,7 @@ std::size_t checkedSize(const std::vector<double>& distances, const std::vector<
     if (d < 0)
     {
       // A negated matrix (similarities for distances) would rank every list backwards.
-      throw Error("retrieval scores: the distance matrix has a negative entry (" + std::to_string(d) +
+      throw Error("retrieval scores: the distance matrix has a negative entry (" + shortNumber(d) +
         "); distances are at least 0 (a similarity matrix is not a distance matrix).");
     }
   }

@@ -2,6 +2,7 @@
 #include "surfaces/AnalyticSurfaces.h"
 
 #include "common/Error.h"
+#include "common/Validate.h"
 
 #include <Eigen/Geometry>
 
@@ -69,10 +70,10 @@ void storeTriangles(SurfelSet& s, const std::vector<std::uint32_t>& triangles)
 
 void checkPerturbation(const SurfacePerturbation& p, const char* who)
 {
-  if (!(p.NoiseLevel >= 0.0) || !std::isfinite(p.NoiseLevel))
+  if (!(p.NoiseLevel >= 0.0 && p.NoiseLevel <= 1000.0))
   {
     throw Error(
-      std::string(who) + ": NoiseLevel must be a non-negative percentage, got " + std::to_string(p.NoiseLevel) + ".");
+      std::string(who) + ": NoiseLevel must be between 0 and 1000 %, got " + shortNumber(p.NoiseLevel) + ".");
   }
   if (!(p.NormalJitter >= 0.0 && p.NormalJitter <= 180.0))
   {
@@ -166,33 +167,19 @@ void applyPerturbation(SurfelSet& s, const SurfacePerturbation& p)
 // single-precision coordinates, one of 1e-50 radii of 0, and both went out silently.
 void requireRepresentable(const SurfelSet& s, const char* who)
 {
-  Eigen::AlignedBox3d box;
-  for (std::size_t i = 0; i < s.size(); ++i)
-  {
-    const Vec3 p(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
-    const float r = s.radii.empty() ? 1.f : s.radii[i];
-    if (!p.allFinite() || !std::isfinite(r) || !(r > 0.f))
-    {
-      throw Error(std::string(who) + ": the size or NoiseLevel puts surfel " + std::to_string(i) +
-        " beyond single precision (a coordinate or radius " + (p.allFinite() && std::isfinite(r) ? "of 0" : "not finite") +
-        "); choose a size between about 1e-12 and 1e15.");
-    }
-    box.extend(p);
-  }
-  const double diagonal = s.size() > 1 ? box.diagonal().norm() : 0.0;
-  if (diagonal > 1e18 || (s.size() > 1 && diagonal < 1e-15))
-  {
-    throw Error(std::string(who) + ": the size or NoiseLevel gives the surfels a bounding-box diagonal of " +
-      std::to_string(diagonal) + ", outside the 1e-15 .. 1e18 the algorithms handle in single precision.");
-  }
+  const std::string hint = "the size or NoiseLevel puts the surfels beyond single precision";
+  requirePoints(s.view(), who, hint);
+  requireRadii(s.view(), who, hint);
 }
 
-// Surfel ids and the triangles' corners are 32-bit.
-void requireCount(std::uint64_t surfels, const char* who)
+// Surfel ids and the triangles' corners are 32-bit. The outliers come on top (after
+// checkPerturbation, so OutlierFraction is at most 10).
+void requireCount(std::uint64_t samples, const SurfacePerturbation& p, const char* who)
 {
-  if (surfels > std::numeric_limits<std::uint32_t>::max())
+  const double surfels = double(samples) * (1.0 + p.OutlierFraction);
+  if (surfels > double(std::numeric_limits<std::uint32_t>::max()))
   {
-    throw Error(std::string(who) + ": the resolution asks for " + std::to_string(surfels) +
+    throw Error(std::string(who) + ": the resolution and OutlierFraction ask for " + shortNumber(surfels) +
       " surfels, more than the 4,294,967,295 that 32-bit ids can name.");
   }
 }
@@ -417,7 +404,7 @@ SurfelSet makePlane(int nx, int ny, double size, const SurfacePerturbation& pert
   }
   requirePositive(size, who, "the size");
   checkPerturbation(perturb, who);
-  requireCount(static_cast<std::uint64_t>(nx) * std::uint64_t(ny), who);
+  requireCount(static_cast<std::uint64_t>(nx) * std::uint64_t(ny), perturb, who);
 
   const double h = size / (std::max(nx, ny) - 1);
   const double x0 = -0.5 * h * (nx - 1), y0 = -0.5 * h * (ny - 1);
@@ -444,7 +431,7 @@ SurfelSet makePlane(int nx, int ny, double size, const SurfacePerturbation& pert
   {
     for (int i = 0; i + 1 < nx; ++i)
     {
-      const std::uint32_t a = static_cast<std::uint32_t>(j * nx + i), b = a + 1, c = b + nx, d = a + nx;
+      const std::uint32_t a = static_cast<std::uint32_t>(std::size_t(j) * nx + i), b = a + 1, c = b + nx, d = a + nx;
       triangles.insert(triangles.end(), { a, b, c, a, c, d });
     }
   }
@@ -463,7 +450,7 @@ SurfelSet makeCylinder(int nAround, int nAlong, double diameter, double height, 
   requirePositive(diameter, who, "the diameter");
   requirePositive(height, who, "the height");
   checkPerturbation(perturb, who);
-  requireCount(static_cast<std::uint64_t>(nAround) * std::uint64_t(nAlong), who);
+  requireCount(static_cast<std::uint64_t>(nAround) * std::uint64_t(nAlong), perturb, who);
 
   const double r = 0.5 * diameter;
   SurfelSet s;
@@ -492,8 +479,8 @@ SurfelSet makeCylinder(int nAround, int nAlong, double diameter, double height, 
     for (int i = 0; i < nAround; ++i)
     {
       // Counter-clockwise seen from outside: (angle, z) is a right-handed frame with e_r.
-      const std::uint32_t a = static_cast<std::uint32_t>(j * nAround + i),
-                          b = static_cast<std::uint32_t>(j * nAround + (i + 1) % nAround), c = b + nAround,
+      const std::uint32_t a = static_cast<std::uint32_t>(std::size_t(j) * nAround + i),
+                          b = static_cast<std::uint32_t>(std::size_t(j) * nAround + (i + 1) % nAround), c = b + nAround,
                           d = a + nAround;
       triangles.insert(triangles.end(), { a, b, c, a, c, d });
     }

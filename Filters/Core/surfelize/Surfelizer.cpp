@@ -10,7 +10,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -71,34 +70,7 @@ double segmentDistance(const V& p, const V& a, const V& b)
 template <class Body>
 void forChunks(std::size_t chunks, std::size_t n, Body&& body)
 {
-  const auto range = [&](std::size_t c) { body(c, n * c / chunks, n * (c + 1) / chunks); };
-  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(chunks, workerCount(chunks, 1)));
-  if (threads <= 1)
-  {
-    for (std::size_t c = 0; c < chunks; ++c)
-    {
-      range(c);
-    }
-    return;
-  }
-  std::atomic<std::size_t> next{ 0 };
-  const auto work = [&] {
-    for (std::size_t c; (c = next++) < chunks;)
-    {
-      range(c);
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  for (unsigned t = 1; t < threads; ++t)
-  {
-    pool.emplace_back(work);
-  }
-  work();
-  for (auto& thread : pool)
-  {
-    thread.join();
-  }
+  parallelItems(chunks, [&](std::size_t c) { body(c, n * c / chunks, n * (c + 1) / chunks); });
 }
 
 // Items (faces, vertices, triangles, edges; slots: 3 times as many) from which a pass of
