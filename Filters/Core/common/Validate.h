@@ -9,12 +9,6 @@
 
 namespace surfelkit
 {
-// Non-empty, every coordinate finite, and a bounding-box diagonal of 0 or within
-// [1e-15, 1e18]: the kd-trees and the surfel graph compare squared distances in single
-// precision, which overflow above (measured on a scaled sphere: at 1e20 the eSIG silently
-// lost 60 % of its edges) and lose precision below (at 1e-25 it called neighbours
-// duplicates; at 1e-15 a hundred million surfels are still about 1e-19 apart, squared
-// 1e-38, the smallest normal float).
 // value in single precision, the storage of every surfel set; false when a finite value
 // lies beyond its range (+-3.4e38) and would turn into infinity, which the readers and
 // the VTK conversion refuse rather than change the data. NaN and infinity themselves
@@ -25,6 +19,12 @@ inline bool toSingle(double value, float& single)
   return std::isfinite(single) || !std::isfinite(value);
 }
 
+// Non-empty, every coordinate finite, and a bounding-box diagonal of 0 or within
+// [1e-15, 1e18]: the kd-trees and the surfel graph compare squared distances in single
+// precision, which overflow above (measured on a scaled sphere: at 1e20 the eSIG silently
+// lost 60 % of its edges) and lose precision below (at 1e-25 it called neighbours
+// duplicates; at 1e-15 a hundred million surfels are still about 1e-19 apart, squared
+// 1e-38, the smallest normal float).
 // hint, when given, says what to change (for a source: its size), in place of rescaling
 // the input.
 void requirePoints(const SurfelView& surfels, const std::string& who, const std::string& hint = {});

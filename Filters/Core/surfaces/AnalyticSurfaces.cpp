@@ -162,12 +162,12 @@ void applyPerturbation(SurfelSet& s, const SurfacePerturbation& p)
   }
 }
 
-// Sizes and noise levels are only checked to be finite, so the set made from them must
+// Sizes are only checked to be positive and finite, so the set made from them must
 // still be one every algorithm accepts (common/Validate.h): a size of 1e39 gave infinite
 // single-precision coordinates, one of 1e-50 radii of 0, and both went out silently.
 void requireRepresentable(const SurfelSet& s, const char* who)
 {
-  const std::string hint = "the size or NoiseLevel puts the surfels beyond single precision";
+  const std::string hint = "the size or NoiseLevel takes the surfels out of single precision's range";
   requirePoints(s.view(), who, hint);
   requireRadii(s.view(), who, hint);
 }
