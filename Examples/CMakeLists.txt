@@ -55,7 +55,15 @@ if (SURFELKIT_BUILD_TESTING)
     COMMAND "${SURFELKIT_X_LAUNCHER}" "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/Python/surfelize_folder.py" "${folder}/in" "${folder}/out"
             --plugin "$<TARGET_FILE:SurfelKit>" --spacing 0.01)
-  set_tests_properties(Example.surfelize_folder PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_display)
+  set_tests_properties(Example.surfelize_folder PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_display
+    FIXTURES_SETUP surfelize_folder_out)
+  # What it wrote, read back and checked against the three meshes.
+  add_test(NAME Example.surfelize_folder.check
+    COMMAND "${SURFELKIT_X_LAUNCHER}" "${SURFELKIT_PVPYTHON}" --force-offscreen-rendering
+            "${PROJECT_SOURCE_DIR}/Testing/Python/check_surfelize_folder.py" "${folder}/out")
+  set_tests_properties(Example.surfelize_folder.check PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_display
+    FIXTURES_REQUIRED surfelize_folder_out
+    ENVIRONMENT "SURFELKIT_PLUGIN=$<TARGET_FILE:SurfelKit>;SURFELKIT_DATA_DIR=${PROJECT_SOURCE_DIR}/Testing/Data;PYTHONPATH=${PROJECT_SOURCE_DIR}/Testing/Python")
 endif ()
 
 if (SURFELKIT_BUILD_TESTING)
