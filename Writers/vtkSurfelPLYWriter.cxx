@@ -14,7 +14,7 @@
 #include <vtkPolyData.h>
 
 #include <exception>
-#include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkSurfelPLYWriter);
 
@@ -66,9 +66,11 @@ void vtkSurfelPLYWriter::WriteData()
   // The conversion leaves an array of another shape out, and the file would go without
   // it unsaid (the filters refuse such input too).
   vtkPointData* pd = input->GetPointData();
-  for (vtkDataArray* array : { pd->GetArray("Normals"), pd->GetNormals(), pd->GetArray("Radius") })
+  using Expected = std::pair<vtkDataArray*, int>; // an array the conversion reads, its components
+  for (const Expected& expected : { Expected{ pd->GetArray("Normals"), 3 }, Expected{ pd->GetNormals(), 3 },
+         Expected{ pd->GetArray("Radius"), 1 } })
   {
-    const int components = array && std::string(array->GetName() ? array->GetName() : "") == "Radius" ? 1 : 3;
+    const auto [array, components] = expected;
     if (array && array->GetNumberOfComponents() != components)
     {
       vtkErrorMacro(<< "The '" << (array->GetName() ? array->GetName() : "normals") << "' array has "
