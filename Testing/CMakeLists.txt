@@ -19,6 +19,11 @@ target_compile_definitions(SurfelKitUnitTests PRIVATE
   "SURFELKIT_DATA_DIR=\"${SURFELKIT_DATA_DIR}\"")
 gtest_discover_tests(SurfelKitUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 60)
 
+# Failure injection: a binary of its own, since it replaces the global operator new.
+add_executable(SurfelKitFaultTests "${CMAKE_CURRENT_SOURCE_DIR}/Faults/TestWorkerFailures.cpp")
+target_link_libraries(SurfelKitFaultTests PRIVATE SurfelKitCore GTest::gtest GTest::gtest_main)
+gtest_discover_tests(SurfelKitFaultTests TEST_PREFIX "Faults." DISCOVERY_TIMEOUT 60)
+
 # VTK C++ pipeline and image-regression tests: one program per Cxx/Test*.cxx.
 file(GLOB surfelkit_cxx_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/Test*.cxx")
 foreach (test_source IN LISTS surfelkit_cxx_tests)

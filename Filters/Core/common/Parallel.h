@@ -33,24 +33,34 @@ void parallelChunks(std::size_t n, Body&& body, std::size_t minPerThread = 4096)
   }
   std::exception_ptr failure;
   std::atomic<bool> failed{ false };
+  auto record = [&] {
+    if (!failed.exchange(true))
+    {
+      failure = std::current_exception();
+    }
+  };
   std::vector<std::thread> pool;
-  pool.reserve(threads);
-  for (unsigned t = 0; t < threads; ++t)
+  try
   {
-    std::size_t b = n * t / threads, e = n * (t + 1) / threads;
-    pool.emplace_back([&, b, e, t] {
-      try
-      {
-        body(b, e, t);
-      }
-      catch (...)
-      {
-        if (!failed.exchange(true))
+    pool.reserve(threads);
+    for (unsigned t = 0; t < threads; ++t)
+    {
+      std::size_t b = n * t / threads, e = n * (t + 1) / threads;
+      pool.emplace_back([&, b, e, t] {
+        try
         {
-          failure = std::current_exception();
+          body(b, e, t);
         }
-      }
-    });
+        catch (...)
+        {
+          record();
+        }
+      });
+    }
+  }
+  catch (...)
+  {
+    record(); // a thread that could not start: its chunk is not done, so this fails too
   }
   for (auto& th : pool)
   {
@@ -95,9 +105,16 @@ void parallelItems(std::size_t n, Body&& body, const std::function<void(double)>
     }
   };
   std::vector<std::thread> helpers;
-  for (unsigned t = 1; t < workerCount(n, 1); ++t)
+  try
   {
-    helpers.emplace_back(work, false);
+    for (unsigned t = 1; t < workerCount(n, 1); ++t)
+    {
+      helpers.emplace_back(work, false);
+    }
+  }
+  catch (...)
+  {
+    // A helper that could not start: the others, and this thread, take its items.
   }
   work(true);
   for (auto& h : helpers)

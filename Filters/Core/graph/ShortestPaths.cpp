@@ -39,7 +39,9 @@ void requireVertexId(const SurfelGraph& graph, std::int64_t id, const char* role
 
 namespace
 {
-// Threads of one distance field meet here between the phases of each bucket.
+// Threads of one distance field meet here between the phases of each bucket. A thread
+// that fails cancels the barrier, so that the others leave at their next wait instead of
+// waiting for it forever.
 class SpinBarrier
 {
 public:
@@ -47,25 +49,33 @@ public:
     : Count(count)
   {
   }
-  void wait()
+  // False once cancelled: the caller stops.
+  bool wait()
   {
     const unsigned generation = Generation.load(std::memory_order_acquire);
     if (Arrived.fetch_add(1, std::memory_order_acq_rel) + 1 == Count)
     {
       Arrived.store(0, std::memory_order_relaxed);
       Generation.fetch_add(1, std::memory_order_acq_rel);
-      return;
+      return !Cancelled.load(std::memory_order_acquire);
     }
     while (Generation.load(std::memory_order_acquire) == generation)
     {
+      if (Cancelled.load(std::memory_order_acquire))
+      {
+        return false;
+      }
       std::this_thread::yield();
     }
+    return !Cancelled.load(std::memory_order_acquire);
   }
+  void cancel() { Cancelled.store(true, std::memory_order_release); }
 
 private:
   const unsigned Count;
   std::atomic<unsigned> Arrived{ 0 };
   std::atomic<unsigned> Generation{ 0 };
+  std::atomic<bool> Cancelled{ false };
 };
 
 // Delta-stepping with cyclic buckets of width delta. With delta no longer than the
@@ -79,7 +89,10 @@ private:
 // vertices with (v / 64) % T == t and scans the entries of its vertices, while
 // distances are lowered with compare-and-swap. Entries go to one list per (pusher,
 // owner, bucket), so no list ever has two writers, and the phases (pick the bucket,
-// take the lists, scan) are separated by barriers.
+// take the lists, scan) are separated by barriers. The first exception of any thread
+// (a list that cannot grow, a thread that cannot start) cancels the barrier and is
+// rethrown here once every thread has stopped: one escaping a thread would end the
+// process.
 template <bool Concurrent>
 void deltaStepping(const SurfelGraph& g, const std::vector<Index>& sources, std::atomic<double>* dist, unsigned threads)
 {
@@ -109,92 +122,121 @@ void deltaStepping(const SurfelGraph& g, const std::vector<Index>& sources, std:
   std::size_t current = 0; // bucket index, advanced by thread 0 between barriers
   bool done = false;
 
-  auto worker = [&](unsigned me) {
-    std::vector<Entry> work;
-    for (;;)
+  std::exception_ptr failure;
+  std::atomic<bool> failed{ false };
+  auto fail = [&] {
+    if (!failed.exchange(true))
     {
-      barrier.wait(); // every push of the previous round is in
-      if (me == 0)
+      failure = std::current_exception();
+    }
+    barrier.cancel();
+  };
+  auto worker = [&](unsigned me) {
+    try
+    {
+      std::vector<Entry> work;
+      for (;;)
       {
-        done = pending.load() == 0;
-        while (!done)
+        if (!barrier.wait()) // every push of the previous round is in
         {
-          bool empty = true;
-          for (std::size_t l = 0; l < std::size_t(threads) * threads && empty; ++l)
-          {
-            empty = lists[l * bucketCount + current].empty();
-          }
-          if (!empty)
-          {
-            break;
-          }
-          current = (current + 1) % bucketCount;
+          return;
         }
-      }
-      barrier.wait(); // the bucket is chosen
-      if (done)
-      {
-        return;
-      }
-      work.clear();
-      for (unsigned pusher = 0; pusher < threads; ++pusher)
-      {
-        auto& mine = list(pusher, me, current);
-        work.insert(work.end(), mine.begin(), mine.end());
-        mine.clear();
-      }
-      if (Concurrent)
-      {
-        barrier.wait(); // every thread took its entries: pushing may start
-      }
-      std::int64_t pushed = 0;
-      for (const Entry& e : work)
-      {
-        if (e.Distance != dist[e.Vertex].load(std::memory_order_relaxed))
+        if (me == 0)
         {
-          continue; // stale: the vertex was reached more cheaply since
-        }
-        const float* p = g.internalPoint(e.Vertex);
-        for (const Index* w = g.neighborsBegin(e.Vertex); w != g.neighborsEnd(e.Vertex); ++w)
-        {
-          double known = dist[*w].load(std::memory_order_relaxed);
-          if (known <= e.Distance)
+          done = pending.load() == 0;
+          while (!done)
           {
-            continue; // no edge length can improve it
-          }
-          const double candidate = e.Distance + euclid(p, g.internalPoint(*w));
-          bool lowered = false;
-          if (Concurrent)
-          {
-            while (candidate < known &&
-              !(lowered = dist[*w].compare_exchange_weak(known, candidate, std::memory_order_relaxed)))
+            bool empty = true;
+            for (std::size_t l = 0; l < std::size_t(threads) * threads && empty; ++l)
             {
+              empty = lists[l * bucketCount + current].empty();
+            }
+            if (!empty)
+            {
+              break;
+            }
+            current = (current + 1) % bucketCount;
+          }
+        }
+        if (!barrier.wait() || done) // the bucket is chosen
+        {
+          return;
+        }
+        work.clear();
+        for (unsigned pusher = 0; pusher < threads; ++pusher)
+        {
+          auto& mine = list(pusher, me, current);
+          work.insert(work.end(), mine.begin(), mine.end());
+          mine.clear();
+        }
+        if (Concurrent && !barrier.wait()) // every thread took its entries: pushing may start
+        {
+          return;
+        }
+        std::int64_t pushed = 0;
+        for (const Entry& e : work)
+        {
+          if (e.Distance != dist[e.Vertex].load(std::memory_order_relaxed))
+          {
+            continue; // stale: the vertex was reached more cheaply since
+          }
+          const float* p = g.internalPoint(e.Vertex);
+          for (const Index* w = g.neighborsBegin(e.Vertex); w != g.neighborsEnd(e.Vertex); ++w)
+          {
+            double known = dist[*w].load(std::memory_order_relaxed);
+            if (known <= e.Distance)
+            {
+              continue; // no edge length can improve it
+            }
+            const double candidate = e.Distance + euclid(p, g.internalPoint(*w));
+            bool lowered = false;
+            if (Concurrent)
+            {
+              while (candidate < known &&
+                !(lowered = dist[*w].compare_exchange_weak(known, candidate, std::memory_order_relaxed)))
+              {
+              }
+            }
+            else if (candidate < known)
+            {
+              dist[*w].store(candidate, std::memory_order_relaxed);
+              lowered = true;
+            }
+            if (lowered)
+            {
+              list(me, ownerOf(*w), bucketOf(candidate)).push_back({ *w, candidate });
+              ++pushed;
             }
           }
-          else if (candidate < known)
-          {
-            dist[*w].store(candidate, std::memory_order_relaxed);
-            lowered = true;
-          }
-          if (lowered)
-          {
-            list(me, ownerOf(*w), bucketOf(candidate)).push_back({ *w, candidate });
-            ++pushed;
-          }
         }
+        pending.fetch_add(pushed - static_cast<std::int64_t>(work.size()));
       }
-      pending.fetch_add(pushed - static_cast<std::int64_t>(work.size()));
+    }
+    catch (...)
+    {
+      fail();
     }
   };
   std::vector<std::thread> helpers;
-  for (unsigned t = 1; t < threads; ++t)
+  try
   {
-    helpers.emplace_back(worker, t);
+    for (unsigned t = 1; t < threads; ++t)
+    {
+      helpers.emplace_back(worker, t);
+    }
+  }
+  catch (...)
+  {
+    fail(); // the started helpers leave at their first wait
   }
   worker(0);
   for (auto& h : helpers)
   {
     h.join();
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
   }
 }
 } // namespace
