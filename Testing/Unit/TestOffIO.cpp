@@ -134,6 +134,12 @@ TEST(OffIO, ErrorsNameTheLine)
     { "line 7", "vertex count" });
   expectError([&] { parseOff(head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2.5\n", "e.off"); },
     { "line 7", "'2.5'" });
+  // Bytes that do not print are shown escaped, and a long token is cut.
+  const std::string message = expectError(
+    [&] { parseOff(head + "0 0 0\n1 0 \x01\xff\n0 1 0\n3 0 1 2\n", "e.off"); }, { "line 5", "got '\\x01\\xff'" });
+  EXPECT_EQ(message.find('\x01'), std::string::npos);
+  expectError([&] { parseOff(head + "0 0 0\n1 0 " + std::string(100, 'q') + "\n0 1 0\n3 0 1 2\n", "e.off"); },
+    { "got '" + std::string(40, 'q') + "...'" });
   // Like CGAL's prim.off: one face more than the header declares.
   expectError([&] { parseOff(head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n\n3 2 1 0\n", "e.off"); },
     { "line 9", "more data than the header declares (3 vertices, 1 faces)" });

@@ -206,12 +206,12 @@ Header parseHeader(std::string_view content, const std::string& name)
       }
       else
       {
-        fail("unknown PLY format '" + std::string(words[1]) +
-          "' (expected ascii, binary_little_endian or binary_big_endian)");
+        fail("unknown PLY format " + quoted(words[1]) +
+          " (expected ascii, binary_little_endian or binary_big_endian)");
       }
       if (words[2] != "1.0")
       {
-        fail("unsupported PLY version '" + std::string(words[2]) + "' (expected 1.0)");
+        fail("unsupported PLY version " + quoted(words[2]) + " (expected 1.0)");
       }
       sawFormat = true;
     }
@@ -251,7 +251,7 @@ Header parseHeader(std::string_view content, const std::string& name)
         property.countType = countType;
         if (known && isFloat(countType))
         {
-          fail("the count type of list '" + std::string(words[4]) + "' must be an integer type");
+          fail("the count type of list " + quoted(words[4]) + " must be an integer type");
         }
         property.name = std::string(words[4]);
       }
@@ -266,7 +266,7 @@ Header parseHeader(std::string_view content, const std::string& name)
       }
       if (!known)
       {
-        fail("unknown property type in '" + std::string(text.substr(0, text.find('\r'))) + "'");
+        fail("unknown property type in " + quoted(text.substr(0, text.find('\r'))));
       }
       header.elements.back().properties.push_back(std::move(property));
     }
@@ -287,7 +287,7 @@ Header parseHeader(std::string_view content, const std::string& name)
     }
     else
     {
-      fail("unknown header keyword '" + std::string(keyword) + "'");
+      fail("unknown header keyword " + quoted(keyword));
     }
   }
 }
@@ -334,7 +334,7 @@ public:
     double value;
     if (!parseNumber(token, value))
     {
-      this->fail("expected a number for " + context.describe() + ", got '" + std::string(token) + "'");
+      this->fail("expected a number for " + context.describe() + ", got " + quoted(token));
     }
     this->ValueLine = this->Line;
     return value;

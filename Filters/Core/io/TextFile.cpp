@@ -137,6 +137,27 @@ void TextLines::fail(const std::string& message) const
   throw Error(this->where() + ": " + message);
 }
 
+std::string quoted(std::string_view token)
+{
+  constexpr std::size_t Shown = 40;
+  std::string text = "'";
+  for (std::size_t i = 0; i < token.size() && i < Shown; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if (c >= 0x20 && c < 0x7f)
+    {
+      text += static_cast<char>(c);
+    }
+    else
+    {
+      const char* hex = "0123456789abcdef";
+      text += { '\\', 'x', hex[c >> 4], hex[c & 15] };
+    }
+  }
+  text += token.size() > Shown ? "...'" : "'";
+  return text;
+}
+
 bool parseNumber(std::string_view token, double& value)
 {
   // from_chars rejects a leading '+', which some writers emit.
