@@ -91,7 +91,8 @@ void vtkSurfelPLYWriter::WriteData()
   catch (const std::exception& error)
   {
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(error));
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    const bool fileFailed = dynamic_cast<const surfelkit::FileError*>(&error) != nullptr;
+    this->SetErrorCode(fileFailed ? vtkErrorCode::CannotOpenFileError : vtkErrorCode::UserError);
   }
 }
 

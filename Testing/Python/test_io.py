@@ -176,8 +176,21 @@ expect_in("no points", text, "empty writer input")
 if os.path.exists(empty_out):
     raise AssertionError("the writer left a file for an empty input")
 
+# The writer's error code tells a file it cannot create from data it refuses.
+from vtkmodules.vtkCommonMisc import vtkErrorCode  # noqa: E402
+
+
+def write_and_expect_error(source, path, code):
+    writer = SurfelPLYWriter(Input=source, FileName=path)
+    text = skt.expect_error(writer.UpdatePipeline)
+    got = writer.GetClientSideObject().GetErrorCode()
+    if got != code:
+        raise AssertionError("writer error code for %s: %d, expected %d" % (path, got, code))
+    return text
+
+
 nowhere = os.path.join(OUT, "no-such-folder", "out.ply")
-text = skt.expect_error(lambda: SurfelPLYWriter(Input=reader, FileName=nowhere).UpdatePipeline())
+text = write_and_expect_error(reader, nowhere, vtkErrorCode.CannotOpenFileError)
 expect_in("temporary file", text, "writer into a missing folder")
 if os.path.exists(os.path.dirname(nowhere)):
     raise AssertionError("the writer created the missing folder")
@@ -218,7 +231,7 @@ flat = os.path.join(OUT, "flat-normals.ply")
 text = skt.expect_error(lambda: SurfelPLYWriter(Input=producer([(0, 0, 0), (1, 0, 0)], 2), FileName=flat).UpdatePipeline())
 expect_in("'Normals' array has 2 components, not 3", text, "writer, 2-component normals")
 far = os.path.join(OUT, "far.ply")
-text = skt.expect_error(lambda: SurfelPLYWriter(Input=producer([(0, 0, 0), (1e300, 0, 0)]), FileName=far).UpdatePipeline())
+text = write_and_expect_error(producer([(0, 0, 0), (1e300, 0, 0)]), far, vtkErrorCode.UserError)
 expect_in("beyond single precision", text, "writer, coordinate beyond float")
 for path in (flat, far):
     if os.path.exists(path):

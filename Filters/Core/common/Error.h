@@ -15,6 +15,15 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+// A file that cannot be created, written or put in place, as opposed to data that a
+// file cannot hold: the writer tells VTK the one as CannotOpenFileError, the other as
+// UserError.
+class FileError : public Error
+{
+public:
+  using Error::Error;
+};
+
 // A number as a message shows it: 3 significant digits ("1e-09", "2.5e+39"), where
 // std::to_string prints 0.000000 for the one and 40 digits for the other.
 inline std::string shortNumber(double x)

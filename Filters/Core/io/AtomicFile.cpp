@@ -42,11 +42,11 @@ std::string createTemporary(const std::string& path)
     }
     if (errno != EEXIST)
     {
-      throw Error("cannot write '" + path + "': cannot create a temporary file in folder '" +
+      throw FileError("cannot write '" + path + "': cannot create a temporary file in folder '" +
         folderOf(path) + "': " + std::strerror(errno));
     }
   }
-  throw Error("cannot write '" + path + "': no free temporary file name in its folder");
+  throw FileError("cannot write '" + path + "': no free temporary file name in its folder");
 }
 } // namespace
 
@@ -54,7 +54,7 @@ void writeFileAtomically(const std::string& requested, const std::function<void(
 {
   if (requested.empty())
   {
-    throw Error("cannot write a file: no file name given");
+    throw FileError("cannot write a file: no file name given");
   }
   // The rename replaces whatever has the name: through a symbolic link the file it names
   // is written (the link stays), and a device or pipe is refused rather than turned into
@@ -66,12 +66,12 @@ void writeFileAtomically(const std::string& requested, const std::function<void(
     path = std::filesystem::weakly_canonical(requested, status).string();
     if (status)
     {
-      throw Error("cannot write '" + requested + "': cannot follow the symbolic link: " + status.message());
+      throw FileError("cannot write '" + requested + "': cannot follow the symbolic link: " + status.message());
     }
   }
   if (const char* kind = nonRegularKind(path))
   {
-    throw Error("cannot write '" + requested + "': it is " + kind + ", not a regular file");
+    throw FileError("cannot write '" + requested + "': it is " + kind + ", not a regular file");
   }
   const std::string temporary = createTemporary(path);
   try
@@ -80,23 +80,23 @@ void writeFileAtomically(const std::string& requested, const std::function<void(
       std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
       if (!stream)
       {
-        throw Error("cannot write '" + path + "': cannot open temporary file '" + temporary + "'");
+        throw FileError("cannot write '" + path + "': cannot open temporary file '" + temporary + "'");
       }
       write(stream);
       stream.flush();
       if (!stream)
       {
-        throw Error("cannot write '" + path + "': writing failed (disk full?)");
+        throw FileError("cannot write '" + path + "': writing failed (disk full?)");
       }
       stream.close();
       if (stream.fail())
       {
-        throw Error("cannot write '" + path + "': closing the file failed (disk full?)");
+        throw FileError("cannot write '" + path + "': closing the file failed (disk full?)");
       }
     }
     if (std::rename(temporary.c_str(), path.c_str()) != 0)
     {
-      throw Error("cannot write '" + path + "': renaming the temporary file failed: " +
+      throw FileError("cannot write '" + path + "': renaming the temporary file failed: " +
         std::strerror(errno));
     }
   }
