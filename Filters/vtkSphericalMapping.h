@@ -42,9 +42,10 @@
  * `SurfelCount`, `EulerCharacteristic`, `MeshComponents`, `BoundaryEdges` and
  * `NonManifoldEdges`, while SurfelCount is the input's point count), the mesh it was made
  * from instead: not one closed piece of Euler characteristic 2. Handles of a point set without
- * polygons get a warning where the test of surfelkit::findLevelSetHandle sees them (a
- * distance front meeting one piece of the rest in two loops; also an eSIG bridge between
- * parts that nearly touch); others show as folded surfels.
+ * polygons get a warning where the test of surfelkit::findLevelSetHandle sees them (the
+ * distance front of one of the first six references meeting one piece of the rest in two
+ * loops; also an eSIG bridge between parts that nearly touch); others show as folded
+ * surfels.
  *
  * @sa vtkSurfelGraph vtkGraphGeodesics
  */

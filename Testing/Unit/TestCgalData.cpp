@@ -6,6 +6,7 @@
 #include "io/OffIO.h"
 #include "io/PlyIO.h"
 #include "io/PwnIO.h"
+#include "mapping/SphericalMapping.h"
 #include "surfelize/SurfelQuality.h"
 #include "surfelize/Surfelizer.h"
 
@@ -167,5 +168,37 @@ TEST(CgalData, SurfelizedMeshesPutNoTwoSurfelsOnOnePoint)
     quality.FeatureSamples = 5000;
     EXPECT_EQ(measureQuality(prepareMesh(meshView(mesh), options.CreaseAngle), result.surfels, quality).coverage, 1.0)
       << name;
+  }
+}
+
+// The handle test of point sets on meshes whose genus the Euler characteristic gives:
+// surfelized to 20,000 and mapped as bare point sets (steps 1-2 only). Sweeping one
+// field (HandleSources 1) it missed the handles of cheese, hole, joint, pinion and pipe
+// (measured, BenchHandleTest, seed 0); sweeping the fields of the first six references
+// (the default) it warns on them, and still not on the genus-0 bunny00, bear and dino.
+TEST(CgalData, HandleTestSweepsSeveralReferences)
+{
+  const std::string root = cgalData();
+  if (root.empty())
+  {
+    GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
+  }
+  const std::pair<const char*, bool> cases[] = { { "cheese", true }, { "hole", true }, { "joint", true },
+    { "pinion", true }, { "pipe", true }, { "bunny00", false }, { "bear", false }, { "dino", false } };
+  for (const auto& [name, hasHandle] : cases)
+  {
+    const SurfelSet mesh = readOff((fs::path(root) / "meshes" / (std::string(name) + ".off")).string());
+    SurfelizeOptions surfelizing;
+    surfelizing.UseTargetCount = true;
+    surfelizing.TargetCount = 20000;
+    const SurfelizeResult s = surfelize(meshView(mesh), surfelizing);
+    ASSERT_EQ(s.eulerCharacteristic == 2, !hasHandle) << name;
+    SphericalMappingOptions o;
+    o.ReferenceCount = 6;
+    o.Iterations = 0;
+    o.ErrorSampleCount = 1;
+    o.ValidationSampleCount = 0;
+    const SphericalMappingResult r = sphericalMapping(s.surfels.view(), o);
+    EXPECT_EQ(!r.HandleWarning.empty(), hasHandle) << name << ": " << r.HandleWarning;
   }
 }

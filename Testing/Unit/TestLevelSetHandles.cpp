@@ -86,6 +86,10 @@ TEST(LevelSetHandles, SphericalMappingWarnsOnATorus)
   EXPECT_NE(torus.HandleWarning.find("a surface with a handle"), std::string::npos) << torus.HandleWarning;
   const SphericalMappingResult sphere = sphericalMapping(makeSphere(5).view(), o);
   EXPECT_EQ(sphere.HandleWarning, "");
+  o.HandleSources = 0; // no test
+  EXPECT_EQ(sphericalMapping(makeTorus(120, 36, 1.0, 0.35).view(), o).HandleWarning, "");
+  o.HandleSources = -1;
+  EXPECT_THROW(sphericalMapping(makeSphere(3).view(), o), Error);
 }
 
 TEST(LevelSetHandles, RefusesOptionsThatMakeNoTest)

@@ -12,15 +12,16 @@
 //
 // It sees the graph, not the surface: an eSIG edge that bridges two parts of a genus-0
 // surface that nearly touch is a handle of the graph too, and the distances (and a
-// spherical map) go through it. Handles shorter than a threshold step or thinner than
-// the band go unseen. Measured on libcgal-demo's closed meshes surfelized to 20,000
-// surfels, from surfel 0 (40 thresholds, band 6, fronts of 20): of 52 genus-0 meshes it
-// flags camel (its eSIG joins two legs) and part; of 24 with handles it finds 14
-// (3torus, knot, knot1, eight, pipe, torus_quad, double-torus-example, joint, rotor,
-// rotor_small, turbine, mpi_triang, elephant, bones), not the other 10 (cheese,
-// couplingdown, femur, anchor, anchor_dense, helmet, pinion, pinion_small, P, hole:
-// mostly small holes through plates, whose split fronts fall between two thresholds).
-// With a band of 3 edges, dino's fronts broke apart into false handles.
+// spherical map) go through it. Handles thinner than the band go unseen, and whether a
+// front splits depends on where its source is. Measured on the 85 closed one-piece
+// meshes of libcgal-demo surfelized to 20,000 surfels (25 with handles), before the
+// point-set boundary test: from surfel 0 alone (40 thresholds, band 6, fronts of 20)
+// it finds 14 and flags camel (its eSIG joins two legs); from surfel 0 and two or five
+// farthest points 18 or 20, flagging man too (its eSIG is as dense as camel's). One
+// threshold every half band instead of 40 finds the same 14, so split fronts do not
+// fall between thresholds. A band of 3 or 4 edges finds 23-24 but flags 5 genus-0
+// meshes (cow, dino and triceratops besides): their fronts break apart. Spherical
+// mapping therefore sweeps several references' fields (HandleSources).
 #include "graph/SurfelGraph.h"
 
 #include <array>

@@ -113,6 +113,10 @@ void checkOptions(const SphericalMappingOptions& o)
   {
     fail("ErrorSampleCount must be at least 1.");
   }
+  if (o.HandleSources < 0)
+  {
+    fail("HandleSources must not be negative, got " + std::to_string(o.HandleSources) + ".");
+  }
   if (o.ValidationSampleCount < 0)
   {
     fail("ValidationSampleCount must not be negative, got " + std::to_string(o.ValidationSampleCount) + ".");
@@ -151,6 +155,7 @@ struct GeodesicData
   std::vector<Index> ValidationSamples;      // Dense: the held-out check of step 4 (not in S_r)
   std::vector<float> ToValidationSamples;    // N x |V|, point-major (raw lengths)
   double Scale = 0;          // the geodesic length that maps to normalised arc 1
+  std::vector<std::vector<double>> HandleFields; // the fields of the first HandleSources references (input ids)
 };
 
 // Eq. 3.3 squared for one surfel at x: sum (arc - delta)^2 / sum delta^2 over its sample
@@ -177,7 +182,7 @@ double squaredMappingError(
 // Meanwhile a second thread computes the fields of the error samples S_r, which do not
 // depend on the sampling.
 GeodesicData measureGeodesics(const SurfelGraph& graph, const SphericalMappingOptions& o, bool dense,
-  const std::function<void(double)>& progress)
+  std::size_t handleFields, const std::function<void(double)>& progress)
 {
   GeodesicData data;
   const std::size_t N = graph.vertexCount();
@@ -268,6 +273,10 @@ GeodesicData measureGeodesics(const SurfelGraph& graph, const SphericalMappingOp
       data.References.push_back(next);
       data.IsReference[next] = 1;
       field = distanceField(graph, { next }, fieldThreads);
+      if (k < handleFields)
+      {
+        data.HandleFields.push_back(field);
+      }
       for (std::size_t i = 0; i <= k; ++i)
       {
         data.BetweenReferences[k * n + i] = data.BetweenReferences[i * n + k] =
@@ -1681,28 +1690,31 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       std::to_string(int(o.BoundaryGapDegrees)) +
       " degrees around them): the surface has holes or is open; spherical mapping needs a closed genus-0 surface.");
   }
-  if (!checkedTopology)
+  clock.lap("graph");
+
+  const bool dense = o.Method == SphericalMappingMethod::Dense;
+  const GeodesicData data = measureGeodesics(graph, o, dense, checkedTopology ? 0 : o.HandleSources, report(0.05, 0.55));
+  // The handle test of point sets sweeps the fields of the first references, which are
+  // far apart: from one source alone it found 14 of the 25 libcgal-demo meshes with
+  // handles, from six 20 (BenchHandleTest). A warning, not an error, since the test also
+  // sees bridges of the graph (LevelSetHandles.h).
+  for (std::size_t k = 0; k < data.HandleFields.size(); ++k)
   {
-    // One more shortest-path run besides the n of the references; a warning, not an
-    // error, since the test also sees bridges of the graph (LevelSetHandles.h).
-    const LevelSetHandle handle = findLevelSetHandle(graph, distanceField(graph, { 0 }));
+    const LevelSetHandle handle = findLevelSetHandle(graph, data.HandleFields[k]);
     if (handle.Found)
     {
       char text[400];
       std::snprintf(text, sizeof text,
-        "the eSIG looks like a surface with a handle: the distance front from surfel 0 splits, at %.0f %% of its "
+        "the eSIG looks like a surface with a handle: the distance front from surfel %u splits, at %.0f %% of its "
         "largest distance, into two loops around one piece of the rest (near (%.3g, %.3g, %.3g) and (%.3g, %.3g, "
-        "%.3g)).", 100 * handle.Fraction, handle.Fronts[0][0], handle.Fronts[0][1], handle.Fronts[0][2],
-        handle.Fronts[1][0], handle.Fronts[1][1], handle.Fronts[1][2]);
+        "%.3g)).", unsigned(data.References[k]), 100 * handle.Fraction, handle.Fronts[0][0], handle.Fronts[0][1],
+        handle.Fronts[0][2], handle.Fronts[1][0], handle.Fronts[1][1], handle.Fronts[1][2]);
       result.HandleWarning = std::string(Who) + ": " + text +
         " A genus-0 surface has none: either the surface has one, and no fold-free map exists, or the graph bridges "
         "two parts that nearly touch, and the distances run across the bridge (Surfel Graph shows its edges there).";
+      break;
     }
   }
-  clock.lap("graph");
-
-  const bool dense = o.Method == SphericalMappingMethod::Dense;
-  const GeodesicData data = measureGeodesics(graph, o, dense, report(0.05, 0.55));
   const std::size_t N = data.N, n = data.n;
   result.References.assign(data.References.begin(), data.References.end());
   result.ErrorSamples.assign(data.ErrorSamples.begin(), data.ErrorSamples.end());

@@ -100,10 +100,12 @@
 //   finds holes and open surfaces. Sharp corners look like boundaries to it in part
 //   (of a triangular prism's, total angle 240 degrees, 1-2 surfels each; of a cube's,
 //   270, none). Handles of a
-//   point set get a warning, not an error (HandleWarning, findLevelSetHandle: a
-//   distance front that meets one piece of the rest in two loops); it finds 14 of 24
-//   libcgal-demo meshes with handles, and also eSIG bridges between parts that nearly
-//   touch. (The Euler characteristic of the eSIG's clique complex would be exact, but
+//   point set get a warning, not an error (HandleWarning, findLevelSetHandle: the
+//   distance front of one of the first HandleSources references meets one piece of the
+//   rest in two loops). Of libcgal-demo's closed meshes surfelized to 20,000 and taken
+//   as point sets (BenchHandleTest), 70 pass the tests above; of their 19 with handles
+//   it finds 15 with 6 sources (1 source: 10 at seed 0, 12 at seed 1; 10 sources: 15),
+//   and it also sees eSIG bridges between parts that nearly touch (camel, man). (The Euler characteristic of the eSIG's clique complex would be exact, but
 //   the eSIG is too dense for counting its cliques: over 300 per surfel on most real
 //   models.)
 // - a point set surfelized from a mesh whose topology is given (SourceMesh.Known): that
@@ -160,6 +162,7 @@ struct SphericalMappingOptions
   int BijectiveRounds = 30;        // its target updates (each one damped Gauss-Newton step, then 3 guarded sweeps)
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
+  int HandleSources = 6;           // point sets: the handle test sweeps the fields of this many first references (0: none)
   SourceMeshTopology SourceMesh;   // point sets: Known replaces the boundary and handle tests (see above)
   SurfelGraphOptions Graph;
 };
