@@ -36,9 +36,10 @@
  * then carries. Refused with an error that says why: an eSIG with more than one
  * connected component; when the input has polygons or triangle strips, a mesh that is not closed or whose
  * Euler characteristic V - E + F is not 2 (handles); without polygons, more than
- * max(8, N / 500) surfels on a boundary (both their eSIG neighbours and the disks reaching
- * theirs leave an angular gap of more than 150 degrees: holes, open surfaces, and a few
- * surfels at sharp corners); for the output of vtkSurfelizeMesh (its field data
+ * max(8, N / 500) surfels on the rim of a hole (groups of 8 or more surfels around which
+ * both their eSIG neighbours and the disks reaching theirs leave an angular gap of more
+ * than 150 degrees: holes and open surfaces, while the tips of spikes and sharp corners
+ * make smaller groups); for the output of vtkSurfelizeMesh (its field data
  * `SurfelCount`, `EulerCharacteristic`, `MeshComponents`, `BoundaryEdges` and
  * `NonManifoldEdges`, while SurfelCount is the input's point count), the mesh it was made
  * from instead: not one closed piece of Euler characteristic 2. Handles of a point set without

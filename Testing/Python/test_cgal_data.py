@@ -44,7 +44,7 @@ assert rms_reestimated < 0.125, rms_reestimated  # measured 0.1168
 # tests are back.
 fewer = MaskPoints(Input=cow, OnRatio=2, GenerateVertices=1, MaximumNumberofPoints=100000)
 text = skt.expect_error(lambda: SphericalMapping(Input=fewer, ReferenceCount=30).UpdatePipeline())
-assert "lie on a boundary" in text or "connected components" in text, text
+assert "the rim of a hole" in text or "connected components" in text, text
 
 # blobby.xyz, a noisy scan, measures a
 # noise level of 0.78. Without noise handling, on plane-fit normals, the MLS model leads a

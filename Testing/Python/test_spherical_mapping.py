@@ -121,7 +121,7 @@ assert "looks like a surface with a handle" in text, text
 
 # Not one closed surface: refused, with the reason.
 text = skt.expect_error(lambda: SphericalMapping(Input=SurfelPlane(), ReferenceCount=10).UpdatePipeline())
-assert "boundary" in text, text
+assert "the rim of a hole" in text, text
 moved = Transform(Input=SurfelSphere(SubdivisionLevel=3))
 moved.Transform.Translate = [5.0, 0.0, 0.0]
 two = ExtractSurface(Input=AppendDatasets(Input=[SurfelSphere(SubdivisionLevel=3), moved]))

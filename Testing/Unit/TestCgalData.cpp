@@ -171,11 +171,32 @@ TEST(CgalData, SurfelizedMeshesPutNoTwoSurfelsOnOnePoint)
   }
 }
 
-// The handle test of point sets on meshes whose genus the Euler characteristic gives:
-// surfelized to 20,000 and mapped as bare point sets (steps 1-2 only). Sweeping one
-// field (HandleSources 1) it missed the handles of cheese, hole, joint, pinion and pipe
-// (measured, BenchHandleTest, seed 0); sweeping the fields of the first six references
-// (the default) it warns on them, and still not on the genus-0 bunny00, bear and dino.
+namespace
+{
+// A libcgal-demo mesh surfelized to 20,000 and mapped as a bare point set, so that the
+// point-set topology checks run (steps 1-2 only); throws what the mapping refuses.
+SphericalMappingResult mapAsPointSet(const std::string& root, const std::string& name, bool closedGenusZero)
+{
+  const SurfelSet mesh = readOff((fs::path(root) / "meshes" / (name + ".off")).string());
+  SurfelizeOptions surfelizing;
+  surfelizing.UseTargetCount = true;
+  surfelizing.TargetCount = 20000;
+  const SurfelizeResult s = surfelize(meshView(mesh), surfelizing);
+  EXPECT_EQ(s.boundaryEdges == 0 && s.eulerCharacteristic == 2, closedGenusZero) << name;
+  SphericalMappingOptions o;
+  o.ReferenceCount = 6;
+  o.Iterations = 0;
+  o.ErrorSampleCount = 1;
+  o.ValidationSampleCount = 0;
+  return sphericalMapping(s.surfels.view(), o);
+}
+} // namespace
+
+// The handle test of point sets on meshes whose genus the Euler characteristic gives.
+// Sweeping one field (HandleSources 1) it missed the handles of cheese, hole, joint,
+// pinion and pipe (measured, BenchPointSetTopology, seed 0); sweeping the fields of the
+// first six references (the default) it warns on them, and still not on the genus-0
+// bunny00, bear and dino.
 TEST(CgalData, HandleTestSweepsSeveralReferences)
 {
   const std::string root = cgalData();
@@ -187,18 +208,35 @@ TEST(CgalData, HandleTestSweepsSeveralReferences)
     { "pinion", true }, { "pipe", true }, { "bunny00", false }, { "bear", false }, { "dino", false } };
   for (const auto& [name, hasHandle] : cases)
   {
-    const SurfelSet mesh = readOff((fs::path(root) / "meshes" / (std::string(name) + ".off")).string());
-    SurfelizeOptions surfelizing;
-    surfelizing.UseTargetCount = true;
-    surfelizing.TargetCount = 20000;
-    const SurfelizeResult s = surfelize(meshView(mesh), surfelizing);
-    ASSERT_EQ(s.eulerCharacteristic == 2, !hasHandle) << name;
-    SphericalMappingOptions o;
-    o.ReferenceCount = 6;
-    o.Iterations = 0;
-    o.ErrorSampleCount = 1;
-    o.ValidationSampleCount = 0;
-    const SphericalMappingResult r = sphericalMapping(s.surfels.view(), o);
+    const SphericalMappingResult r = mapAsPointSet(root, name, !hasHandle);
     EXPECT_EQ(!r.HandleWarning.empty(), hasHandle) << name << ": " << r.HandleWarning;
+  }
+}
+
+// The rim test counts only boundary surfels in groups (rimSurfelCount). Counting them all,
+// it refused these closed genus-0 sets, whose spikes and thin pleats show gaps in
+// small groups; open sets, whose rims make long groups, are refused as before.
+TEST(CgalData, RimTestTellsHolesFromSpikes)
+{
+  const std::string root = cgalData();
+  if (root.empty())
+  {
+    GTEST_SKIP() << "SURFELKIT_CGAL_DATA is not set (see scripts/fetch-cgal-data.sh)";
+  }
+  for (const char* closed : { "cactus", "cow", "hand", "homer", "icosahedron", "triceratops", "u" })
+  {
+    EXPECT_NO_THROW(mapAsPointSet(root, closed, true)) << closed;
+  }
+  for (const char* open : { "lion-head", "mannequin-devil", "blade", "elephant-with-holes" })
+  {
+    try
+    {
+      mapAsPointSet(root, open, false);
+      ADD_FAILURE() << open << " was mapped";
+    }
+    catch (const Error& error)
+    {
+      EXPECT_NE(std::string(error.what()).find("the rim of a hole"), std::string::npos) << error.what();
+    }
   }
 }

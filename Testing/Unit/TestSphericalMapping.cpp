@@ -429,7 +429,7 @@ TEST(SphericalMapping, RefusesOpenSurfaces)
   }
   catch (const Error& e)
   {
-    EXPECT_NE(std::string(e.what()).find("boundary"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the rim of a hole"), std::string::npos) << e.what();
   }
   const SurfelSet tube = makeCylinder(40, 20, 1.0, 1.0);
   EXPECT_THROW(sphericalMapping(tube.view(), denseOptions(10)), Error);
@@ -444,6 +444,41 @@ TEST(SphericalMapping, RefusesOpenSurfaces)
   {
     EXPECT_NE(std::string(e.what()).find("116 boundary edges"), std::string::npos) << e.what();
   }
+}
+
+TEST(SphericalMapping, RimCountKeepsOnlyLongGroups)
+{
+  // A row of 12 disks of radius 0.1, 0.3 apart (linked: 0.3 <= 2 (0.1 + 0.1)), and two
+  // pairs far from it and from each other.
+  SurfelSet s;
+  for (int i = 0; i < 12; ++i)
+  {
+    s.points.insert(s.points.end(), { 0.3f * i, 0, 0 });
+  }
+  s.points.insert(s.points.end(), { 0, 5, 0, 0.35f, 5, 0, 0, -5, 0, 0, -5, 0.39f });
+  s.normals.assign(s.points.size(), 0.f);
+  for (std::size_t i = 0; i < s.size(); ++i)
+  {
+    s.normals[3 * i + 2] = 1;
+  }
+  s.radii.assign(s.size(), 0.1f);
+  std::vector<std::size_t> boundary;
+  for (std::size_t i = 0; i < s.size(); ++i)
+  {
+    if (i != 4)
+    {
+      boundary.push_back(i);
+    }
+  }
+  // Without surfel 4 the row breaks into 4 and 7 (0.6 apart > 0.4), neither of 8.
+  EXPECT_EQ(rimSurfelCount(s.view(), boundary), 0u);
+  EXPECT_EQ(rimSurfelCount(s.view(), boundary, 4), 11u);
+  EXPECT_EQ(rimSurfelCount(s.view(), boundary, 2), 15u);
+  boundary.push_back(4);
+  EXPECT_EQ(rimSurfelCount(s.view(), boundary), 12u);
+  // Radii widen the link: the pair at y = -5 (0.39 apart) joins only with 0.1-wide disks.
+  s.radii[14] = s.radii[15] = 0.09f;
+  EXPECT_EQ(rimSurfelCount(s.view(), boundary, 2), 14u);
 }
 
 // A triangular prism of side 1 and length 2 (120-degree bends along its long edges),
@@ -486,8 +521,8 @@ TEST(SphericalMapping, BoundaryTestSeesAcrossCreasesOverNinetyDegrees)
   options.TargetCount = 10000;
   const SurfelSet closed = surfelize(meshView(trianglePrism(true)), options).surfels;
   const SurfelSet open = surfelize(meshView(trianglePrism(false)), options).surfels;
-  const std::size_t closedBoundary = countBoundarySurfels(SurfelGraph::build(closed.view()), closed.view(), 150);
-  const std::size_t openBoundary = countBoundarySurfels(SurfelGraph::build(open.view()), open.view(), 150);
+  const std::size_t closedBoundary = boundarySurfels(SurfelGraph::build(closed.view()), closed.view(), 150).size();
+  const std::size_t openBoundary = boundarySurfels(SurfelGraph::build(open.view()), open.view(), 150).size();
   EXPECT_LE(closedBoundary, closed.size() / 500) << "of " << closed.size();
   // The open end's rim: 3 edges of length 1 at about the lattice spacing (0.02).
   EXPECT_GT(openBoundary, 100u) << "of " << open.size();
@@ -532,7 +567,7 @@ TEST(SphericalMapping, SurfelsOfAKnownMeshAreCheckedByItsTopology)
     }
     return std::string();
   };
-  EXPECT_NE(message(closed).find("lie on a boundary"), std::string::npos);
+  EXPECT_NE(message(closed).find("the rim of a hole"), std::string::npos);
   o.SourceMesh = source(closed);
   EXPECT_EQ(message(closed), "");
   o.SourceMesh = source(open);

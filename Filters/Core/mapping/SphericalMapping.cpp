@@ -1421,7 +1421,7 @@ double directionFrom(const SurfelView& surfels, std::size_t i, std::size_t j, co
 }
 } // namespace
 
-std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& surfels, double gapDegrees)
+std::vector<std::size_t> boundarySurfels(const SurfelGraph& graph, const SurfelView& surfels, double gapDegrees)
 {
   // A surfel is on a boundary when its directions leave a gap wider than gapDegrees twice:
   // to its eSIG neighbours, and to every disk that reaches its own (|p_i - p_j| <=
@@ -1439,8 +1439,12 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
   // too, though it is closed once its seam is welded. The meshes with holes or borders
   // are still refused (the fewest: mannequin-devil 133, lion-head 163 of 39-61 allowed),
   // but for ChineseDragon-10kv's hole of 6 edges, which its disks cover (2 surfels), now
-  // that its 11 components are one. Surfels made by the surfelizer are checked against
-  // their mesh instead (SourceMesh), which is exact for all of these.
+  // that its 11 components are one. Counted in groups (rimSurfelCount) the spikes and
+  // pleats no longer add up: the largest groups of those 9 sets are 4-37 surfels (u 37,
+  // hand 23, cow 15), the largest of the sets with holes 124-1350, and every closed
+  // genus-0 set passes. Surfels made
+  // by the surfelizer are checked against their mesh instead (SourceMesh), which is
+  // exact for all of these.
   const double gapLimit = gapDegrees * M_PI / 180.0;
   std::vector<std::size_t> suspects;
   {
@@ -1470,7 +1474,7 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
   }
   if (suspects.empty())
   {
-    return 0;
+    return {};
   }
   const KdTree tree(surfels.points, surfels.count);
   // Disks wider than 99 % of the others are left out of the search, whose radius would
@@ -1480,8 +1484,8 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
   const std::size_t at99 = std::size_t(0.99 * double(radii.size() - 1));
   std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(at99), radii.end());
   const float widest = radii[at99];
-  std::vector<std::size_t> counts(std::max(1u, std::thread::hardware_concurrency()), 0);
-  parallelChunks(suspects.size(), [&](std::size_t begin, std::size_t end, unsigned thread) {
+  std::vector<std::uint8_t> onBoundary(suspects.size(), 0);
+  parallelChunks(suspects.size(), [&](std::size_t begin, std::size_t end, unsigned) {
     std::vector<double> angles;
     for (std::size_t k = begin; k < end; ++k)
     {
@@ -1497,15 +1501,72 @@ std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& sur
           angles.push_back(directionFrom(surfels, i, j, e1, e2));
         }
       });
-      counts[thread] += widestGap(angles) > gapLimit;
+      onBoundary[k] = widestGap(angles) > gapLimit;
     }
   }, 64);
-  std::size_t total = 0;
-  for (std::size_t c : counts)
+  std::vector<std::size_t> boundary;
+  for (std::size_t k = 0; k < suspects.size(); ++k)
   {
-    total += c;
+    if (onBoundary[k])
+    {
+      boundary.push_back(suspects[k]);
+    }
   }
-  return total;
+  std::sort(boundary.begin(), boundary.end());
+  return boundary;
+}
+
+std::size_t rimSurfelCount(const SurfelView& surfels, const std::vector<std::size_t>& boundary, std::size_t minGroup)
+{
+  // Twice the reach of the disks links a rim along which not every surfel sees a gap:
+  // linked over eSIG edges, libcgal-demo's cylinder's two rims fell into groups of about
+  // 9, at twice the reach they are two groups of 269.
+  if (boundary.size() < minGroup)
+  {
+    return 0;
+  }
+  std::vector<float> points(3 * boundary.size());
+  float widest = 0;
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+  {
+    std::copy_n(surfels.points + 3 * boundary[k], 3, &points[3 * k]);
+    widest = std::max(widest, surfels.radii[boundary[k]]);
+  }
+  const KdTree tree(points.data(), boundary.size());
+  std::vector<std::size_t> group(boundary.size());
+  for (std::size_t k = 0; k < group.size(); ++k)
+  {
+    group[k] = k;
+  }
+  const auto root = [&](std::size_t k) {
+    while (group[k] != k)
+    {
+      k = group[k] = group[group[k]];
+    }
+    return k;
+  };
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+  {
+    const float rk = surfels.radii[boundary[k]];
+    tree.forEachWithin(&points[3 * k], 2 * (rk + widest), [&](std::uint32_t j, float d2) {
+      const float reach = 2 * (rk + surfels.radii[boundary[j]]);
+      if (d2 <= reach * reach)
+      {
+        group[root(k)] = root(j);
+      }
+    });
+  }
+  std::vector<std::size_t> size(boundary.size(), 0);
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+  {
+    ++size[root(k)];
+  }
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+  {
+    count += size[root(k)] >= minGroup ? 1 : 0;
+  }
+  return count;
 }
 
 std::vector<std::uint8_t> foldedSurfels(
@@ -1681,23 +1742,26 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     return double(std::count(folded.begin(), folded.end(), std::uint8_t(1))) / double(points.size());
   };
   const bool checkedTopology = checkedMesh || sourceKnown;
-  const std::size_t boundary = checkedTopology ? 0 : countBoundarySurfels(graph, surfels, o.BoundaryGapDegrees);
+  const std::size_t boundary =
+    checkedTopology ? 0 : rimSurfelCount(surfels, boundarySurfels(graph, surfels, o.BoundaryGapDegrees));
   const std::size_t allowed = std::max<std::size_t>(8, surfels.count / 500);
   if (boundary > allowed)
   {
     throw Error(std::string(Who) + ": " + std::to_string(boundary) + " of " + std::to_string(surfels.count) +
-      " surfels lie on a boundary (their eSIG neighbours and the disks reaching theirs leave an angular gap wider than " +
+      " surfels lie on the rim of a hole (groups of " + std::to_string(RimGroup) +
+      " or more surfels whose eSIG neighbours and the disks reaching theirs leave an angular gap wider than " +
       std::to_string(int(o.BoundaryGapDegrees)) +
       " degrees around them): the surface has holes or is open; spherical mapping needs a closed genus-0 surface.");
   }
   clock.lap("graph");
 
   const bool dense = o.Method == SphericalMappingMethod::Dense;
-  const GeodesicData data = measureGeodesics(graph, o, dense, checkedTopology ? 0 : o.HandleSources, report(0.05, 0.55));
+  const GeodesicData data =
+    measureGeodesics(graph, o, dense, checkedTopology ? 0 : o.HandleSources, report(0.05, 0.55));
   // The handle test of point sets sweeps the fields of the first references, which are
-  // far apart: from one source alone it found 14 of the 25 libcgal-demo meshes with
-  // handles, from six 20 (BenchHandleTest). A warning, not an error, since the test also
-  // sees bridges of the graph (LevelSetHandles.h).
+  // far apart: from the first alone it warns on 13 of the 25 libcgal-demo sets with
+  // handles, from the first six on 19 (BenchPointSetTopology). A warning, not an error,
+  // since the test also sees bridges of the graph (LevelSetHandles.h).
   for (std::size_t k = 0; k < data.HandleFields.size(); ++k)
   {
     const LevelSetHandle handle = findLevelSetHandle(graph, data.HandleFields[k]);

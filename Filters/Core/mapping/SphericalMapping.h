@@ -94,26 +94,31 @@
 // - with faces (a mesh): Euler characteristic V - E + F must be 2, with no boundary and
 //   no non-manifold edges (this finds handles);
 // - always: the eSIG must be one connected component;
-// - without faces (a point set): at most max(8, N / 500) surfels may have a boundary gap
-//   (countBoundarySurfels: an angular gap wider than BoundaryGapDegrees around the
-//   surfel, both to its eSIG neighbours and to the disks that reach its own), which
-//   finds holes and open surfaces. Sharp corners look like boundaries to it in part
-//   (of a triangular prism's, total angle 240 degrees, 1-2 surfels each; of a cube's,
-//   270, none). Handles of a
-//   point set get a warning, not an error (HandleWarning, findLevelSetHandle: the
-//   distance front of one of the first HandleSources references meets one piece of the
-//   rest in two loops). Of libcgal-demo's closed meshes surfelized to 20,000 and taken
-//   as point sets (BenchHandleTest), 70 pass the tests above; of their 19 with handles
-//   it finds 15 with 6 sources (1 source: 10 at seed 0, 12 at seed 1; 10 sources: 15),
-//   and it also sees eSIG bridges between parts that nearly touch (camel, man). (The Euler characteristic of the eSIG's clique complex would be exact, but
-//   the eSIG is too dense for counting its cliques: over 300 per surfel on most real
-//   models.)
+// - without faces (a point set): at most max(8, N / 500) surfels may lie on the rim of a
+//   hole (rimSurfelCount: boundary surfels, around which an angular gap wider than
+//   BoundaryGapDegrees opens both to their eSIG neighbours and to the disks that reach
+//   theirs (boundarySurfels), in groups of at least RimGroup), which finds holes and open
+//   surfaces. Sharp corners look like boundaries to the gap test in part (of a triangular
+//   prism's, total angle 240 degrees, 1-2 surfels each; of a cube's, 270, none), as do
+//   the tips of spikes and thin pleats, but in small groups. Handles of a point set get
+//   a warning, not an error (HandleWarning, findLevelSetHandle: the distance front of
+//   one of the first HandleSources references meets one piece of the rest in two
+//   loops). Measured on libcgal-demo's one-piece manifold meshes surfelized to 20,000
+//   and taken as point sets (BenchPointSetTopology, seed 0; 124 with a one-piece eSIG):
+//   of 39 open ones 38 are refused (ChineseDragon-10kv's hole of 6 edges is covered by
+//   its disks); all 60 of genus 0 are mapped, camel and man with a handle warning (their
+//   eSIG bridges parts that nearly touch); of 25 with handles 19 get the warning, 1 is
+//   refused as open and 5 are mapped unwarned (anchor, anchor_dense, boeing,
+//   couplingdown, femur). Counting every boundary surfel instead of the groups refused
+//   9 of the genus-0 sets (cactus, cow, hand, homer, icosahedron, oblong,
+//   oblong-shuffled, triceratops, u); at 80,000 surfels it refuses bull and cow (groups
+//   of 41 and 97 surfels, where the sets with holes have at least 158), against bull,
+//   cow and man. One handle source found 13 of the 25. (The Euler characteristic of the
+//   eSIG's clique complex would be exact, but the eSIG is too dense for counting its
+//   cliques: over 300 per surfel on most real models.)
 // - a point set surfelized from a mesh whose topology is given (SourceMesh.Known): that
 //   mesh must be one closed piece of Euler characteristic 2, and the boundary and handle
-//   tests are skipped. They refuse closed meshes whose spikes and thin pleats read as
-//   gaps: of libcgal-demo's 59 closed genus-0 meshes surfelized to 20,000 surfels, 8
-//   (cactus, cow, hand, homer, icosahedron, oblong, triceratops, u), and oblong-shuffled,
-//   whose seam only the surfelizer's welding closes.
+//   tests are skipped, which is exact.
 #include "common/SurfelSet.h"
 #include "graph/SurfelGraph.h"
 
@@ -162,7 +167,7 @@ struct SphericalMappingOptions
   int BijectiveRounds = 30;        // its target updates (each one damped Gauss-Newton step, then 3 guarded sweeps)
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
-  int HandleSources = 6;           // point sets: the handle test sweeps the fields of this many first references (0: none)
+  int HandleSources = 6;           // point sets: the handle test sweeps this many first references' fields (0: none)
   SourceMeshTopology SourceMesh;   // point sets: Known replaces the boundary and handle tests (see above)
   SurfelGraphOptions Graph;
 };
@@ -189,7 +194,14 @@ MeshTopology meshTopology(std::size_t vertexCount, const MeshFaces& faces);
 // wider than gapDegrees (fewer than 3 directions count as a gap). Directions are taken in the surfel's tangent plane after
 // removing the chord's component along the pair's mean normal, so that a crease that
 // bends by more than 90 degrees does not fold the far face onto the near side.
-std::size_t countBoundarySurfels(const SurfelGraph& graph, const SurfelView& surfels, double gapDegrees);
+std::vector<std::size_t> boundarySurfels(const SurfelGraph& graph, const SurfelView& surfels, double gapDegrees);
+
+// How many of the boundary surfels (boundarySurfels) lie in groups of at least minGroup,
+// two surfels grouped when |p_i - p_j| <= 2 (r_i + r_j): the rim of a hole is one long
+// group, while the tips of spikes and thin pleats, which show gaps too, make small ones.
+constexpr std::size_t RimGroup = 8;
+std::size_t rimSurfelCount(
+  const SurfelView& surfels, const std::vector<std::size_t>& boundary, std::size_t minGroup = RimGroup);
 
 struct SphericalMappingResult
 {
