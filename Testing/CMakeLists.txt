@@ -21,7 +21,7 @@ gtest_discover_tests(SurfelKitUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 60
 
 # Failure injection: a binary of its own, since it replaces the global operator new.
 add_executable(SurfelKitFaultTests "${CMAKE_CURRENT_SOURCE_DIR}/Faults/TestWorkerFailures.cpp")
-target_link_libraries(SurfelKitFaultTests PRIVATE SurfelKitCore GTest::gtest GTest::gtest_main)
+target_link_libraries(SurfelKitFaultTests PRIVATE SurfelKitCore GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS})
 gtest_discover_tests(SurfelKitFaultTests TEST_PREFIX "Faults." DISCOVERY_TIMEOUT 60)
 
 # VTK C++ pipeline and image-regression tests: one program per Cxx/Test*.cxx.

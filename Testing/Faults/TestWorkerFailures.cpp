@@ -3,8 +3,13 @@
 // must reach the caller as an exception (a filter turns it into one error message)
 // instead of ending the process, and the next call must work as before.
 //
-// A binary of its own, because it replaces the global operator new: while armed, every
-// allocation on a thread other than the test's own throws std::bad_alloc.
+// And when a thread cannot start: the work must still be done, on fewer threads.
+//
+// A binary of its own, because it replaces the global operator new (while armed, every
+// allocation on a thread other than the test's own throws std::bad_alloc) and
+// pthread_create (while armed, it refuses to start threads past a budget, as under a
+// process limit). Aligned and nothrow new are left to the library, which Core's loops
+// do not use.
 #include "common/Parallel.h"
 #include "graph/ShortestPaths.h"
 #include "graph/SurfelGraph.h"
@@ -12,7 +17,11 @@
 
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
+#include <pthread.h>
+
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
 #include <new>
 #include <thread>
@@ -34,6 +43,34 @@ struct WorkerAllocationsFail
   ~WorkerAllocationsFail() { armed = false; }
 };
 } // namespace
+
+namespace
+{
+std::atomic<bool> threadsLimited{ false };
+std::atomic<int> threadStartsLeft{ 0 };
+
+// Limits the threads that start for its lifetime.
+struct ThreadStartsLimited
+{
+  explicit ThreadStartsLimited(int starts)
+  {
+    threadStartsLeft = starts;
+    threadsLimited = true;
+  }
+  ~ThreadStartsLimited() { threadsLimited = false; }
+};
+} // namespace
+
+extern "C" int pthread_create(pthread_t* thread, const pthread_attr_t* attributes, void* (*start)(void*), void* argument)
+{
+  if (threadsLimited && threadStartsLeft.fetch_sub(1) <= 0)
+  {
+    return EAGAIN;
+  }
+  using Create = int (*)(pthread_t*, const pthread_attr_t*, void* (*)(void*), void*);
+  static const Create create = reinterpret_cast<Create>(dlsym(RTLD_NEXT, "pthread_create"));
+  return create(thread, attributes, start, argument);
+}
 
 void* operator new(std::size_t size)
 {
@@ -126,4 +163,41 @@ TEST(WorkerFailures, ParallelItemsRethrows)
   {
     EXPECT_EQ(sizes[k], k + 1);
   }
+}
+
+TEST(WorkerFailures, DistanceFieldRunsSeriallyWhenAThreadCannotStart)
+{
+  const SurfelSet plane = makePlane(400, 400);
+  const auto g = SurfelGraph::build(plane.view());
+  const auto serial = distanceField(g, { 0, 80000 }, 1);
+  ThreadStartsLimited none(0);
+  EXPECT_EQ(distanceField(g, { 0, 80000 }, 2), serial);
+  pthread_t refused; // the limit is in force
+  EXPECT_EQ(pthread_create(&refused, nullptr, [](void*) -> void* { return nullptr; }, nullptr), EAGAIN);
+}
+
+TEST(WorkerFailures, ParallelLoopsDoTheWorkOfThreadsThatCannotStart)
+{
+  const std::size_t n = 4 * 4096;
+  if (workerCount(n) < 2 || workerCount(64, 1) < 2)
+  {
+    GTEST_SKIP() << "one core: no worker thread to fail";
+  }
+  std::vector<int> marks(n, 0);
+  {
+    ThreadStartsLimited one(1); // the first chunk's thread starts, the others' do not
+    parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned) {
+      for (std::size_t i = b; i < e; ++i)
+      {
+        ++marks[i];
+      }
+    });
+  }
+  EXPECT_EQ(marks, std::vector<int>(n, 1));
+  std::vector<int> items(64, 0);
+  {
+    ThreadStartsLimited none(0);
+    parallelItems(items.size(), [&](std::size_t k) { ++items[k]; });
+  }
+  EXPECT_EQ(items, std::vector<int>(64, 1));
 }

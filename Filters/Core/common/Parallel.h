@@ -39,28 +39,34 @@ void parallelChunks(std::size_t n, Body&& body, std::size_t minPerThread = 4096)
       failure = std::current_exception();
     }
   };
+  const auto chunk = [&](unsigned t) {
+    try
+    {
+      body(n * t / threads, n * (t + 1) / threads, t);
+    }
+    catch (...)
+    {
+      record();
+    }
+  };
   std::vector<std::thread> pool;
+  unsigned started = 0;
   try
   {
     pool.reserve(threads);
-    for (unsigned t = 0; t < threads; ++t)
+    for (; started < threads; ++started)
     {
-      std::size_t b = n * t / threads, e = n * (t + 1) / threads;
-      pool.emplace_back([&, b, e, t] {
-        try
-        {
-          body(b, e, t);
-        }
-        catch (...)
-        {
-          record();
-        }
-      });
+      pool.emplace_back(chunk, started);
     }
   }
   catch (...)
   {
-    record(); // a thread that could not start: its chunk is not done, so this fails too
+    // A thread that could not start: this one does the chunks left, one after another
+    // (each keeps its chunk number, which no running thread has).
+  }
+  for (unsigned t = started; t < threads; ++t)
+  {
+    chunk(t);
   }
   for (auto& th : pool)
   {

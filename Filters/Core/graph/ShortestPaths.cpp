@@ -13,6 +13,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <system_error>
 
 namespace surfelkit
 {
@@ -265,11 +266,23 @@ std::vector<double> distanceField(const SurfelGraph& g, const std::vector<Index>
   {
     threads = workerCount(n, 200000);
   }
-  if (threads > 1)
+  bool serial = threads <= 1;
+  if (!serial)
   {
-    deltaStepping<true>(g, internal, dist.get(), threads);
+    try
+    {
+      deltaStepping<true>(g, internal, dist.get(), threads);
+    }
+    catch (const std::system_error&)
+    {
+      serial = true; // a thread could not start: one thread does it all instead
+      for (std::size_t v = 0; v < n; ++v)
+      {
+        dist[v].store(Infinity, std::memory_order_relaxed);
+      }
+    }
   }
-  else
+  if (serial)
   {
     deltaStepping<false>(g, internal, dist.get(), 1);
   }
