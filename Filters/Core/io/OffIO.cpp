@@ -48,7 +48,7 @@ bool parseKeyword(std::string_view word, Variant& variant, const TextLines& line
   }
   if (!prefix.empty())
   {
-    lines.fail("unknown OFF variant " + quoted(word));
+    lines.fail("unknown OFF variant " + quotedToken(word));
   }
   return true;
 }
@@ -58,7 +58,7 @@ double number(const TextLines& lines, std::string_view token, const std::string&
   double value;
   if (!parseNumber(token, value))
   {
-    lines.fail("expected a number for " + what + ", got " + quoted(token));
+    lines.fail("expected a number for " + what + ", got " + quotedToken(token));
   }
   return value;
 }
@@ -108,7 +108,7 @@ SurfelSet parseOff(std::string_view content, const std::string& name)
     if (!parseInteger(tokens[0], ignored))
     {
       lines.fail("not an OFF file: expected 'OFF' or the vertex and face counts, got " +
-        quoted(tokens[0]));
+        quotedToken(tokens[0]));
     }
   }
   const std::size_t countTokens = tokens.size() - countsAt;
@@ -219,7 +219,7 @@ SurfelSet parseOff(std::string_view content, const std::string& name)
     long long n = 0;
     if (!parseInteger(tokens[0], n))
     {
-      lines.fail(what + ": expected the vertex count, got " + quoted(tokens[0]));
+      lines.fail(what + ": expected the vertex count, got " + quotedToken(tokens[0]));
     }
     if (n < 3)
     {
@@ -235,7 +235,7 @@ SurfelSet parseOff(std::string_view content, const std::string& name)
       long long index = 0;
       if (!parseInteger(tokens[k], index))
       {
-        lines.fail(what + ": expected a vertex index, got " + quoted(tokens[k]));
+        lines.fail(what + ": expected a vertex index, got " + quotedToken(tokens[k]));
       }
       if (index < 0 || index >= vertexCount)
       {

@@ -206,12 +206,12 @@ Header parseHeader(std::string_view content, const std::string& name)
       }
       else
       {
-        fail("unknown PLY format " + quoted(words[1]) +
+        fail("unknown PLY format " + quotedToken(words[1]) +
           " (expected ascii, binary_little_endian or binary_big_endian)");
       }
       if (words[2] != "1.0")
       {
-        fail("unsupported PLY version " + quoted(words[2]) + " (expected 1.0)");
+        fail("unsupported PLY version " + quotedToken(words[2]) + " (expected 1.0)");
       }
       sawFormat = true;
     }
@@ -230,7 +230,7 @@ Header parseHeader(std::string_view content, const std::string& name)
       {
         if (other.name == element.name && (element.name == "vertex" || element.name == "face"))
         {
-          fail("a second '" + element.name + "' element");
+          fail("a second " + quotedToken(element.name) + " element");
         }
       }
       header.elements.push_back(std::move(element));
@@ -251,7 +251,7 @@ Header parseHeader(std::string_view content, const std::string& name)
         property.countType = countType;
         if (known && isFloat(countType))
         {
-          fail("the count type of list " + quoted(words[4]) + " must be an integer type");
+          fail("the count type of list " + quotedToken(words[4]) + " must be an integer type");
         }
         property.name = std::string(words[4]);
       }
@@ -266,7 +266,7 @@ Header parseHeader(std::string_view content, const std::string& name)
       }
       if (!known)
       {
-        fail("unknown property type in " + quoted(text.substr(0, text.find('\r'))));
+        fail("unknown property type in " + quotedToken(text.substr(0, text.find('\r'))));
       }
       header.elements.back().properties.push_back(std::move(property));
     }
@@ -287,7 +287,7 @@ Header parseHeader(std::string_view content, const std::string& name)
     }
     else
     {
-      fail("unknown header keyword " + quoted(keyword));
+      fail("unknown header keyword " + quotedToken(keyword));
     }
   }
 }
@@ -302,7 +302,7 @@ struct Context
   std::string describe() const
   {
     return element->name + " " + std::to_string(index) + " of " + std::to_string(element->count) +
-      ", property '" + property->name + "'";
+      ", property " + quotedToken(property->name);
   }
 };
 
@@ -334,7 +334,7 @@ public:
     double value;
     if (!parseNumber(token, value))
     {
-      this->fail("expected a number for " + context.describe() + ", got " + quoted(token));
+      this->fail("expected a number for " + context.describe() + ", got " + quotedToken(token));
     }
     this->ValueLine = this->Line;
     return value;

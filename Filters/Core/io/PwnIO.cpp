@@ -24,7 +24,7 @@ SurfelSet parsePwn(std::string_view content, const std::string& name)
     {
       if (!parseInteger(tokens[0], announced) || announced < 0)
       {
-        lines.fail("expected a point count or 'x y z [nx ny nz]', got " + quoted(tokens[0]));
+        lines.fail("expected a point count or 'x y z [nx ny nz]', got " + quotedToken(tokens[0]));
       }
       announcedAt = lines.lineNumber();
       first = false;
@@ -52,7 +52,7 @@ SurfelSet parsePwn(std::string_view content, const std::string& name)
       double value;
       if (!parseNumber(tokens[c], value))
       {
-        lines.fail(what + ": expected a number, got " + quoted(tokens[c]));
+        lines.fail(what + ": expected a number, got " + quotedToken(tokens[c]));
       }
       float stored;
       if (!toSingle(value, stored))

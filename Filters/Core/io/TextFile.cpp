@@ -137,7 +137,7 @@ void TextLines::fail(const std::string& message) const
   throw Error(this->where() + ": " + message);
 }
 
-std::string quoted(std::string_view token)
+std::string quotedToken(std::string_view token)
 {
   constexpr std::size_t Shown = 40;
   std::string text = "'";

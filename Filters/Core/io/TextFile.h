@@ -51,7 +51,7 @@ private:
 // A token of a file as an error message quotes it: in single quotes, a byte that does
 // not print (a binary file read as text) as \xNN, and cut after 40 bytes with "...",
 // so that garbage cannot reach the terminal or the ParaView output window raw.
-std::string quoted(std::string_view token);
+std::string quotedToken(std::string_view token);
 
 // Number parsing that is strict (the whole token must be a number) and independent of
 // the C locale, which could otherwise turn "0.5" into 0 in a German ParaView session.
