@@ -152,6 +152,10 @@ int vtkSphericalMapping::RequestData(
   {
     vtkWarningMacro(<< result.NormalOrientationWarning);
   }
+  if (!result.GapWarning.empty())
+  {
+    vtkWarningMacro(<< result.GapWarning);
+  }
   if (!result.HandleWarning.empty())
   {
     vtkWarningMacro(<< result.HandleWarning);

@@ -39,7 +39,8 @@
  * max(8, N / 500) surfels on the rim of a hole (groups of 8 or more surfels around which
  * both their eSIG neighbours and the disks reaching theirs leave an angular gap of more
  * than 150 degrees: holes and open surfaces, while the tips of spikes and sharp corners
- * make smaller groups); for the output of vtkSurfelizeMesh (its field data
+ * make smaller groups, which get a warning when there are many of them, as small holes
+ * would); for the output of vtkSurfelizeMesh (its field data
  * `SurfelCount`, `EulerCharacteristic`, `MeshComponents`, `BoundaryEdges` and
  * `NonManifoldEdges`, while SurfelCount is the input's point count), the mesh it was made
  * from instead: not one closed piece of Euler characteristic 2. Handles of a point set without

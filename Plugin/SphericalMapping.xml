@@ -28,9 +28,10 @@
         boundaries (holes) and, for meshes, an Euler characteristic other than 2 are
         refused with an error that says which. The output of Surfelize Mesh is checked
         against the mesh it came from (its field data), exactly, instead of by the
-        point-set boundary and handle tests, which take sharp spikes for holes. A point set whose distance front shows a
+        point-set boundary and handle tests. A point set whose distance front shows a
         handle (or an eSIG edge bridging parts that nearly touch) is mapped with a warning
-        that says where.
+        that says where; one with many boundary-like surfels in small groups (the tips of
+        spikes and thin pleats, or small holes) with a warning that says so.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

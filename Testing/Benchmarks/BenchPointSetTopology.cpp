@@ -13,8 +13,9 @@
 // the answer should be: open (boundary edges: refused), genus 0 (mapped, no warning) or
 // genus > 0 (refused or warned). The handle test runs with HandleSources 1, 6 (the
 // default) and 10. Prints one JSON object: per mesh its kind and, per HandleSources,
-// "refused", "warned" or "mapped"; then per HandleSources the tallies. Not a pass/fail
-// test.
+// what happened ("refused: rim", "refused: other", "handle warning", "gap warning",
+// both warnings, "mapped"); then per HandleSources the tallies of refused, warned (either
+// warning) and mapped. Not a pass/fail test.
 #include "BenchTiming.h"
 #include "io/OffIO.h"
 #include "mapping/SphericalMapping.h"
@@ -39,7 +40,6 @@ enum Kind
   Handles
 };
 const char* const KindNames[] = { "open", "genus_0", "handles" };
-const char* const OutcomeNames[] = { "refused", "warned", "mapped" };
 
 struct Way
 {
@@ -123,6 +123,7 @@ int main(int argc, char** argv)
         << KindNames[kind] << "\", \"euler_characteristic\": " << s.eulerCharacteristic;
     bool onePiece = true;
     std::vector<int> outcomes;
+    std::vector<std::string> details;
     for (Way& way : ways)
     {
       SphericalMappingOptions options;
@@ -133,22 +134,28 @@ int main(int argc, char** argv)
       options.Seed = seed;
       options.HandleSources = way.HandleSources;
       int outcome = 2;
+      std::string detail = "mapped";
       try
       {
         SphericalMappingResult r;
         way.Seconds += benchtiming::seconds([&] { r = sphericalMapping(s.surfels.view(), options); });
-        outcome = r.HandleWarning.empty() ? 2 : 1;
+        const bool handle = !r.HandleWarning.empty(), gaps = !r.GapWarning.empty();
+        outcome = handle || gaps ? 1 : 2;
+        detail = handle && gaps ? "handle and gap warnings" : handle ? "handle warning" : gaps ? "gap warning" : detail;
       }
       catch (const std::exception& error)
       {
-        if (std::string(error.what()).find("connected components") != std::string::npos)
+        const std::string why = error.what();
+        if (why.find("connected components") != std::string::npos)
         {
           onePiece = false;
           break;
         }
         outcome = 0;
+        detail = why.find("the rim of a hole") != std::string::npos ? "refused: rim" : "refused: other";
       }
       outcomes.push_back(outcome);
+      details.push_back(detail);
     }
     std::fprintf(stderr, "%s done\n", path.stem().string().c_str());
     if (!onePiece)
@@ -159,7 +166,7 @@ int main(int argc, char** argv)
     for (std::size_t k = 0; k < ways.size(); ++k)
     {
       ++ways[k].Tally[kind][outcomes[k]];
-      row << ", \"sources_" << ways[k].HandleSources << "\": \"" << OutcomeNames[outcomes[k]] << "\"";
+      row << ", \"sources_" << ways[k].HandleSources << "\": \"" << details[k] << "\"";
     }
     rows << (sets++ > 0 ? ",\n" : "") << row.str() << "}";
   }

@@ -213,9 +213,10 @@ TEST(CgalData, HandleTestSweepsSeveralReferences)
   }
 }
 
-// The rim test counts only boundary surfels in groups (rimSurfelCount). Counting them all,
+// The rim test refuses on boundary surfels in groups (rimSurfelCount). Counting them all,
 // it refused these closed genus-0 sets, whose spikes and thin pleats show gaps in
-// small groups; open sets, whose rims make long groups, are refused as before.
+// small groups, which now get a warning; open sets, whose rims make long groups, are
+// refused as before.
 TEST(CgalData, RimTestTellsHolesFromSpikes)
 {
   const std::string root = cgalData();
@@ -225,7 +226,15 @@ TEST(CgalData, RimTestTellsHolesFromSpikes)
   }
   for (const char* closed : { "cactus", "cow", "hand", "homer", "icosahedron", "triceratops", "u" })
   {
-    EXPECT_NO_THROW(mapAsPointSet(root, closed, true)) << closed;
+    try
+    {
+      // They still have more boundary surfels than allowed, which a warning says.
+      EXPECT_NE(mapAsPointSet(root, closed, true).GapWarning, "") << closed;
+    }
+    catch (const Error& error)
+    {
+      ADD_FAILURE() << closed << ": " << error.what();
+    }
   }
   for (const char* open : { "lion-head", "mannequin-devil", "blade", "elephant-with-holes" })
   {

@@ -481,6 +481,55 @@ TEST(SphericalMapping, RimCountKeepsOnlyLongGroups)
   EXPECT_EQ(rimSurfelCount(s.view(), boundary, 2), 14u);
 }
 
+// The level-6 sphere (16,386 surfels) with holes of radius rho mean disk radii cut
+// around random centres.
+SurfelSet sphereWithHoles(int holes, double rho)
+{
+  const SurfelSet sphere = makeSphere(6);
+  double meanRadius = 0;
+  for (float r : sphere.radii)
+  {
+    meanRadius += r / double(sphere.size());
+  }
+  std::mt19937 rng(1);
+  std::normal_distribution<double> gauss;
+  std::vector<Eigen::Vector3d> centres;
+  for (int h = 0; h < holes; ++h)
+  {
+    centres.push_back(Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized());
+  }
+  SurfelSet cut;
+  for (std::size_t i = 0; i < sphere.size(); ++i)
+  {
+    const Eigen::Vector3d p(sphere.points[3 * i], sphere.points[3 * i + 1], sphere.points[3 * i + 2]);
+    if (std::none_of(centres.begin(), centres.end(), [&](const Eigen::Vector3d& c) { return (p - c).norm() < rho * meanRadius; }))
+    {
+      cut.points.insert(cut.points.end(), &sphere.points[3 * i], &sphere.points[3 * i + 3]);
+      cut.normals.insert(cut.normals.end(), &sphere.normals[3 * i], &sphere.normals[3 * i + 3]);
+      cut.radii.push_back(sphere.radii[i]);
+    }
+  }
+  return cut;
+}
+
+TEST(SphericalMapping, SmallHolesGetAWarningLargerOnesAreRefused)
+{
+  // Measured (a helper's review): 20 holes of 2 mean radii leave 41 boundary surfels, in
+  // groups under 8, against 32 allowed; 60 holes of 2.5 radii 227, 89 in long groups.
+  const SphericalMappingResult small = sphericalMapping(sphereWithHoles(20, 2.0).view(), denseOptions(10));
+  EXPECT_NE(small.GapWarning.find("so do small holes"), std::string::npos) << small.GapWarning;
+  EXPECT_EQ(sphericalMapping(makeSphere(6).view(), denseOptions(10)).GapWarning, "");
+  try
+  {
+    sphericalMapping(sphereWithHoles(60, 2.5).view(), denseOptions(10));
+    ADD_FAILURE() << "60 holes were mapped";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("the rim of a hole"), std::string::npos) << e.what();
+  }
+}
+
 // A triangular prism of side 1 and length 2 (120-degree bends along its long edges),
 // closed or without its top cap.
 SurfelSet trianglePrism(bool closed)

@@ -16,8 +16,9 @@
 // front splits depends on where its source is. Measured on the 85 closed one-piece
 // meshes of libcgal-demo surfelized to 20,000 surfels (25 with handles), before the
 // point-set boundary test: from surfel 0 alone (40 thresholds, band 6, fronts of 20)
-// it finds 14 and flags camel (its eSIG joins two legs); from surfel 0 and two or five
-// farthest points 18 or 20, flagging man too (its eSIG is as dense as camel's). One
+// it finds 14 and flags camel (its eSIG joins two legs); from surfel 0 and the first two
+// or five farthest-point samples 18 or 20, flagging man too (its eSIG is as dense as
+// camel's). One
 // threshold every half band instead of 40 finds the same 14, so split fronts do not
 // fall between thresholds. A band of 3 or 4 edges finds 23-24 but flags 5 genus-0
 // meshes (cow, dino and triceratops besides): their fronts break apart. Spherical

@@ -1525,12 +1525,19 @@ std::size_t rimSurfelCount(const SurfelView& surfels, const std::vector<std::siz
   {
     return 0;
   }
-  std::vector<float> points(3 * boundary.size());
-  float widest = 0;
+  // Radii are capped at the 99th percentile, as in boundarySurfels: one wide disk would
+  // otherwise join far groups. Each pair is found from its wider disk, whose search
+  // radius 4 r covers the link 2 (r_i + r_j); a search as wide as the widest disk from
+  // every surfel made one disk of 0.5 cost 100 times more on 791 K surfels.
+  std::vector<float> all(surfels.radii, surfels.radii + surfels.count);
+  const std::size_t at99 = std::size_t(0.99 * double(all.size() - 1));
+  std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(at99), all.end());
+  const float cap = all[at99];
+  std::vector<float> points(3 * boundary.size()), radii(boundary.size());
   for (std::size_t k = 0; k < boundary.size(); ++k)
   {
     std::copy_n(surfels.points + 3 * boundary[k], 3, &points[3 * k]);
-    widest = std::max(widest, surfels.radii[boundary[k]]);
+    radii[k] = std::min(surfels.radii[boundary[k]], cap);
   }
   const KdTree tree(points.data(), boundary.size());
   std::vector<std::size_t> group(boundary.size());
@@ -1547,9 +1554,8 @@ std::size_t rimSurfelCount(const SurfelView& surfels, const std::vector<std::siz
   };
   for (std::size_t k = 0; k < boundary.size(); ++k)
   {
-    const float rk = surfels.radii[boundary[k]];
-    tree.forEachWithin(&points[3 * k], 2 * (rk + widest), [&](std::uint32_t j, float d2) {
-      const float reach = 2 * (rk + surfels.radii[boundary[j]]);
+    tree.forEachWithin(&points[3 * k], 4 * radii[k], [&](std::uint32_t j, float d2) {
+      const float reach = 2 * (radii[k] + radii[j]);
       if (d2 <= reach * reach)
       {
         group[root(k)] = root(j);
@@ -1742,29 +1748,40 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     return double(std::count(folded.begin(), folded.end(), std::uint8_t(1))) / double(points.size());
   };
   const bool checkedTopology = checkedMesh || sourceKnown;
-  const std::size_t boundary =
-    checkedTopology ? 0 : rimSurfelCount(surfels, boundarySurfels(graph, surfels, o.BoundaryGapDegrees));
+  const std::vector<std::size_t> boundary =
+    checkedTopology ? std::vector<std::size_t>() : boundarySurfels(graph, surfels, o.BoundaryGapDegrees);
+  const std::size_t rim = rimSurfelCount(surfels, boundary);
   const std::size_t allowed = std::max<std::size_t>(8, surfels.count / 500);
-  if (boundary > allowed)
+  const std::string gap = " whose eSIG neighbours and the disks reaching theirs leave an angular gap wider than " +
+    std::to_string(int(o.BoundaryGapDegrees)) + " degrees around them";
+  if (rim > allowed)
   {
-    throw Error(std::string(Who) + ": " + std::to_string(boundary) + " of " + std::to_string(surfels.count) +
-      " surfels lie on the rim of a hole (groups of " + std::to_string(RimGroup) +
-      " or more surfels whose eSIG neighbours and the disks reaching theirs leave an angular gap wider than " +
-      std::to_string(int(o.BoundaryGapDegrees)) +
-      " degrees around them): the surface has holes or is open; spherical mapping needs a closed genus-0 surface.");
+    throw Error(std::string(Who) + ": " + std::to_string(rim) + " of " + std::to_string(surfels.count) +
+      " surfels lie on the rim of a hole (groups of " + std::to_string(RimGroup) + " or more surfels" + gap +
+      "): the surface has holes or is open; spherical mapping needs a closed genus-0 surface.");
+  }
+  if (boundary.size() > allowed)
+  {
+    result.GapWarning = std::string(Who) + ": " + std::to_string(boundary.size()) + " of " +
+      std::to_string(surfels.count) + " surfels look like boundary surfels (surfels" + gap + "), but in groups of " +
+      "fewer than " + std::to_string(RimGroup) + ", which the tips of spikes and thin pleats of a closed surface "
+      "make, and so do small holes: if the surface has holes, the map is not meaningful.";
   }
   clock.lap("graph");
 
   const bool dense = o.Method == SphericalMappingMethod::Dense;
-  const GeodesicData data =
+  GeodesicData data =
     measureGeodesics(graph, o, dense, checkedTopology ? 0 : o.HandleSources, report(0.05, 0.55));
   // The handle test of point sets sweeps the fields of the first references, which are
   // far apart: from the first alone it warns on 13 of the 25 libcgal-demo sets with
   // handles, from the first six on 19 (BenchPointSetTopology). A warning, not an error,
   // since the test also sees bridges of the graph (LevelSetHandles.h).
-  for (std::size_t k = 0; k < data.HandleFields.size(); ++k)
+  std::vector<LevelSetHandle> handles(data.HandleFields.size());
+  parallelItems(handles.size(), [&](std::size_t k) { handles[k] = findLevelSetHandle(graph, data.HandleFields[k]); });
+  std::vector<std::vector<double>>().swap(data.HandleFields); // 48 MB at 1 M surfels
+  for (std::size_t k = 0; k < handles.size(); ++k)
   {
-    const LevelSetHandle handle = findLevelSetHandle(graph, data.HandleFields[k]);
+    const LevelSetHandle& handle = handles[k];
     if (handle.Found)
     {
       char text[400];

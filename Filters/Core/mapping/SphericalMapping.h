@@ -100,22 +100,25 @@
 //   theirs (boundarySurfels), in groups of at least RimGroup), which finds holes and open
 //   surfaces. Sharp corners look like boundaries to the gap test in part (of a triangular
 //   prism's, total angle 240 degrees, 1-2 surfels each; of a cube's, 270, none), as do
-//   the tips of spikes and thin pleats, but in small groups. Handles of a point set get
-//   a warning, not an error (HandleWarning, findLevelSetHandle: the distance front of
-//   one of the first HandleSources references meets one piece of the rest in two
-//   loops). Measured on libcgal-demo's one-piece manifold meshes surfelized to 20,000
-//   and taken as point sets (BenchPointSetTopology, seed 0; 124 with a one-piece eSIG):
-//   of 39 open ones 38 are refused (ChineseDragon-10kv's hole of 6 edges is covered by
-//   its disks); all 60 of genus 0 are mapped, camel and man with a handle warning (their
-//   eSIG bridges parts that nearly touch); of 25 with handles 19 get the warning, 1 is
-//   refused as open and 5 are mapped unwarned (anchor, anchor_dense, boeing,
-//   couplingdown, femur). Counting every boundary surfel instead of the groups refused
-//   9 of the genus-0 sets (cactus, cow, hand, homer, icosahedron, oblong,
-//   oblong-shuffled, triceratops, u); at 80,000 surfels it refuses bull and cow (groups
-//   of 41 and 97 surfels, where the sets with holes have at least 158), against bull,
-//   cow and man. One handle source found 13 of the 25. (The Euler characteristic of the
-//   eSIG's clique complex would be exact, but the eSIG is too dense for counting its
-//   cliques: over 300 per surfel on most real models.)
+//   the tips of spikes and thin pleats, but in small groups, and so do holes narrower
+//   than a few disks: more boundary surfels than allowed, all in small groups, get a
+//   warning (GapWarning), not an error. Handles of a point set get a warning too
+//   (HandleWarning, findLevelSetHandle: the distance front of one of the first
+//   HandleSources references meets one piece of the rest in two loops). Measured on
+//   libcgal-demo's one-piece manifold meshes surfelized to 20,000 and taken as point sets
+//   (BenchPointSetTopology, seed 0; 124 with a one-piece eSIG): of 39 open ones 38 are
+//   refused (ChineseDragon-10kv's hole of 6 edges is covered by its disks); of 60 of
+//   genus 0 none is refused, 49 are mapped without a warning, 9 with the gap warning
+//   (cactus, cow, hand, homer, icosahedron, oblong, oblong-shuffled, triceratops, u,
+//   which counting every boundary surfel refused) and 2 with the handle warning (camel,
+//   man: their eSIG bridges parts that nearly touch); of 25 with handles 1 is refused, 20
+//   get a warning (boeing the gap warning alone) and 4 none (anchor, anchor_dense,
+//   couplingdown, femur). One handle source warned on 15 of the 25. At 80,000 surfels
+//   the rule refuses bull and cow (groups of 41 and 97 surfels, where the sets with holes
+//   have at least 158), against bull, cow and man. On the level-6 sphere 20 holes of 2
+//   mean disk radii give the warning, 60 of 2.5 are refused. (The Euler characteristic
+//   of the eSIG's clique complex would be exact, but the eSIG is too dense for counting
+//   its cliques: over 300 per surfel on most real models.)
 // - a point set surfelized from a mesh whose topology is given (SourceMesh.Known): that
 //   mesh must be one closed piece of Euler characteristic 2, and the boundary and handle
 //   tests are skipped, which is exact.
@@ -167,7 +170,7 @@ struct SphericalMappingOptions
   int BijectiveRounds = 30;        // its target updates (each one damped Gauss-Newton step, then 3 guarded sweeps)
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
-  int HandleSources = 6;           // point sets: the handle test sweeps this many first references' fields (0: none)
+  int HandleSources = 6;           // point sets: the handle test sweeps this many first references (at most n; 0: none)
   SourceMeshTopology SourceMesh;   // point sets: Known replaces the boundary and handle tests (see above)
   SurfelGraphOptions Graph;
 };
@@ -231,6 +234,7 @@ struct SphericalMappingResult
   std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way (crushed ones; camel 6 of 19,536)
   std::string NormalOrientationWarning; // normalOrientationWarning of the eSIG (empty: none)
   std::string HandleWarning;            // point sets: findLevelSetHandle found one (empty: none)
+  std::string GapWarning;               // point sets: many boundary surfels, all in small groups (empty: none)
   std::size_t BijectiveJointAttempts = 0; // bijective mode: guarded joint-move attempts, all rounds
   std::size_t BijectiveCrushedVisits = 0; // bijective mode: vertices given crushed sweeps, summed over the rounds
   // Wall-clock seconds per stage, in order ("graph", "distances", "steps1and2", ...).
