@@ -1442,9 +1442,8 @@ std::vector<std::size_t> boundarySurfels(const SurfelGraph& graph, const SurfelV
   // that its 11 components are one. Counted in groups (rimSurfelCount) the spikes and
   // pleats no longer add up: the largest groups of those 9 sets are 4-37 surfels (u 37,
   // hand 23, cow 15), the largest of the sets with holes 124-1350, and every closed
-  // genus-0 set passes. Surfels made
-  // by the surfelizer are checked against their mesh instead (SourceMesh), which is
-  // exact for all of these.
+  // genus-0 set is mapped (those 9 with GapWarning). Surfels made by the surfelizer are
+  // checked against their mesh instead (SourceMesh), which is exact for all of these.
   const double gapLimit = gapDegrees * M_PI / 180.0;
   std::vector<std::size_t> suspects;
   {
@@ -1763,9 +1762,10 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
   if (boundary.size() > allowed)
   {
     result.GapWarning = std::string(Who) + ": " + std::to_string(boundary.size()) + " of " +
-      std::to_string(surfels.count) + " surfels look like boundary surfels (surfels" + gap + "), but in groups of " +
-      "fewer than " + std::to_string(RimGroup) + ", which the tips of spikes and thin pleats of a closed surface "
-      "make, and so do small holes: if the surface has holes, the map is not meaningful.";
+      std::to_string(surfels.count) + " surfels look like boundary surfels (surfels" + gap + "), but only " +
+      std::to_string(rim) + " lie in groups of " + std::to_string(RimGroup) + " or more, as the rim of a hole " +
+      "would. The tips of spikes and thin pleats of a closed surface make such small groups, and so do small " +
+      "holes: if the surface has holes, the map is not meaningful.";
   }
   clock.lap("graph");
 
