@@ -1401,6 +1401,15 @@ double widestGap(std::vector<double>& angles)
   return gap;
 }
 
+// The 99th percentile of the radii: the boundary tests treat wider disks as outliers.
+float ordinaryRadiusLimit(const SurfelView& surfels)
+{
+  std::vector<float> radii(surfels.radii, surfels.radii + surfels.count);
+  const std::size_t at99 = std::size_t(0.99 * double(radii.size() - 1));
+  std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(at99), radii.end());
+  return radii[at99];
+}
+
 // The direction in which surfel j lies from surfel i, as an angle in i's tangent plane.
 // The chord is first taken into the pair's mean tangent plane: across a crease that
 // plane is the bisector, and a chord there points over the crease, while a chord
@@ -1479,10 +1488,7 @@ std::vector<std::size_t> boundarySurfels(const SurfelGraph& graph, const SurfelV
   // Disks wider than 99 % of the others are left out of the search, whose radius would
   // otherwise grow with the widest one (one disk of 0.7 on a 360 K plane of diagonal
   // 1.4 made the test 11x slower); missing a disk can only leave more gaps.
-  std::vector<float> radii(surfels.radii, surfels.radii + surfels.count);
-  const std::size_t at99 = std::size_t(0.99 * double(radii.size() - 1));
-  std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(at99), radii.end());
-  const float widest = radii[at99];
+  const float widest = ordinaryRadiusLimit(surfels);
   std::vector<std::uint8_t> onBoundary(suspects.size(), 0);
   parallelChunks(suspects.size(), [&](std::size_t begin, std::size_t end, unsigned) {
     std::vector<double> angles;
@@ -1528,10 +1534,7 @@ std::size_t rimSurfelCount(const SurfelView& surfels, const std::vector<std::siz
   // otherwise join far groups. Each pair is found from its wider disk, whose search
   // radius 4 r covers the link 2 (r_i + r_j); a search as wide as the widest disk from
   // every surfel made one disk of 0.5 cost 100 times more on 791 K surfels.
-  std::vector<float> all(surfels.radii, surfels.radii + surfels.count);
-  const std::size_t at99 = std::size_t(0.99 * double(all.size() - 1));
-  std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(at99), all.end());
-  const float cap = all[at99];
+  const float cap = ordinaryRadiusLimit(surfels);
   std::vector<float> points(3 * boundary.size()), radii(boundary.size());
   for (std::size_t k = 0; k < boundary.size(); ++k)
   {
