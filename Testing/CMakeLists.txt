@@ -80,10 +80,11 @@ foreach (bench_source IN LISTS surfelkit_benchmarks)
   target_link_libraries(${bench_name} PRIVATE SurfelKitCore)
 endforeach ()
 find_program(SURFELKIT_PYTHON3 NAMES python3 REQUIRED)
-foreach (bench_name IN ITEMS BenchGraphGeodesics BenchEnergyGeodesics BenchRetrieval BenchSphericalMapping BenchSurfelizer)
-  # BenchSurfelizer reads CGAL's meshes: SURFELKIT_CGAL_DATA, or skipped.
+foreach (bench_name IN ITEMS BenchGraphGeodesics BenchEnergyGeodesics BenchRetrieval BenchSphericalMapping BenchSurfelizer
+    BenchPointSetTopology)
+  # BenchSurfelizer and BenchPointSetTopology read CGAL's meshes: SURFELKIT_CGAL_DATA, or skipped.
   set(data_option "")
-  if (bench_name STREQUAL "BenchSurfelizer")
+  if (bench_name MATCHES "^(BenchSurfelizer|BenchPointSetTopology)$")
     set(data_option "--cgal-data")
   endif ()
   add_test(NAME "Benchmark.${bench_name}.json"

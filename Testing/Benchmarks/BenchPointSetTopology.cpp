@@ -3,7 +3,11 @@
 // boundarySurfels / rimSurfelCount, which refuses, and the handle test of
 // graph/LevelSetHandles.h, which warns) against the meshes' exact topology.
 //
-//   BenchPointSetTopology --meshes DIR [--count N] [--seed S] [--only a,b,...]
+//   BenchPointSetTopology --meshes DIR [--count N] [--seed S] [--only a,b,...] [--quick]
+//   BenchPointSetTopology --cgal-data DIR ...   (DIR/meshes, as the other benchmarks take it)
+//
+// --quick: four meshes (an open one, two genus-0 ones, one with a handle) at 5,000
+// surfels, for the test command's check of the JSON.
 //
 // Every one-piece manifold mesh of DIR (*.off, e.g. libcgal-demo's) is surfelized to N
 // surfels (default 20,000) and handed to sphericalMapping as a bare point set (no mesh
@@ -69,19 +73,33 @@ int main(int argc, char** argv)
     {
       seed = std::stoull(argv[++i]);
     }
+    else if (a == "--cgal-data" && i + 1 < argc)
+    {
+      dir = argv[++i];
+      if (fs::is_directory(fs::path(dir) / "meshes"))
+      {
+        dir = (fs::path(dir) / "meshes").string();
+      }
+    }
     else if (a == "--only" && i + 1 < argc)
     {
       only = "," + std::string(argv[++i]) + ",";
     }
+    else if (a == "--quick")
+    {
+      only = ",lion-head,cow,bunny00,torus_quad,";
+      count = 5000;
+    }
     else
     {
-      std::fprintf(stderr, "usage: BenchPointSetTopology --meshes DIR [--count N] [--seed S] [--only a,b,...]\n");
+      std::fprintf(stderr,
+        "usage: BenchPointSetTopology --meshes DIR | --cgal-data DIR [--count N] [--seed S] [--only a,b,...] [--quick]\n");
       return 2;
     }
   }
   if (dir.empty() || !fs::is_directory(dir))
   {
-    std::fprintf(stderr, "BenchPointSetTopology: --meshes must name a folder of .off files\n");
+    std::fprintf(stderr, "BenchPointSetTopology: --meshes (or --cgal-data) must name a folder of .off files\n");
     return 2;
   }
   std::vector<fs::path> paths;
