@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the Spherical Mapping proxy: a sphere maps onto itself up to a
 rotation, both outputs and their arrays, the baseline method, a fixed seed reproduces,
-and inputs that are not one closed surface are refused with the reason."""
+and inputs that are not one closed surface are refused with the reason (small holes and
+handles of a point set get a warning)."""
 import os
 import tempfile
 
@@ -118,6 +119,32 @@ with tempfile.TemporaryDirectory() as folder:
     torus = EstimateSurfels(Input=PWNReader(FileName=cloud))
     text = skt.messages(lambda: SphericalMapping(Input=torus, ReferenceCount=20).UpdatePipeline())
 assert "looks like a surface with a handle" in text, text
+
+# Small holes (a sphere with 20 holes of 2 disk radii) leave boundary surfels in small
+# groups only, which spike tips make too: mapped, with a warning that says so.
+from vtkmodules.util.numpy_support import numpy_to_vtk  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
+
+fine = skt.fetch(SurfelSphere(SubdivisionLevel=6))
+xyz = np.asarray(fine.GetPoints().GetData())
+radius = np.asarray(fine.GetPointData().GetArray("Radius"))
+centres = np.random.default_rng(1).normal(size=(20, 3))
+centres /= np.linalg.norm(centres, axis=1)[:, None]
+keep = np.all(np.linalg.norm(xyz[:, None, :] - centres[None], axis=2) >= 2 * radius.mean(), axis=1)
+holed = vtkPolyData()
+holed_points = vtkPoints()
+holed_points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz[keep]), deep=True))
+holed.SetPoints(holed_points)
+for name in ("Normals", "Radius"):
+    values = np.asarray(fine.GetPointData().GetArray(name))[keep]
+    array = numpy_to_vtk(np.ascontiguousarray(values), deep=True)
+    array.SetName(name)
+    holed.GetPointData().AddArray(array)
+holed_source = TrivialProducer()
+holed_source.GetClientSideObject().SetOutput(holed)
+text = skt.messages(lambda: SphericalMapping(Input=holed_source, ReferenceCount=10).UpdatePipeline())
+assert "so do small holes" in text and "ERROR" not in text, text
 
 # Not one closed surface: refused, with the reason.
 text = skt.expect_error(lambda: SphericalMapping(Input=SurfelPlane(), ReferenceCount=10).UpdatePipeline())
