@@ -42,10 +42,7 @@ struct WorkerAllocationsFail
   }
   ~WorkerAllocationsFail() { armed = false; }
 };
-} // namespace
 
-namespace
-{
 std::atomic<bool> threadsLimited{ false };
 std::atomic<int> threadStartsLeft{ 0 };
 

@@ -21,7 +21,8 @@ inline unsigned workerCount(std::size_t n, std::size_t minPerThread = 4096)
 
 // Calls body(begin, end, thread) on contiguous chunks of [0, n). The first exception of
 // any chunk is rethrown here once all have ended: one escaping a worker thread would
-// end the process (a std::bad_alloc in a chunk took ParaView down with it).
+// end the process (a std::bad_alloc in a chunk took ParaView down with it). The chunks
+// of threads that cannot start run on the calling thread.
 template <class Body>
 void parallelChunks(std::size_t n, Body&& body, std::size_t minPerThread = 4096)
 {
