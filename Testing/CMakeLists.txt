@@ -19,9 +19,12 @@ target_compile_definitions(SurfelKitUnitTests PRIVATE
   "SURFELKIT_DATA_DIR=\"${SURFELKIT_DATA_DIR}\"")
 gtest_discover_tests(SurfelKitUnitTests TEST_PREFIX "Unit." DISCOVERY_TIMEOUT 60)
 
-# Failure injection: a binary of its own, since it replaces the global operator new.
-add_executable(SurfelKitFaultTests "${CMAKE_CURRENT_SOURCE_DIR}/Faults/TestWorkerFailures.cpp")
+# Failure injection: a binary of its own, since it replaces the global operator new and
+# lowers process limits.
+add_executable(SurfelKitFaultTests "${CMAKE_CURRENT_SOURCE_DIR}/Faults/TestWorkerFailures.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Faults/TestFileLimits.cpp")
 target_link_libraries(SurfelKitFaultTests PRIVATE SurfelKitCore GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS})
+target_compile_definitions(SurfelKitFaultTests PRIVATE "SURFELKIT_TEST_OUTPUT=\"${SURFELKIT_TEST_OUTPUT}\"")
 gtest_discover_tests(SurfelKitFaultTests TEST_PREFIX "Faults." DISCOVERY_TIMEOUT 60)
 
 # VTK C++ pipeline and image-regression tests: one program per Cxx/Test*.cxx.

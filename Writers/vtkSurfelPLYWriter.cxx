@@ -91,8 +91,11 @@ void vtkSurfelPLYWriter::WriteData()
   catch (const std::exception& error)
   {
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(error));
+    const bool diskFull = dynamic_cast<const surfelkit::DiskFullError*>(&error) != nullptr;
     const bool fileFailed = dynamic_cast<const surfelkit::FileError*>(&error) != nullptr;
-    this->SetErrorCode(fileFailed ? vtkErrorCode::CannotOpenFileError : vtkErrorCode::UserError);
+    this->SetErrorCode(diskFull ? vtkErrorCode::OutOfDiskSpaceError
+        : fileFailed            ? vtkErrorCode::CannotOpenFileError
+                                : vtkErrorCode::UserError);
   }
 }
 

@@ -14,6 +14,10 @@
  *
  * FileType follows vtkPLYWriter: VTK_ASCII (1) or VTK_BINARY (2, the default, little
  * endian).
+ *
+ * On failure GetErrorCode() tells why: vtkErrorCode::CannotOpenFileError for a file that
+ * cannot be created, written or put in place, OutOfDiskSpaceError when the disk, the
+ * quota or the file size limit runs out, UserError for input the file cannot hold.
  */
 #ifndef vtkSurfelPLYWriter_h
 #define vtkSurfelPLYWriter_h

@@ -195,6 +195,30 @@ expect_in("temporary file", text, "writer into a missing folder")
 if os.path.exists(os.path.dirname(nowhere)):
     raise AssertionError("the writer created the missing folder")
 
+# No room for the file (played by the process' file size limit, as a full disk): the
+# writer says so with OutOfDiskSpaceError, and the file it replaces stays as it was.
+import resource  # noqa: E402
+import signal  # noqa: E402
+
+no_room = os.path.join(OUT, "no-room.ply")
+with open(no_room, "w") as f:
+    f.write("old")
+big = SurfelSphere(SubdivisionLevel=5)
+saved_limit = resource.getrlimit(resource.RLIMIT_FSIZE)
+saved_handler = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+resource.setrlimit(resource.RLIMIT_FSIZE, (4096, saved_limit[1]))
+try:
+    text = write_and_expect_error(big, no_room, vtkErrorCode.OutOfDiskSpaceError)
+finally:
+    resource.setrlimit(resource.RLIMIT_FSIZE, saved_limit)
+    signal.signal(signal.SIGXFSZ, saved_handler)
+expect_in("File too large", text, "writer past the file size limit")
+with open(no_room) as f:
+    if f.read() != "old":
+        raise AssertionError("a write that ran out of room changed the file it was to replace")
+if [name for name in os.listdir(OUT) if name.startswith("no-room.ply.tmp.")]:
+    raise AssertionError("a write that ran out of room left its temporary file")
+
 # A FileType other than 1 (ASCII) or 2 (binary) is refused, not clamped, and writes nothing.
 bad_type = os.path.join(OUT, "bad-type.ply")
 text = skt.expect_error(lambda: SurfelPLYWriter(Input=reader, FileName=bad_type, FileType=3).UpdatePipeline())

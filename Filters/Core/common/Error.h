@@ -16,12 +16,20 @@ public:
 };
 
 // A file that cannot be created, written or put in place, as opposed to data that a
-// file cannot hold: the writer tells VTK the one as CannotOpenFileError, the other as
-// UserError.
+// file cannot hold: the writer tells VTK the one as CannotOpenFileError (or, below,
+// OutOfDiskSpaceError), the other as UserError.
 class FileError : public Error
 {
 public:
   using Error::Error;
+};
+
+// A write that ran out of room: the disk or the quota is full, or the file would pass
+// the largest size allowed (the writer tells VTK OutOfDiskSpaceError).
+class DiskFullError : public FileError
+{
+public:
+  using FileError::FileError;
 };
 
 // A number as a message shows it: 3 significant digits ("1e-09", "2.5e+39"), where

@@ -48,6 +48,18 @@ std::string createTemporary(const std::string& path)
   }
   throw FileError("cannot write '" + path + "': no free temporary file name in its folder");
 }
+// A failed write or close, told by the errno the failing system call left (the stream
+// itself keeps no reason): no room is a DiskFullError.
+[[noreturn]] void throwWriteFailure(const std::string& path, const char* step)
+{
+  const int reason = errno;
+  const std::string text = "cannot write '" + path + "': " + step + " failed";
+  if (reason == ENOSPC || reason == EDQUOT || reason == EFBIG)
+  {
+    throw DiskFullError(text + ": " + std::strerror(reason));
+  }
+  throw FileError(reason ? text + ": " + std::strerror(reason) : text);
+}
 } // namespace
 
 void writeFileAtomically(const std::string& requested, const std::function<void(std::ostream&)>& write)
@@ -86,12 +98,12 @@ void writeFileAtomically(const std::string& requested, const std::function<void(
       stream.flush();
       if (!stream)
       {
-        throw FileError("cannot write '" + path + "': writing failed (disk full?)");
+        throwWriteFailure(path, "writing");
       }
       stream.close();
       if (stream.fail())
       {
-        throw FileError("cannot write '" + path + "': closing the file failed (disk full?)");
+        throwWriteFailure(path, "closing the file");
       }
     }
     if (std::rename(temporary.c_str(), path.c_str()) != 0)
