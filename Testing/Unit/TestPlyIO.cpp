@@ -456,12 +456,17 @@ TEST(PlyIO, AsciiBodyErrorsNameTheLine)
   std::string badNumber = b.Bytes;
   badNumber.replace(badNumber.find(" 1.5 "), 5, " 1.5x ");
   expectError([&] { parsePly(badNumber, "bad.ply"); },
-    { "bad.ply", "line " + std::to_string(firstBodyLine), "'1.5x'", "vertex 0 of 2, property 'x'" });
+    { "bad.ply", "line " + std::to_string(firstBodyLine), "'1.5x'", "'vertex' 0 of 2, property 'x'" });
 
   // Cut after the first vertex: the second is missing.
   const std::string cut = b.Bytes.substr(0, b.Bytes.find('\n', b.HeaderSize) + 1);
   expectError([&] { parsePly(cut, "cut.ply"); },
-    { "line " + std::to_string(firstBodyLine + 1), "unexpected end of file", "vertex 1 of 2" });
+    { "line " + std::to_string(firstBodyLine + 1), "unexpected end of file", "'vertex' 1 of 2" });
+
+  // An element's name comes from the file: the message shows it escaped.
+  const std::string odd = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                          "property float z\nelement bl\x01" "b 1\nproperty float w\nend_header\n0 0 0\nq\n";
+  expectError([&] { parsePly(odd, "odd.ply"); }, { "line 11", "'bl\\x01b' 0 of 1, property 'w'", "got 'q'" });
 
   expectError([&] { parsePly(b.Bytes + "\n7 7 7\n", "long.ply"); },
     { "line " + std::to_string(firstBodyLine + 6), "more data than the header declares" });
@@ -469,7 +474,7 @@ TEST(PlyIO, AsciiBodyErrorsNameTheLine)
   // The quad's last index on the last line names vertex 2 of a 2-vertex file.
   const PlyBuilder outOfRange = mixedFile(PlyFormat::Ascii, 2);
   expectError([&] { parsePly(outOfRange.Bytes, "range.ply"); },
-    { "line " + std::to_string(firstBodyLine + 4), "face 1 of 2", "vertex index 2", "out of range" });
+    { "line " + std::to_string(firstBodyLine + 4), "'face' 1 of 2", "vertex index 2", "out of range" });
 
   const std::string text = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                            "property float y\nproperty float z\nelement face 2\n"
@@ -485,7 +490,7 @@ TEST(PlyIO, AsciiBodyErrorsNameTheLine)
   // infinity (nan and inf in the file are read: NaNCoordinatesAreReadForTheFiltersToReject).
   std::string far = text + "3 0 1 2\n";
   far.replace(far.find("\n1 0 0\n"), 7, "\n1e39 0 0\n");
-  expectError([&] { parsePly(far, "far.ply"); }, { "line 11", "vertex 1 of 3", "property 'x'", "1e+39 is beyond single precision" });
+  expectError([&] { parsePly(far, "far.ply"); }, { "line 11", "'vertex' 1 of 3", "property 'x'", "1e+39 is beyond single precision" });
   expectError([&] { parsePly(text + "1e300 0 1 2\n", "huge.ply"); }, { "line 14", "invalid list length 1.0000000000000001e+300" });
 }
 
@@ -499,7 +504,7 @@ TEST(PlyIO, BinaryBodyErrorsNameTheByteOffset)
     const std::string truncated = b.Bytes.substr(0, b.HeaderSize + 10);
     expectError([&] { parsePly(truncated, "t.ply"); },
       { "t.ply", "byte offset " + std::to_string(b.HeaderSize + 9), "truncated",
-        "vertex 0 of 2, property 'y'", "needs 4 bytes, 1 left" });
+        "'vertex' 0 of 2, property 'y'", "needs 4 bytes, 1 left" });
 
     const std::string headerOnly = b.Bytes.substr(0, b.HeaderSize);
     expectError([&] { parsePly(headerOnly, "t.ply"); },
@@ -511,7 +516,7 @@ TEST(PlyIO, BinaryBodyErrorsNameTheByteOffset)
     std::size_t at = 0;
     const PlyBuilder outOfRange = mixedFile(format, 7, &at);
     expectError([&] { parsePly(outOfRange.Bytes, "r.ply"); },
-      { "byte offset " + std::to_string(at), "face 1 of 2", "vertex index 7", "out of range (the file has 2 vertices)" });
+      { "byte offset " + std::to_string(at), "'face' 1 of 2", "vertex index 7", "out of range (the file has 2 vertices)" });
   }
 }
 
@@ -523,7 +528,7 @@ TEST(PlyIO, HugeCountInCorruptHeaderFailsCleanly)
     std::string(12, '\0');
   const std::size_t header = bytes.size() - 12;
   expectError([&] { parsePly(bytes, "huge.ply"); },
-    { "byte offset " + std::to_string(header + 12), "vertex 1 of 4000000000" });
+    { "byte offset " + std::to_string(header + 12), "'vertex' 1 of 4000000000" });
 }
 
 TEST(PlyIO, MissingFile)

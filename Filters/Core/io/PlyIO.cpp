@@ -301,7 +301,7 @@ struct Context
 
   std::string describe() const
   {
-    return element->name + " " + std::to_string(index) + " of " + std::to_string(element->count) +
+    return quotedToken(element->name) + " " + std::to_string(index) + " of " + std::to_string(element->count) +
       ", property " + quotedToken(property->name);
   }
 };
