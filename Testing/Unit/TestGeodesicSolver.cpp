@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <random>
@@ -256,34 +257,103 @@ TEST(GeodesicSolver, GaussianNoiseTailsAreAveragedToo)
   EXPECT_NEAR(path.Length, exact, 2e-3 * exact);
 }
 
-TEST(GeodesicSolver, AveragedSurfelsLeaveOutWhatMovesTooFar)
+TEST(GeodesicSolver, DisplacedMlsSurfaceFitsTheSurfelsItsMoverKeeps)
 {
-  // The set the MLS model fits on noisy input: every surfel moved onto the averaging
-  // surface, in input order with its radius, except one the limit says noise cannot
-  // have put where it is.
-  SurfelSet s = noisyPlane(30);
+  // The MLS model on noisy input: a surface fitted to the surfels moved onto the
+  // averaging surface, one left out because the limit says noise cannot have put it
+  // where it is. Placed lazily, it projects as the surface fitted to that moved set,
+  // built here in full.
+  SurfelSet s = noisyPlane(100);
   const double level = estimateNoiseLevel(s.view()), r = meanRadius(s.view());
   // Off by 8 levels: within the averaging surface's support, beyond the 3-level limit.
   // (An outlier outside every other surfel's support projects onto a fit of itself and
   // stays; it is then too far from the rest to touch a path's projections.)
-  const std::uint32_t outlier = 400;
+  const std::uint32_t outlier = 5050; // mid-plane
   s.points[3 * outlier + 2] = static_cast<float>(8.0 * level * r);
   MlsOptions averaging;
   averaging.BandwidthFactor = noiseAveragingBandwidth(level);
   const MlsSurface surface(s.view(), averaging);
-  const SurfelSet moved = averagedSurfels(s.view(), surface, 3.0 * level * r);
-  ASSERT_EQ(moved.size(), s.size() - 1);
-  ASSERT_EQ(moved.radii.size(), moved.size());
-  EXPECT_TRUE(moved.colors.empty());
-  for (std::size_t i = 0; i < moved.size(); ++i)
+  const double maxShift = 3.0 * level * r;
+  SurfelSet moved;
+  for (std::uint32_t i = 0; i < s.size(); ++i)
   {
-    const std::size_t input = i < outlier ? i : i + 1;
-    EXPECT_EQ(moved.radii[i], s.radii[input]);
-    // Moved along the normal only, onto the plane z = 0 (the noise averages out).
-    EXPECT_NEAR(moved.points[3 * i], s.points[3 * input], 0.2 * r);
-    EXPECT_LT(std::abs(moved.points[3 * i + 2]), 0.2 * r) << i;
-    EXPECT_GT(moved.normals[3 * i + 2], 0.99f) << i;
+    const Eigen::Vector3d c(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
+    Eigen::Vector3d p, n;
+    if (averagedSurfel(surface, c, maxShift, p, n))
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        moved.points.push_back(float(p[a]));
+        moved.normals.push_back(float(n[a]));
+      }
+      moved.radii.push_back(s.radii[i]);
+      // Moved along the normal only, onto the plane z = 0 (the noise averages out).
+      EXPECT_NEAR(p.x(), c.x(), 0.2 * r);
+      EXPECT_LT(std::abs(p.z()), 0.2 * r) << i;
+      EXPECT_GT(n.z(), 0.99) << i;
+    }
   }
+  ASSERT_EQ(moved.size(), s.size() - 1); // the outlier alone is left out
+  const MlsSurface full(moved.view());
+  std::atomic<int> calls{ 0 }; // the mover runs on several threads
+  const MlsSurface lazy(
+    s.view(), {},
+    [&](std::uint32_t i, Eigen::Vector3d& centre, Eigen::Vector3d& normal) {
+      ++calls;
+      const Eigen::Vector3d c(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
+      return averagedSurfel(surface, c, maxShift, centre, normal);
+    },
+    maxShift);
+  EXPECT_NEAR(lazy.bandwidth(), full.bandwidth(), 1e-6 * full.bandwidth()); // equal radii here, but for float rounding
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> u(-0.4, 0.4), z(-2 * r, 2 * r);
+  const Eigen::Vector3d atOutlier(s.points[3 * outlier], s.points[3 * outlier + 1], s.points[3 * outlier + 2]);
+  std::vector<Eigen::Vector3d> queries{ atOutlier };
+  while (queries.size() < 50)
+  {
+    queries.emplace_back(u(random), u(random), z(random));
+  }
+  // placeNear places up front what projections there need.
+  lazy.placeNear({ atOutlier });
+  const int placedNear = calls;
+  EXPECT_GT(placedNear, 0);
+  Eigen::Vector3d there;
+  ASSERT_TRUE(lazy.project(atOutlier, there));
+  EXPECT_EQ(calls, placedNear);
+  // The first round places what it needs and gathers through the input's tree; after
+  // 256 projections without a placement the placed surfels get a tree of their own.
+  int placedAfterFirstRound = 0;
+  for (int round = 0; round < 8; ++round)
+  {
+    for (std::size_t k = 0; k < queries.size(); ++k)
+    {
+      Eigen::Vector3d a, b, na, nb;
+      ASSERT_TRUE(full.project(queries[k], a, &na));
+      ASSERT_TRUE(lazy.project(queries[k], b, &nb));
+      EXPECT_LT((a - b).norm(), 1e-5 * r) << round << " " << k;
+      EXPECT_GT(na.dot(nb), 1 - 1e-9) << round << " " << k;
+      EXPECT_LT(std::abs(b.z()), 0.2 * r) << k; // not drawn toward the outlier
+      if (round == 0 && k == 0)
+      {
+        // Only the surfels near the query are placed (the 27 cells around it: 1,296 of 10,000).
+        EXPECT_GT(calls, 0);
+        EXPECT_LT(calls, int(s.size()) / 4);
+      }
+    }
+    if (round == 0)
+    {
+      placedAfterFirstRound = calls;
+      EXPECT_LE(placedAfterFirstRound, int(s.size())); // each surfel placed once at most
+    }
+  }
+  EXPECT_EQ(calls, placedAfterFirstRound);
+  Eigen::Vector3d centre, normal;
+  lazy.nearestSurfel(atOutlier, centre, normal);
+  EXPECT_LT(std::abs(centre.z()), 0.2 * r); // a kept neighbour, not the left-out outlier
+  EXPECT_THROW(MlsSurface(s.view(), {}, SurfelMover(), maxShift), Error);
+  EXPECT_THROW(MlsSurface(s.view(), {}, [](std::uint32_t, Eigen::Vector3d&, Eigen::Vector3d&) { return false; },
+                 std::numeric_limits<double>::infinity()),
+    Error);
 }
 
 TEST(GeodesicSolver, AveragingThatMovesTheSurfaceIsHeldToThreeLevels)

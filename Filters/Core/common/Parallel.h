@@ -14,7 +14,8 @@ namespace surfelkit
 {
 inline unsigned workerCount(std::size_t n, std::size_t minPerThread = 4096)
 {
-  unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  // Asked once: glibc reads /sys on every call, which cost small loops more than their work.
+  static const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   std::size_t byWork = std::max<std::size_t>(1, n / minPerThread);
   return static_cast<unsigned>(std::min<std::size_t>(hw, byWork));
 }

@@ -332,9 +332,8 @@ struct GeodesicSolver::Impl
   SurfelGraph Graph;
   std::unique_ptr<PointToPointSearch> Search;
   std::unique_ptr<MlsSurface> Averaging; // the noise-averaging surface, when the input is noisy
-  SurfelSet AveragedSurfels;             // MLS model on noisy input: the surfels Averaging moves, moved
   double MaxShift = 0;                   // the farthest Averaging moves a surfel
-  std::unique_ptr<MlsSurface> Mls;       // declared after what it may borrow its arrays from
+  std::unique_ptr<MlsSurface> Mls;       // declared after Averaging, which its mover uses
   bool NoiseAveraged = false;            // NoiseLevel over NoiseThreshold: Averaging is set
   std::unique_ptr<SurfaceDistance> Distance;
   double MeanRadius = 0;
@@ -534,17 +533,23 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
     // the path between them came out 2.7x its eSIG path (PCA-plane normals). So the MLS
     // surface is fitted to the surfels moved onto the averaging surface, once for all
     // paths; widening the model's own bandwidth to the averaging one instead cost every
-    // projection of every path ~16x the neighbours (blobby: 155 s for one path).
+    // projection of every path ~16x the neighbours (blobby: 155 s for one path). Each
+    // surfel is moved when a projection first needs it (see MlsSurface).
     if (P->Averaging)
     {
-      P->AveragedSurfels = averagedSurfels(surfels, *P->Averaging, P->MaxShift);
-      if (P->AveragedSurfels.size() == 0)
-      {
-        P->Averaging.reset(); // nothing averages: the model stays on the input
-        P->NoiseAveraged = false;
-      }
+      const MlsSurface& averaging = *P->Averaging;
+      const double maxShift = P->MaxShift;
+      P->Mls = std::make_unique<MlsSurface>(surfels, options.Mls,
+        [&averaging, maxShift, surfels](std::uint32_t i, Eigen::Vector3d& centre, Eigen::Vector3d& normal) {
+          const float* p = surfels.points + 3 * std::size_t(i);
+          return averagedSurfel(averaging, Eigen::Vector3d(p[0], p[1], p[2]), maxShift, centre, normal);
+        },
+        maxShift);
     }
-    P->Mls = std::make_unique<MlsSurface>(P->Averaging ? P->AveragedSurfels.view() : surfels, options.Mls);
+    else
+    {
+      P->Mls = std::make_unique<MlsSurface>(surfels, options.Mls);
+    }
     P->Distance = std::make_unique<MlsDistance>(*P->Mls);
   }
   else
@@ -608,6 +613,10 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
         averagedSurfel(*P->Averaging, path[k], P->MaxShift, path[k], normal);
       }
     }
+  }
+  if (P->Mls)
+  {
+    P->Mls->placeNear(path); // noisy input: the surfels around the path, in one parallel pass
   }
   const GeodesicOptions& o = P->Options;
   if (path.size() < 2)

@@ -55,7 +55,7 @@ struct GeodesicOptions
   // from the input (median distance of the centres to the MLS surface, in mean radii);
   // above NoiseThreshold the Surfels model moves the disks onto an MLS surface wide
   // enough to average the noise, and the path runs on those, and the MLS model is fitted
-  // to the surfels moved onto it (see averagedSurfels). Negative: never. 0.15 lies between
+  // to the surfels moved onto it (see averagedSurfel). Negative: never. 0.15 lies between
   // what clean but coarse models read (their relief at the sampling scale: CGAL's
   // elephant, bull, camel, armadillo meshes 0.07-0.13, where averaging moved EG by
   // -0.2..+0.5 points) and what 50 % noise reads (0.23-0.24 on the test surfaces).

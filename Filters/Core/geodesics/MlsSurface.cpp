@@ -2,10 +2,13 @@
 #include "geodesics/MlsSurface.h"
 
 #include "common/Error.h"
+#include "common/Parallel.h"
 #include "common/Validate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace surfelkit
@@ -33,16 +36,263 @@ MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options)
   Bandwidth = Options.BandwidthFactor * meanRadius(Surfels);
 }
 
+// Why cells and a second tree. A displaced surfel lies anywhere within MaxShift of its
+// input centre, so a gather through the input's tree must search MaxShift wider (8
+// noise levels: 2.3x the surfels on the noisy spheres) and look every id up; done for
+// every projection, that doubled the time of a path on the noisy 262,146-surfel sphere.
+// Instead whole cells of the input are placed (those around a path's initial polyline
+// at once, by placeNear, in parallel), and the kept placements get a tree of their own,
+// searched at the gather radius. Cells a wandering path reaches later are placed in
+// bursts; the tree is rebuilt once RebuildAfterQueries projections have placed nothing,
+// the wide search serving in between.
+namespace
+{
+constexpr std::size_t RebuildAfterQueries = 256;
+
+// Cell coordinate along one axis, clamped so that three of them pack into 64 bits (far
+// points share the outer cells; neighbours stay neighbours).
+std::uint64_t cellCoordinate(double x, double cellSize)
+{
+  constexpr double Limit = double(1 << 20);
+  const double c = std::floor(x / cellSize);
+  return std::uint64_t(std::int64_t(std::isnan(c) ? 0.0 : std::clamp(c, -Limit, Limit - 1)) + (1 << 20));
+}
+
+std::uint64_t cellKey(std::uint64_t x, std::uint64_t y, std::uint64_t z)
+{
+  return (x << 42) | (y << 21) | z;
+}
+} // namespace
+
+MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options, SurfelMover mover, double maxShift)
+  : MlsSurface(surfels, options)
+{
+  if (!mover || !(maxShift >= 0) || !std::isfinite(maxShift))
+  {
+    throw Error("MLS surface: a displaced surface needs a mover and a finite shift bound >= 0.");
+  }
+  Mover = std::move(mover);
+  MaxShift = maxShift;
+  CellSize = 3.5 * Bandwidth + MaxShift; // the gather radius of project(), plus the shift
+  std::vector<std::uint32_t> cell(surfels.count);
+  for (std::size_t i = 0; i < surfels.count; ++i)
+  {
+    const float* p = surfels.points + 3 * i;
+    const std::uint64_t key = cellKey(
+      cellCoordinate(p[0], CellSize), cellCoordinate(p[1], CellSize), cellCoordinate(p[2], CellSize));
+    cell[i] = CellOf.emplace(key, static_cast<std::uint32_t>(CellOf.size())).first->second;
+  }
+  CellStart.assign(CellOf.size() + 1, 0);
+  for (const std::uint32_t c : cell)
+  {
+    ++CellStart[c + 1];
+  }
+  for (std::size_t c = 0; c < CellOf.size(); ++c)
+  {
+    CellStart[c + 1] += CellStart[c];
+  }
+  CellMembers.resize(surfels.count);
+  std::vector<std::uint32_t> next(CellStart.begin(), CellStart.end() - 1);
+  for (std::size_t i = 0; i < surfels.count; ++i)
+  {
+    CellMembers[next[cell[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  CellPlaced.assign(CellOf.size(), 0);
+  AroundPlaced.assign(CellOf.size(), 0);
+  KeptIndex.assign(surfels.count, NotKept);
+}
+
+void MlsSurface::collectUnplaced(const Eigen::Vector3d& q, std::vector<std::uint32_t>& members) const
+{
+  const std::uint64_t x = cellCoordinate(q.x(), CellSize), y = cellCoordinate(q.y(), CellSize),
+                      z = cellCoordinate(q.z(), CellSize);
+  // Most queries fall in a cell whose neighbourhood is placed already: one lookup.
+  const auto own = CellOf.find(cellKey(x, y, z));
+  if (own != CellOf.end() && AroundPlaced[own->second])
+  {
+    return;
+  }
+  for (std::uint64_t dx = x - 1; dx <= x + 1; ++dx)
+  {
+    for (std::uint64_t dy = y - 1; dy <= y + 1; ++dy)
+    {
+      for (std::uint64_t dz = z - 1; dz <= z + 1; ++dz)
+      {
+        const auto found = CellOf.find(cellKey(dx, dy, dz));
+        if (found != CellOf.end() && !CellPlaced[found->second])
+        {
+          CellPlaced[found->second] = 1;
+          members.insert(members.end(), CellMembers.begin() + CellStart[found->second],
+            CellMembers.begin() + CellStart[found->second + 1]);
+        }
+      }
+    }
+  }
+  if (own != CellOf.end())
+  {
+    AroundPlaced[own->second] = 1;
+  }
+}
+
+void MlsSurface::place(const std::vector<std::uint32_t>& members) const
+{
+  if (members.empty())
+  {
+    return;
+  }
+  std::vector<Eigen::Vector3d> centre(members.size()), normal(members.size());
+  std::vector<std::uint8_t> kept(members.size());
+  parallelChunks(
+    members.size(),
+    [&](std::size_t begin, std::size_t end, unsigned) {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        kept[k] = Mover(members[k], centre[k], normal[k]);
+      }
+    },
+    64);
+  for (std::size_t k = 0; k < members.size(); ++k)
+  {
+    if (kept[k])
+    {
+      KeptIndex[members[k]] = static_cast<std::uint32_t>(KeptPoints.size() / 3);
+      for (int a = 0; a < 3; ++a)
+      {
+        KeptPoints.push_back(static_cast<float>(centre[k][a]));
+        KeptNormals.push_back(static_cast<float>(normal[k][a]));
+      }
+    }
+  }
+}
+
+bool MlsSurface::placeAround(const Eigen::Vector3d& q) const
+{
+  std::vector<std::uint32_t> members;
+  collectUnplaced(q, members);
+  place(members);
+  return !members.empty();
+}
+
+void MlsSurface::rebuildKeptTree() const
+{
+  KeptTreeSize = KeptPoints.size() / 3;
+  KeptTree = KeptTreeSize ? std::make_unique<KdTree>(KeptPoints.data(), KeptTreeSize) : nullptr;
+}
+
+void MlsSurface::placeNear(const std::vector<Eigen::Vector3d>& points) const
+{
+  if (!Mover)
+  {
+    return;
+  }
+  std::vector<std::uint32_t> members;
+  for (const Eigen::Vector3d& q : points)
+  {
+    collectUnplaced(q, members);
+  }
+  place(members);
+  if (KeptTreeSize != KeptPoints.size() / 3)
+  {
+    rebuildKeptTree();
+  }
+}
+
 void MlsSurface::nearestSurfel(const Eigen::Vector3d& q, Eigen::Vector3d& centre, Eigen::Vector3d& normal) const
 {
   const float qf[3] = { static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()) };
   std::uint32_t id = 0;
   float d2 = 0;
-  Tree.knn(qf, 1, &id, &d2);
-  const float* p = Surfels.points + 3 * std::size_t(id);
-  const float* n = Surfels.normals + 3 * std::size_t(id);
+  const float* p = nullptr;
+  const float* n = nullptr;
+  if (Mover)
+  {
+    placeAround(q);
+    if (!KeptPoints.empty())
+    {
+      if (KeptTreeSize != KeptPoints.size() / 3)
+      {
+        rebuildKeptTree();
+      }
+      KeptTree->knn(qf, 1, &id, &d2);
+      p = KeptPoints.data() + 3 * std::size_t(id);
+      n = KeptNormals.data() + 3 * std::size_t(id);
+    }
+  }
+  if (!p)
+  {
+    Tree.knn(qf, 1, &id, &d2);
+    p = Surfels.points + 3 * std::size_t(id);
+    n = Surfels.normals + 3 * std::size_t(id);
+  }
   centre = Eigen::Vector3d(p[0], p[1], p[2]);
   normal = Eigen::Vector3d(n[0], n[1], n[2]).normalized();
+}
+
+struct MlsSurface::Candidate
+{
+  Eigen::Vector3d Offset; // p_i - centre
+  Eigen::Vector3d Normal;
+};
+
+// Out of project(), whose fitting loop is the hot one: inlined there, the gather slowed
+// it by about a tenth (measured on the noisy level-7 sphere).
+void MlsSurface::gather(const Eigen::Vector3d& centre, double gatherRadius, std::vector<Candidate>& candidates) const
+{
+  // A displaced surfel lies within MaxShift of its input centre, where the tree has it.
+  const float searchRadius = static_cast<float>(gatherRadius + MaxShift);
+  const float qf[3] = { static_cast<float>(centre.x()), static_cast<float>(centre.y()), static_cast<float>(centre.z()) };
+  candidates.clear();
+  if (!Mover)
+  {
+    const float* points = Surfels.points;
+    const float* normals = Surfels.normals;
+    Tree.forEachWithin(qf, searchRadius, [&](std::uint32_t i, float) {
+      const float* p = points + 3 * std::size_t(i);
+      const float* ni = normals + 3 * std::size_t(i);
+      candidates.push_back({ Eigen::Vector3d(double(p[0]) - centre.x(), double(p[1]) - centre.y(),
+                               double(p[2]) - centre.z()),
+        Eigen::Vector3d(ni[0], ni[1], ni[2]).normalized() });
+    });
+  }
+  else
+  {
+    // Placing runs projections on the mover's surface, which fill this thread's
+    // candidates: they are collected after it.
+    QueriesSincePlacement = placeAround(centre) ? 0 : QueriesSincePlacement + 1;
+    candidates.clear();
+    const std::size_t keptCount = KeptPoints.size() / 3;
+    if (KeptTreeSize != keptCount && QueriesSincePlacement >= RebuildAfterQueries)
+    {
+      rebuildKeptTree();
+    }
+    const double gather2 = gatherRadius * gatherRadius;
+    const float* keptPoints = KeptPoints.data();
+    const float* keptNormals = KeptNormals.data();
+    auto add = [&](std::uint32_t k) {
+      const float* p = keptPoints + 3 * std::size_t(k);
+      const Eigen::Vector3d offset(double(p[0]) - centre.x(), double(p[1]) - centre.y(), double(p[2]) - centre.z());
+      if (offset.squaredNorm() <= gather2)
+      {
+        const float* ni = keptNormals + 3 * std::size_t(k);
+        candidates.push_back({ offset, Eigen::Vector3d(ni[0], ni[1], ni[2]).normalized() });
+      }
+    };
+    if (KeptTreeSize == keptCount && KeptTree)
+    {
+      // A little wider in float: the test in double decides.
+      KeptTree->forEachWithin(qf, static_cast<float>(gatherRadius) * 1.0001f, [&](std::uint32_t k, float) { add(k); });
+    }
+    else if (keptCount > 0)
+    {
+      const std::uint32_t* keptIndex = KeptIndex.data();
+      Tree.forEachWithin(qf, searchRadius, [&](std::uint32_t i, float) {
+        if (keptIndex[i] != NotKept)
+        {
+          add(keptIndex[i]);
+        }
+      });
+    }
+  }
 }
 
 bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, Eigen::Vector3d* normal) const
@@ -53,22 +303,15 @@ bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, 
   // centre: the steps after the first are tiny, so one kd-tree query serves all of them.
   // Each iteration still keeps exactly the surfels within 3 h of the current q.
   // Offsets are taken relative to q, in double, so the float storage costs no precision.
-  struct Candidate
-  {
-    Eigen::Vector3d Offset; // p_i - centre
-    Eigen::Vector3d Normal;
-  };
   thread_local std::vector<Candidate> candidates;
 
   const double h = Bandwidth;
   const double invH2 = 1.0 / (h * h);
   const double cutoff2 = 9.0 * h * h;
   const double margin = 0.5 * h;
-  const float gatherRadius = static_cast<float>(3.0 * h + margin);
+  const double gatherRadius = 3.0 * h + margin;
   const double stepTolerance = Options.Tolerance * h;
   const int maxIterations = Options.MaxIterations > 0 ? Options.MaxIterations : 1;
-  const float* points = Surfels.points;
-  const float* normals = Surfels.normals;
 
   Eigen::Vector3d q = q0;
   Eigen::Vector3d centre = q0;
@@ -80,15 +323,7 @@ bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, 
     if (!gathered || (q - centre).squaredNorm() > margin * margin)
     {
       centre = q;
-      const float qf[3] = { static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()) };
-      candidates.clear();
-      Tree.forEachWithin(qf, gatherRadius, [&](std::uint32_t i, float) {
-        const float* p = points + 3 * std::size_t(i);
-        const float* ni = normals + 3 * std::size_t(i);
-        candidates.push_back({ Eigen::Vector3d(double(p[0]) - centre.x(), double(p[1]) - centre.y(),
-                                 double(p[2]) - centre.z()),
-          Eigen::Vector3d(ni[0], ni[1], ni[2]).normalized() });
-      });
+      gather(centre, gatherRadius, candidates);
       gathered = true;
     }
     // Weighted moments of the neighbours in a frame centred at q.

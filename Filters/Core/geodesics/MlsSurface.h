@@ -20,6 +20,10 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <unordered_map>
 #include <vector>
 
 namespace surfelkit
@@ -38,6 +42,10 @@ struct MlsOptions
   double Tolerance = 1e-7; // relative to h
 };
 
+// Where a displaced surface (below) puts surfel i: its new centre and unit normal, or
+// false to leave the surfel out.
+using SurfelMover = std::function<bool(std::uint32_t i, Eigen::Vector3d& centre, Eigen::Vector3d& normal)>;
+
 class MlsSurface
 {
 public:
@@ -45,19 +53,57 @@ public:
   // arrays must outlive the surface.
   MlsSurface(const SurfelView& surfels, const MlsOptions& options = {});
 
+  // The surface fitted to the surfels as `mover` places them (the MLS model on noisy
+  // input fits the surfels moved onto a noise-averaging surface), placed where
+  // projections first need them, a cell of the input at a time: one path's projections
+  // touch a corridor of the set, so a million-surfel scan costs no million placements up
+  // front (see MlsSurface.cpp). mover must move no surfel farther than maxShift (finite)
+  // and be safe to call from several threads. h comes from the mean radius of all the
+  // surfels, left-out ones included. project() and nearestSurfel() then add to the
+  // placements: not thread-safe on one instance.
+  MlsSurface(const SurfelView& surfels, const MlsOptions& options, SurfelMover mover, double maxShift);
+
   // Projects q onto the surface; normal (optional) receives the unit surface normal
   // there. Returns false when no surfel lies within 3 h of q (q is left unchanged).
   bool project(const Eigen::Vector3d& q, Eigen::Vector3d& projected, Eigen::Vector3d* normal = nullptr) const;
 
-  // The centre and unit normal of the surfel nearest to q.
+  // The centre and unit normal of the surfel nearest to q (displaced: the nearest of
+  // those placed once the cells around q are, or the input's nearest when none is kept).
   void nearestSurfel(const Eigen::Vector3d& q, Eigen::Vector3d& centre, Eigen::Vector3d& normal) const;
+
+  // Displaced surface: places now, in one parallel pass, what projections near these
+  // points will need (a path's initial polyline), so that they find it placed; nothing
+  // for a plain surface.
+  void placeNear(const std::vector<Eigen::Vector3d>& points) const;
 
   double bandwidth() const { return Bandwidth; }
 
 private:
+  struct Candidate; // a surfel near a projection, relative to its gather centre
+  // The surfels within gatherRadius of centre (displaced: as placed, placing them first).
+  void gather(const Eigen::Vector3d& centre, double gatherRadius, std::vector<Candidate>& candidates) const;
+  // Displaced surface: the members of the cells around q not placed yet, marked placed.
+  void collectUnplaced(const Eigen::Vector3d& q, std::vector<std::uint32_t>& members) const;
+  void place(const std::vector<std::uint32_t>& members) const; // moves them, keeps the kept
+  bool placeAround(const Eigen::Vector3d& q) const;            // true if it placed any
+  void rebuildKeptTree() const;
+
   SurfelView Surfels;
   MlsOptions Options;
   KdTree Tree;
   double Bandwidth = 0;
+
+  // Displaced surface. Cells are cubes of the input's space, CellSize wide: a surfel
+  // that lands within the gather radius of q starts in one of the 27 cells around q's.
+  SurfelMover Mover; // empty: the surfels as given
+  double MaxShift = 0, CellSize = 0;
+  std::unordered_map<std::uint64_t, std::uint32_t> CellOf; // packed cell coordinates -> cell
+  std::vector<std::uint32_t> CellStart, CellMembers;       // the surfels of each cell (CSR)
+  mutable std::vector<std::uint8_t> CellPlaced, AroundPlaced; // a cell / the 27 around it placed
+  static constexpr std::uint32_t NotKept = ~std::uint32_t(0);
+  mutable std::vector<std::uint32_t> KeptIndex;           // surfel -> its placed copy, or NotKept
+  mutable std::vector<float> KeptPoints, KeptNormals;     // the kept placements, 3 floats each
+  mutable std::unique_ptr<KdTree> KeptTree;               // over KeptPoints; stale when shorter
+  mutable std::size_t KeptTreeSize = 0, QueriesSincePlacement = 0;
 };
 } // namespace surfelkit

@@ -81,33 +81,4 @@ bool averagedSurfel(const MlsSurface& averaging, const Eigen::Vector3d& c, doubl
   normal = n;
   return true;
 }
-
-SurfelSet averagedSurfels(const SurfelView& surfels, const MlsSurface& averaging, double maxShift)
-{
-  std::vector<Eigen::Vector3d> moved(surfels.count), normal(surfels.count);
-  std::vector<std::uint8_t> kept(surfels.count, 0);
-  parallelChunks(
-    surfels.count,
-    [&](std::size_t begin, std::size_t end, unsigned) {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        kept[i] = averagedSurfel(averaging, centre(surfels, i), maxShift, moved[i], normal[i]);
-      }
-    },
-    256);
-  SurfelSet out;
-  for (std::size_t i = 0; i < surfels.count; ++i)
-  {
-    if (kept[i])
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        out.points.push_back(static_cast<float>(moved[i][a]));
-        out.normals.push_back(static_cast<float>(normal[i][a]));
-      }
-      out.radii.push_back(surfels.radii[i]);
-    }
-  }
-  return out;
-}
 } // namespace surfelkit

@@ -54,16 +54,13 @@ double averagingShiftLimit(const SurfelView& surfels, const MlsSurface& averagin
 // surface normal (moved and normal may be c itself: c is read before they are written).
 // False, with nothing moved, where the surface has no support near c or would move it
 // farther than maxShift (then the MLS surface bridges parts of a coarse model rather
-// than averaging noise: see GeodesicSolver.cpp).
+// than averaging noise: see GeodesicSolver.cpp). The MLS surface model on noisy input
+// fits the surfels this moves, moved, and leaves the others out: they are outliers, or
+// lie on a second layer of a scan (libcgal-demo's blobby.xyz: its eSIG path crosses 4
+// of them, 3 radii off the averaged surface, and a fit that kept them followed them:
+// 3.8x the eSIG path). An outlier out of reach of every other surfel supports a fit of
+// its own and is kept; it is then too far from the rest to enter a projection near the
+// surface.
 bool averagedSurfel(const MlsSurface& averaging, const Eigen::Vector3d& c, double maxShift, Eigen::Vector3d& moved,
   Eigen::Vector3d& normal);
-
-// The surfels that averagedSurfel moves, moved (radii kept, colours dropped; in input
-// order), computed in parallel: the set that the MLS surface model fits on noisy input.
-// The others are left out: they are outliers, or lie on a second layer of a scan
-// (libcgal-demo's blobby.xyz: its eSIG path crosses 4 of them, 3 radii off the averaged
-// surface, and a fit that kept them followed them: 3.8x the eSIG path). An outlier out of
-// reach of every other surfel supports a fit of its own and is kept; it is then too far
-// from the rest to enter a projection near the surface.
-SurfelSet averagedSurfels(const SurfelView& surfels, const MlsSurface& averaging, double maxShift);
 } // namespace surfelkit
