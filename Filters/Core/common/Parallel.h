@@ -12,10 +12,17 @@
 
 namespace surfelkit
 {
+// The hardware threads (at least 1), asked once: glibc reads /sys on every call, which
+// cost small loops more than their work. The most threads workerCount gives.
+inline unsigned hardwareThreads()
+{
+  static const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  return hw;
+}
+
 inline unsigned workerCount(std::size_t n, std::size_t minPerThread = 4096)
 {
-  // Asked once: glibc reads /sys on every call, which cost small loops more than their work.
-  static const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned hw = hardwareThreads();
   std::size_t byWork = std::max<std::size_t>(1, n / minPerThread);
   return static_cast<unsigned>(std::min<std::size_t>(hw, byWork));
 }

@@ -207,7 +207,7 @@ GeodesicData measureGeodesics(const SurfelGraph& graph, const SphericalMappingOp
     data.ErrorSamples.assign(all.begin(), all.begin() + m);
     data.ValidationSamples.assign(all.begin() + m, all.begin() + m + v);
   }
-  const bool twoThreads = std::thread::hardware_concurrency() > 1;
+  const bool twoThreads = hardwareThreads() > 1;
   data.ToErrorSamples.assign(N * m, 0.f);
   data.ToValidationSamples.assign(N * v, 0.f);
   // The sample fields are dealt out one at a time: the second thread computes them while
@@ -555,7 +555,7 @@ public:
   {
     const std::size_t N = Data.N, n = Data.n;
     const std::vector<SpherePoint> refs = referencePositions();
-    std::vector<double> num(std::max(1u, std::thread::hardware_concurrency()), 0.0), den(num.size(), 0.0);
+    std::vector<double> num(hardwareThreads(), 0.0), den(num.size(), 0.0);
     parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned thread) {
       double a = 0, b = 0;
       for (std::size_t j = begin; j < end; ++j)
@@ -601,7 +601,7 @@ public:
     {
       samples[s] = X[Data.ValidationSamples[s]];
     }
-    std::vector<double> sums(std::max(1u, std::thread::hardware_concurrency()), 0.0);
+    std::vector<double> sums(hardwareThreads(), 0.0);
     parallelChunks(N, [&](std::size_t begin, std::size_t end, unsigned thread) {
       double sum = 0;
       for (std::size_t j = begin; j < end; ++j)
@@ -1456,7 +1456,7 @@ std::vector<std::size_t> boundarySurfels(const SurfelGraph& graph, const SurfelV
   const double gapLimit = gapDegrees * M_PI / 180.0;
   std::vector<std::size_t> suspects;
   {
-    std::vector<std::vector<std::size_t>> found(std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::vector<std::size_t>> found(hardwareThreads());
     parallelChunks(graph.vertexCount(), [&](std::size_t begin, std::size_t end, unsigned thread) {
       std::vector<double> angles;
       for (std::size_t v = begin; v < end; ++v)

@@ -27,7 +27,7 @@ namespace
 template <class PerPair>
 double sumOverPairs(std::size_t n, PerPair&& perPair)
 {
-  std::vector<double> partial(std::max(1u, std::thread::hardware_concurrency()), 0.0);
+  std::vector<double> partial(hardwareThreads(), 0.0);
   parallelChunks(
     (n + 1) / 2,
     [&](std::size_t begin, std::size_t end, unsigned thread) {
@@ -93,7 +93,7 @@ double squareStress(const std::vector<SpherePoint>& x, const float* delta, std::
 {
   const std::size_t n = x.size();
   // Each thread adds into its own gradient copy.
-  std::vector<std::vector<SpherePoint>> gradients(gradient ? std::max(1u, std::thread::hardware_concurrency()) : 0);
+  std::vector<std::vector<SpherePoint>> gradients(gradient ? hardwareThreads() : 0);
   for (auto& g : gradients)
   {
     g.assign(n, SpherePoint::Zero());

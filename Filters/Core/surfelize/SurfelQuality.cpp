@@ -192,7 +192,7 @@ SurfelQuality measureQuality(const PreparedMesh& mesh, const SurfelSet& surfels,
     }
     sampleTriangle[i] = static_cast<std::uint32_t>(t);
   }
-  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = hardwareThreads();
   std::vector<Accumulator> distance(threads), angle(threads);
   std::vector<std::size_t> covered(threads, 0);
   parallelChunks(o.Samples, [&](std::size_t b, std::size_t e, unsigned th) {
