@@ -189,6 +189,11 @@ int vtkEnergyGeodesic::RequestData(
     // The eSIG, kd-tree and MLS surface depend only on the input and the options,
     // which are fixed during this update: build them once for all pairs.
     surfelkit::GeodesicSolver solver(surfels.View, options);
+    const std::string stiff = surfelkit::stiffPenaltyWarning(options);
+    if (!stiff.empty())
+    {
+      vtkWarningMacro(<< stiff);
+    }
     const std::string orientation = surfelkit::normalOrientationWarning(solver.graph());
     if (!orientation.empty())
     {

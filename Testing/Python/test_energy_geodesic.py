@@ -135,6 +135,10 @@ text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3,
 assert "Alpha and Beta are both 0" in text, text
 text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3, Alpha=-1).UpdatePipeline())
 assert "Alpha and Beta must be finite non-negative numbers" in text, text
+# A stiff penalty still runs, with a warning that says what it costs.
+text = skt.messages(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3, Alpha=5000).UpdatePipeline())
+assert "weights over 1000 hold the path" in text and "PenaltyRounds" in text, text
+assert "hold the path" not in skt.messages(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3).UpdatePipeline())
 text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3, SurfaceModel=1,
                                                MlsBandwidth=0).UpdatePipeline())
 assert "bandwidth factor must be positive" in text, text

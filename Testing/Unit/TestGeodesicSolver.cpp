@@ -651,3 +651,17 @@ TEST(GeodesicSolver, PathThatLeavesTheSurfaceAcrossASlitGoesDownIt)
     EXPECT_FALSE(v.x() > 0.05 && v.x() < 0.45 && v.z() > -4.5) << v.transpose();
   }
 }
+
+TEST(GeodesicSolver, StiffPenaltiesGetAWarning)
+{
+  GeodesicOptions o;
+  EXPECT_TRUE(stiffPenaltyWarning(o).empty());
+  o.Alpha = StiffPenalty;
+  EXPECT_TRUE(stiffPenaltyWarning(o).empty());
+  o.Beta = 2 * StiffPenalty;
+  const std::string text = stiffPenaltyWarning(o);
+  EXPECT_NE(text.find("Alpha 1e+03 and Beta 2e+03"), std::string::npos) << text;
+  EXPECT_NE(text.find("PenaltyRounds"), std::string::npos) << text;
+  o.Method = GeodesicMethod::HoferPottmann; // ignores the weights
+  EXPECT_TRUE(stiffPenaltyWarning(o).empty());
+}

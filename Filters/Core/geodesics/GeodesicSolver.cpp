@@ -465,7 +465,7 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
   if (!(options.Alpha >= 0) || !(options.Beta >= 0) || !std::isfinite(options.Alpha) || !std::isfinite(options.Beta))
   {
     throw Error(std::string(Who) + ": Alpha and Beta must be finite non-negative numbers, got " +
-      std::to_string(options.Alpha) + " and " + std::to_string(options.Beta) + ".");
+      shortNumber(options.Alpha) + " and " + shortNumber(options.Beta) + ".");
   }
   if (options.Method == GeodesicMethod::Energy && options.Alpha == 0 && options.Beta == 0)
   {
@@ -563,6 +563,18 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
 }
 
 GeodesicSolver::~GeodesicSolver() = default;
+
+std::string stiffPenaltyWarning(const GeodesicOptions& options)
+{
+  if (options.Method != GeodesicMethod::Energy || (options.Alpha <= StiffPenalty && options.Beta <= StiffPenalty))
+  {
+    return {};
+  }
+  return "Alpha " + shortNumber(options.Alpha) + " and Beta " + shortNumber(options.Beta) + ": weights over " +
+    std::to_string(static_cast<int>(StiffPenalty)) + " hold the path to the disks it starts on, and it comes out long (on a sphere: " +
+    "EG 0.15 % at 3,000 and 12 % at 10^6, against 0.0002 % at the thesis' 0.7). To end the path on the surface, " +
+    "keep them small and use PenaltyRounds.";
+}
 
 double GeodesicSolver::noiseLevel() const
 {
