@@ -100,7 +100,7 @@ public:
   /**
    * alpha: weight of the squared distances of the path points to the surface
    * (thesis: 0.7). Above 1000 (Alpha or Beta) the filter warns: a stiff penalty holds
-   * the path to the disks it starts on and it comes out long (sphere: EG 0.15 % at
+   * the path near where it starts and it comes out long (sphere: EG 0.15 % at
    * 3,000, 12 % at 10^6); PenaltyRounds is the way to end on the surface.
    */
   vtkSetMacro(Alpha, double);

@@ -58,7 +58,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.7">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>alpha: weight of the squared distances of the path points to the surface (thesis: 0.7). Above 1000 (Alpha or Beta) the filter warns: a stiff penalty holds the path to the disks it starts on, and it comes out long (on a sphere: EG 0.15 % at 3,000, 12 % at 10^6). To end the path on the surface, use PenaltyRounds instead.</Documentation>
+        <Documentation>alpha: weight of the squared distances of the path points to the surface (thesis: 0.7). Above 1000 (Alpha or Beta) the filter warns: a stiff penalty holds the path near where it starts, and it comes out long (on a sphere: EG 0.15 % at 3,000, 12 % at 10^6). To end the path on the surface, use PenaltyRounds instead.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="0.7">

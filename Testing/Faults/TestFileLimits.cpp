@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // What an atomic write does when the file system has no room for it: one DiskFullError
-// that says so, the destination as it was, no temporary file left. A full disk is
+// that says so, the destination as it was, no temporary file left; and that other
+// failures are not called that. A full disk is
 // played by the process' file size limit (RLIMIT_FSIZE: writes past it fail with EFBIG,
 // as they fail with ENOSPC on a full disk), which is why the test sits in this binary of
 // process-wide faults.
@@ -12,6 +13,7 @@
 
 #include <sys/resource.h>
 
+#include <cerrno>
 #include <csignal>
 #include <fstream>
 #include <sstream>
@@ -56,35 +58,59 @@ TEST(AtomicFile, RunningOutOfRoomIsADiskFullError)
   const std::string path = iotest::scratch("no-room.ply");
   iotest::temporaryFilesBeside(path, true);
   writeFileAtomically(path, [](std::ostream& out) { out << "old"; });
+  // What happens under the limit is recorded and checked after it: a failure message
+  // printed there could itself hit the limit.
+  bool limited = false, threw = false, diskFull = false;
+  std::string message;
   {
     const FileSizeLimited limit(4096);
-    ASSERT_TRUE(limit.Applied);
+    limited = limit.Applied;
     try
     {
       writeFileAtomically(path, [](std::ostream& out) { out << std::string(1 << 20, 'x'); });
-      ADD_FAILURE() << "a write past the file size limit succeeded";
     }
     catch (const DiskFullError& error)
     {
-      const std::string message = error.what();
-      EXPECT_NE(message.find(path), std::string::npos) << message;
-      EXPECT_NE(message.find("File too large"), std::string::npos) << message;
+      threw = diskFull = true;
+      message = error.what();
+    }
+    catch (const std::exception& error)
+    {
+      threw = true;
+      message = error.what();
     }
   }
+  ASSERT_TRUE(limited);
+  ASSERT_TRUE(threw) << "a write past the file size limit succeeded";
+  EXPECT_TRUE(diskFull) << message;
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("File too large"), std::string::npos) << message;
   EXPECT_EQ(contents(path), "old");
   EXPECT_EQ(iotest::temporaryFilesBeside(path), 0);
-  // Other write failures stay plain FileErrors (the folder is gone).
-  const std::string nowhere = iotest::scratch("no-such-folder/out.ply");
+}
+
+TEST(AtomicFile, AWriterFailingWithoutASystemCallIsNoDiskFullError)
+{
+  // A writer that marks its stream failed makes no failing system call: a reason left in
+  // errno by something earlier must not be reported (it once read as a full disk).
+  using namespace surfelkit;
+  const std::string path = iotest::scratch("refused.ply");
+  iotest::temporaryFilesBeside(path, true);
+  errno = ENOSPC;
   try
   {
-    writeFileAtomically(nowhere, [](std::ostream& out) { out << "x"; });
-    ADD_FAILURE() << "a write into a missing folder succeeded";
+    writeFileAtomically(path, [](std::ostream& out) { out.setstate(std::ios::failbit); });
+    ADD_FAILURE() << "a failed stream was written";
   }
-  catch (const DiskFullError&)
+  catch (const DiskFullError& error)
   {
-    ADD_FAILURE() << "a missing folder was called a full disk";
+    ADD_FAILURE() << "called a full disk: " << error.what();
   }
-  catch (const FileError&)
+  catch (const FileError& error)
   {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("writing failed"), std::string::npos) << message;
+    EXPECT_EQ(message.find("No space"), std::string::npos) << message;
   }
+  EXPECT_EQ(iotest::temporaryFilesBeside(path), 0);
 }

@@ -184,3 +184,65 @@ TEST(MlsSurface, PlaneFitIsExactOnAPlaneAndShrinksASphereByAboutHalfHSquared)
   EXPECT_LT(planeShrink, 1.0 * h * h);
   EXPECT_LT(sphereError, 0.1 * planeShrink);
 }
+
+TEST(MlsSurface, DisplacedSurfaceFindsSurfelsMovedSideways)
+{
+  // A mover that shifts surfels along the plane by up to maxShift (2 h), most by nearly
+  // that much in +x: a surfel can land next to a query from a cell beyond the ones a
+  // gather radius alone would search. Its normals vary (on a plane with one normal every
+  // subset of the surfels fits the same surface, and a missing one would go unseen). The
+  // displaced surface must project as a plain surface fitted to the moved set.
+  const SurfelSet s = makePlane(60, 60);
+  const MlsSurface plain(s.view());
+  const double h = plain.bandwidth(), maxShift = 2.0 * h;
+  auto shifted = [&](std::uint32_t i) {
+    const double length = maxShift * (i % 3 ? 0.999 : 0.5);
+    return Vector3d(s.points[3 * i] + length, s.points[3 * i + 1], 0.0);
+  };
+  auto tilted = [](const Vector3d& p) {
+    return Vector3d(0.3 * std::sin(9.0 * p.x()), 0.3 * std::cos(7.0 * p.y()), 1.0).normalized();
+  };
+  SurfelSet moved = s;
+  for (std::uint32_t i = 0; i < s.size(); ++i)
+  {
+    const Vector3d p = shifted(i), n = tilted(p);
+    for (int a = 0; a < 3; ++a)
+    {
+      moved.points[3 * i + a] = static_cast<float>(p[a]);
+      moved.normals[3 * i + a] = static_cast<float>(n[a]);
+    }
+  }
+  const MlsSurface full(moved.view());
+  auto displacedSurface = [&] {
+    return MlsSurface(
+      s.view(), {},
+      [&](std::uint32_t i, Vector3d& centre, Vector3d& normal) {
+        centre = shifted(i);
+        normal = tilted(centre);
+        return true;
+      },
+      maxShift);
+  };
+  // A fresh surface for each query: on one surface, earlier queries would have placed
+  // the cells a later one needs.
+  std::mt19937 random(4);
+  std::uniform_real_distribution<double> u(-0.45, 0.45), z(-h, h);
+  for (int k = 0; k < 100; ++k)
+  {
+    const Vector3d q(u(random), u(random), z(random));
+    Vector3d a, b;
+    ASSERT_TRUE(full.project(q, a));
+    ASSERT_TRUE(displacedSurface().project(q, b));
+    EXPECT_LT((a - b).norm(), 1e-7 * h) << k; // float-stored normals
+  }
+  const MlsSurface displaced = displacedSurface();
+  // Beyond the support the nearest kept surfel stands in: the same whatever was placed
+  // before (after placing a far corner, as on a fresh surface).
+  const Vector3d above(0.3, 0.3, 12.5 * h);
+  Vector3d c1, n1, c2, n2, p;
+  displacedSurface().nearestSurfel(above, c1, n1);
+  displaced.project(Vector3d(-0.4, -0.4, 0.0), p);
+  displaced.nearestSurfel(above, c2, n2);
+  EXPECT_EQ(c1, c2);
+  EXPECT_LT((c1 - Vector3d(0.3, 0.3, 0.0)).norm(), maxShift + 0.02); // its input centre is a grid point
+}

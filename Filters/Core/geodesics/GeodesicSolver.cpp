@@ -571,7 +571,7 @@ std::string stiffPenaltyWarning(const GeodesicOptions& options)
     return {};
   }
   return "Alpha " + shortNumber(options.Alpha) + " and Beta " + shortNumber(options.Beta) + ": weights over " +
-    std::to_string(static_cast<int>(StiffPenalty)) + " hold the path to the disks it starts on, and it comes out long (on a sphere: " +
+    std::to_string(static_cast<int>(StiffPenalty)) + " hold the path near where it starts, and it comes out long (on a sphere: " +
     "EG 0.15 % at 3,000 and 12 % at 10^6, against 0.0002 % at the thesis' 0.7). To end the path on the surface, " +
     "keep them small and use PenaltyRounds.";
 }

@@ -93,7 +93,7 @@ struct GeodesicResult
 };
 
 // Non-empty (a warning to show) when Alpha or Beta exceeds StiffPenalty. A stiff
-// penalty holds the path to the disks it starts on, so that it cannot slide along the
+// penalty holds the path near where it starts, so that it cannot slide along the
 // surface and comes out long: on the level-5 sphere (4,098 surfels, 10 pairs, Energy on
 // surfels, Alpha = Beta) EG is 0.0002 % at 0.7, 0.013 % at 1,000, 0.15 % at 3,000,
 // 0.84 % at 10,000 and 12 % at 10^6, against 1.03 % for the eSIG path. The penalty

@@ -39,30 +39,43 @@ MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options)
 // Why cells and a second tree. A displaced surfel lies anywhere within MaxShift of its
 // input centre, so a gather through the input's tree must search MaxShift wider (8
 // noise levels: 2.3x the surfels on the noisy spheres) and look every id up; done for
-// every projection, that doubled the time of a path on the noisy 262,146-surfel sphere.
+// every gather, that doubled the time of a path on the noisy 262,146-surfel sphere.
 // Instead whole cells of the input are placed (those around a path's initial polyline
 // at once, by placeNear, in parallel), and the kept placements get a tree of their own,
 // searched at the gather radius. Cells a wandering path reaches later are placed in
-// bursts; the tree is rebuilt once RebuildAfterQueries projections have placed nothing,
-// the wide search serving in between.
+// bursts; the tree is rebuilt once RebuildAfterGathers gathers have placed nothing, the
+// wide search serving in between.
 namespace
 {
-constexpr std::size_t RebuildAfterQueries = 256;
+constexpr std::size_t RebuildAfterGathers = 256;
+// A projection fits the surfels within CutoffReach h of q; a gather collects those
+// within GatherReach h of its centre, so that it serves while q moves less than the
+// difference.
+constexpr double CutoffReach = 3.0, GatherReach = 3.5;
+// Float rounding of the placements and of the query: searches reach this much farther.
+constexpr double Slack = 1.0 + 1e-6;
 
-// Cell coordinate along one axis, clamped so that three of them pack into 64 bits (far
-// points share the outer cells; neighbours stay neighbours).
-std::uint64_t cellCoordinate(double x, double cellSize)
+// Cell coordinate along one axis, clamped to [-2^20 + 1, 2^20 - 2]: with its neighbours
+// +-1 it packs into 21 bits. Clamping only merges the outer cells: points within a cell
+// width of each other stay in neighbouring cells.
+constexpr std::int64_t CellLimit = std::int64_t(1) << 20;
+std::int64_t cellCoordinate(double x, double cellSize)
 {
-  constexpr double Limit = double(1 << 20);
-  const double c = std::floor(x / cellSize);
-  return std::uint64_t(std::int64_t(std::isnan(c) ? 0.0 : std::clamp(c, -Limit, Limit - 1)) + (1 << 20));
+  return std::int64_t(std::clamp(std::floor(x / cellSize), double(1 - CellLimit), double(CellLimit - 2)));
 }
 
-std::uint64_t cellKey(std::uint64_t x, std::uint64_t y, std::uint64_t z)
+std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z)
 {
-  return (x << 42) | (y << 21) | z;
+  const auto bits = [](std::int64_t c) { return std::uint64_t(c + CellLimit); };
+  return (bits(x) << 42) | (bits(y) << 21) | bits(z);
 }
 } // namespace
+
+// Cells taken for placing (marked placed, so that none is taken twice) and their surfels.
+struct MlsSurface::Pending
+{
+  std::vector<std::uint32_t> Cells, Around, Members; // Around: cells whose 27 neighbours these complete
+};
 
 MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options, SurfelMover mover, double maxShift)
   : MlsSurface(surfels, options)
@@ -73,17 +86,19 @@ MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options, Sur
   }
   Mover = std::move(mover);
   MaxShift = maxShift;
-  CellSize = 3.5 * Bandwidth + MaxShift; // the gather radius of project(), plus the shift
-  std::vector<std::uint32_t> cell(surfels.count);
+  CellSize = (GatherReach * Bandwidth + MaxShift) * Slack;
+  std::unordered_map<std::uint64_t, std::uint32_t> cellOf; // packed cell coordinates -> cell
+  SurfelCell.resize(surfels.count);
   for (std::size_t i = 0; i < surfels.count; ++i)
   {
     const float* p = surfels.points + 3 * i;
     const std::uint64_t key = cellKey(
       cellCoordinate(p[0], CellSize), cellCoordinate(p[1], CellSize), cellCoordinate(p[2], CellSize));
-    cell[i] = CellOf.emplace(key, static_cast<std::uint32_t>(CellOf.size())).first->second;
+    SurfelCell[i] = cellOf.emplace(key, static_cast<std::uint32_t>(cellOf.size())).first->second;
   }
+  CellOf = std::move(cellOf);
   CellStart.assign(CellOf.size() + 1, 0);
-  for (const std::uint32_t c : cell)
+  for (const std::uint32_t c : SurfelCell)
   {
     ++CellStart[c + 1];
   }
@@ -95,82 +110,111 @@ MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options, Sur
   std::vector<std::uint32_t> next(CellStart.begin(), CellStart.end() - 1);
   for (std::size_t i = 0; i < surfels.count; ++i)
   {
-    CellMembers[next[cell[i]]++] = static_cast<std::uint32_t>(i);
+    CellMembers[next[SurfelCell[i]]++] = static_cast<std::uint32_t>(i);
   }
   CellPlaced.assign(CellOf.size(), 0);
   AroundPlaced.assign(CellOf.size(), 0);
   KeptIndex.assign(surfels.count, NotKept);
 }
 
-void MlsSurface::collectUnplaced(const Eigen::Vector3d& q, std::vector<std::uint32_t>& members) const
+void MlsSurface::takeCell(std::uint32_t cell, Pending& pending) const
 {
-  const std::uint64_t x = cellCoordinate(q.x(), CellSize), y = cellCoordinate(q.y(), CellSize),
-                      z = cellCoordinate(q.z(), CellSize);
-  // Most queries fall in a cell whose neighbourhood is placed already: one lookup.
+  if (!CellPlaced[cell])
+  {
+    CellPlaced[cell] = 1;
+    pending.Cells.push_back(cell);
+    pending.Members.insert(pending.Members.end(), CellMembers.begin() + CellStart[cell],
+      CellMembers.begin() + CellStart[cell + 1]);
+  }
+}
+
+void MlsSurface::takeAround(const Eigen::Vector3d& q, Pending& pending) const
+{
+  if (!q.allFinite())
+  {
+    return; // no cell to look at; the projection finds no support
+  }
+  const std::int64_t x = cellCoordinate(q.x(), CellSize), y = cellCoordinate(q.y(), CellSize),
+                     z = cellCoordinate(q.z(), CellSize);
+  // Most gathers fall in a cell whose neighbourhood is placed already: one lookup.
   const auto own = CellOf.find(cellKey(x, y, z));
   if (own != CellOf.end() && AroundPlaced[own->second])
   {
     return;
   }
-  for (std::uint64_t dx = x - 1; dx <= x + 1; ++dx)
+  for (std::int64_t dx = x - 1; dx <= x + 1; ++dx)
   {
-    for (std::uint64_t dy = y - 1; dy <= y + 1; ++dy)
+    for (std::int64_t dy = y - 1; dy <= y + 1; ++dy)
     {
-      for (std::uint64_t dz = z - 1; dz <= z + 1; ++dz)
+      for (std::int64_t dz = z - 1; dz <= z + 1; ++dz)
       {
         const auto found = CellOf.find(cellKey(dx, dy, dz));
-        if (found != CellOf.end() && !CellPlaced[found->second])
+        if (found != CellOf.end())
         {
-          CellPlaced[found->second] = 1;
-          members.insert(members.end(), CellMembers.begin() + CellStart[found->second],
-            CellMembers.begin() + CellStart[found->second + 1]);
+          takeCell(found->second, pending);
         }
       }
     }
   }
   if (own != CellOf.end())
   {
-    AroundPlaced[own->second] = 1;
+    pending.Around.push_back(own->second);
   }
 }
 
-void MlsSurface::place(const std::vector<std::uint32_t>& members) const
+bool MlsSurface::place(const Pending& pending) const
 {
-  if (members.empty())
+  if (pending.Cells.empty())
   {
-    return;
-  }
-  std::vector<Eigen::Vector3d> centre(members.size()), normal(members.size());
-  std::vector<std::uint8_t> kept(members.size());
-  parallelChunks(
-    members.size(),
-    [&](std::size_t begin, std::size_t end, unsigned) {
-      for (std::size_t k = begin; k < end; ++k)
-      {
-        kept[k] = Mover(members[k], centre[k], normal[k]);
-      }
-    },
-    64);
-  for (std::size_t k = 0; k < members.size(); ++k)
-  {
-    if (kept[k])
+    for (const std::uint32_t cell : pending.Around)
     {
-      KeptIndex[members[k]] = static_cast<std::uint32_t>(KeptPoints.size() / 3);
-      for (int a = 0; a < 3; ++a)
+      AroundPlaced[cell] = 1;
+    }
+    return false;
+  }
+  try
+  {
+    std::vector<Eigen::Vector3d> centre(pending.Members.size()), normal(pending.Members.size());
+    std::vector<std::uint8_t> kept(pending.Members.size());
+    parallelChunks(
+      pending.Members.size(),
+      [&](std::size_t begin, std::size_t end, unsigned) {
+        for (std::size_t k = begin; k < end; ++k)
+        {
+          kept[k] = Mover(pending.Members[k], centre[k], normal[k]);
+        }
+      },
+      64);
+    const std::size_t keptCount = static_cast<std::size_t>(std::count(kept.begin(), kept.end(), 1));
+    KeptPoints.reserve(KeptPoints.size() + 3 * keptCount);
+    KeptNormals.reserve(KeptNormals.size() + 3 * keptCount);
+    for (std::size_t k = 0; k < pending.Members.size(); ++k)
+    {
+      if (kept[k])
       {
-        KeptPoints.push_back(static_cast<float>(centre[k][a]));
-        KeptNormals.push_back(static_cast<float>(normal[k][a]));
+        KeptIndex[pending.Members[k]] = static_cast<std::uint32_t>(KeptPoints.size() / 3);
+        for (int a = 0; a < 3; ++a)
+        {
+          KeptPoints.push_back(static_cast<float>(centre[k][a]));
+          KeptNormals.push_back(static_cast<float>(normal[k][a]));
+        }
       }
     }
   }
-}
-
-bool MlsSurface::placeAround(const Eigen::Vector3d& q) const
-{
-  std::vector<std::uint32_t> members;
-  collectUnplaced(q, members);
-  place(members);
-  return !members.empty();
+  catch (...)
+  {
+    // Nothing was kept (the appends cannot throw once reserved): the cells are free again.
+    for (const std::uint32_t cell : pending.Cells)
+    {
+      CellPlaced[cell] = 0;
+    }
+    throw;
+  }
+  for (const std::uint32_t cell : pending.Around)
+  {
+    AroundPlaced[cell] = 1;
+  }
+  return true;
 }
 
 void MlsSurface::rebuildKeptTree() const
@@ -185,12 +229,12 @@ void MlsSurface::placeNear(const std::vector<Eigen::Vector3d>& points) const
   {
     return;
   }
-  std::vector<std::uint32_t> members;
+  Pending pending;
   for (const Eigen::Vector3d& q : points)
   {
-    collectUnplaced(q, members);
+    takeAround(q, pending);
   }
-  place(members);
+  place(pending);
   if (KeptTreeSize != KeptPoints.size() / 3)
   {
     rebuildKeptTree();
@@ -200,30 +244,41 @@ void MlsSurface::placeNear(const std::vector<Eigen::Vector3d>& points) const
 void MlsSurface::nearestSurfel(const Eigen::Vector3d& q, Eigen::Vector3d& centre, Eigen::Vector3d& normal) const
 {
   const float qf[3] = { static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()) };
-  std::uint32_t id = 0;
-  float d2 = 0;
-  const float* p = nullptr;
-  const float* n = nullptr;
-  if (Mover)
+  std::vector<std::uint32_t> ids(1);
+  std::vector<float> d2(1);
+  std::size_t found = Tree.knn(qf, 1, ids.data(), d2.data());
+  // Displaced: the placement of the nearest input surfel that is kept, searched among
+  // 8, 64, ... nearest; it depends on q alone, not on what earlier queries placed.
+  for (std::size_t k = 8; Mover && found > 0; k *= 8)
   {
-    placeAround(q);
-    if (!KeptPoints.empty())
+    k = std::min(k, Surfels.count);
+    ids.resize(k);
+    d2.resize(k);
+    found = Tree.knn(qf, k, ids.data(), d2.data());
+    Pending pending;
+    for (std::size_t j = 0; j < found; ++j)
     {
-      if (KeptTreeSize != KeptPoints.size() / 3)
+      takeCell(SurfelCell[ids[j]], pending);
+    }
+    place(pending);
+    for (std::size_t j = 0; j < found; ++j)
+    {
+      if (KeptIndex[ids[j]] != NotKept)
       {
-        rebuildKeptTree();
+        const float* p = KeptPoints.data() + 3 * std::size_t(KeptIndex[ids[j]]);
+        const float* n = KeptNormals.data() + 3 * std::size_t(KeptIndex[ids[j]]);
+        centre = Eigen::Vector3d(p[0], p[1], p[2]);
+        normal = Eigen::Vector3d(n[0], n[1], n[2]).normalized();
+        return;
       }
-      KeptTree->knn(qf, 1, &id, &d2);
-      p = KeptPoints.data() + 3 * std::size_t(id);
-      n = KeptNormals.data() + 3 * std::size_t(id);
+    }
+    if (k == Surfels.count)
+    {
+      break; // none is kept: the input's nearest stands in
     }
   }
-  if (!p)
-  {
-    Tree.knn(qf, 1, &id, &d2);
-    p = Surfels.points + 3 * std::size_t(id);
-    n = Surfels.normals + 3 * std::size_t(id);
-  }
+  const float* p = Surfels.points + 3 * std::size_t(ids[0]);
+  const float* n = Surfels.normals + 3 * std::size_t(ids[0]);
   centre = Eigen::Vector3d(p[0], p[1], p[2]);
   normal = Eigen::Vector3d(n[0], n[1], n[2]).normalized();
 }
@@ -239,7 +294,7 @@ struct MlsSurface::Candidate
 void MlsSurface::gather(const Eigen::Vector3d& centre, double gatherRadius, std::vector<Candidate>& candidates) const
 {
   // A displaced surfel lies within MaxShift of its input centre, where the tree has it.
-  const float searchRadius = static_cast<float>(gatherRadius + MaxShift);
+  const float searchRadius = static_cast<float>((gatherRadius + MaxShift) * Slack);
   const float qf[3] = { static_cast<float>(centre.x()), static_cast<float>(centre.y()), static_cast<float>(centre.z()) };
   candidates.clear();
   if (!Mover)
@@ -258,10 +313,12 @@ void MlsSurface::gather(const Eigen::Vector3d& centre, double gatherRadius, std:
   {
     // Placing runs projections on the mover's surface, which fill this thread's
     // candidates: they are collected after it.
-    QueriesSincePlacement = placeAround(centre) ? 0 : QueriesSincePlacement + 1;
+    Pending pending;
+    takeAround(centre, pending);
+    GathersSincePlacement = place(pending) ? 0 : GathersSincePlacement + 1;
     candidates.clear();
     const std::size_t keptCount = KeptPoints.size() / 3;
-    if (KeptTreeSize != keptCount && QueriesSincePlacement >= RebuildAfterQueries)
+    if (KeptTreeSize != keptCount && GathersSincePlacement >= RebuildAfterGathers)
     {
       rebuildKeptTree();
     }
@@ -280,7 +337,7 @@ void MlsSurface::gather(const Eigen::Vector3d& centre, double gatherRadius, std:
     if (KeptTreeSize == keptCount && KeptTree)
     {
       // A little wider in float: the test in double decides.
-      KeptTree->forEachWithin(qf, static_cast<float>(gatherRadius) * 1.0001f, [&](std::uint32_t k, float) { add(k); });
+      KeptTree->forEachWithin(qf, static_cast<float>(gatherRadius * Slack), [&](std::uint32_t k, float) { add(k); });
     }
     else if (keptCount > 0)
     {
@@ -307,9 +364,9 @@ bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, 
 
   const double h = Bandwidth;
   const double invH2 = 1.0 / (h * h);
-  const double cutoff2 = 9.0 * h * h;
-  const double margin = 0.5 * h;
-  const double gatherRadius = 3.0 * h + margin;
+  const double cutoff2 = CutoffReach * CutoffReach * h * h;
+  const double margin = (GatherReach - CutoffReach) * h;
+  const double gatherRadius = GatherReach * h;
   const double stepTolerance = Options.Tolerance * h;
   const int maxIterations = Options.MaxIterations > 0 ? Options.MaxIterations : 1;
 

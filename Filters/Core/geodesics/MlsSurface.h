@@ -59,16 +59,19 @@ public:
   // touch a corridor of the set, so a million-surfel scan costs no million placements up
   // front (see MlsSurface.cpp). mover must move no surfel farther than maxShift (finite)
   // and be safe to call from several threads. h comes from the mean radius of all the
-  // surfels, left-out ones included. project() and nearestSurfel() then add to the
-  // placements: not thread-safe on one instance.
+  // surfels, left-out ones included (a surface fitted to the moved set alone takes it
+  // from the kept ones: on libcgal-demo's blobby.xyz, with 24 % left out, h differs by
+  // 0.02 % and one path's length by 0.18 %). project() and nearestSurfel() then add
+  // to the placements: not thread-safe on one instance.
   MlsSurface(const SurfelView& surfels, const MlsOptions& options, SurfelMover mover, double maxShift);
 
   // Projects q onto the surface; normal (optional) receives the unit surface normal
   // there. Returns false when no surfel lies within 3 h of q (q is left unchanged).
   bool project(const Eigen::Vector3d& q, Eigen::Vector3d& projected, Eigen::Vector3d* normal = nullptr) const;
 
-  // The centre and unit normal of the surfel nearest to q (displaced: the nearest of
-  // those placed once the cells around q are, or the input's nearest when none is kept).
+  // The centre and unit normal of the surfel nearest to q (displaced: the placement of
+  // the input surfel nearest to q among those the mover keeps; the input's nearest when
+  // it keeps none).
   void nearestSurfel(const Eigen::Vector3d& q, Eigen::Vector3d& centre, Eigen::Vector3d& normal) const;
 
   // Displaced surface: places now, in one parallel pass, what projections near these
@@ -80,12 +83,14 @@ public:
 
 private:
   struct Candidate; // a surfel near a projection, relative to its gather centre
+  struct Pending;   // displaced: cells taken for placing
   // The surfels within gatherRadius of centre (displaced: as placed, placing them first).
   void gather(const Eigen::Vector3d& centre, double gatherRadius, std::vector<Candidate>& candidates) const;
-  // Displaced surface: the members of the cells around q not placed yet, marked placed.
-  void collectUnplaced(const Eigen::Vector3d& q, std::vector<std::uint32_t>& members) const;
-  void place(const std::vector<std::uint32_t>& members) const; // moves them, keeps the kept
-  bool placeAround(const Eigen::Vector3d& q) const;            // true if it placed any
+  // Displaced surface: take a cell / the cells around q not placed yet; place what was
+  // taken (true if anything), leaving the cells free again if the mover throws.
+  void takeCell(std::uint32_t cell, Pending& pending) const;
+  void takeAround(const Eigen::Vector3d& q, Pending& pending) const;
+  bool place(const Pending& pending) const;
   void rebuildKeptTree() const;
 
   SurfelView Surfels;
@@ -98,12 +103,13 @@ private:
   SurfelMover Mover; // empty: the surfels as given
   double MaxShift = 0, CellSize = 0;
   std::unordered_map<std::uint64_t, std::uint32_t> CellOf; // packed cell coordinates -> cell
+  std::vector<std::uint32_t> SurfelCell;                   // surfel -> its cell
   std::vector<std::uint32_t> CellStart, CellMembers;       // the surfels of each cell (CSR)
   mutable std::vector<std::uint8_t> CellPlaced, AroundPlaced; // a cell / the 27 around it placed
   static constexpr std::uint32_t NotKept = ~std::uint32_t(0);
   mutable std::vector<std::uint32_t> KeptIndex;           // surfel -> its placed copy, or NotKept
   mutable std::vector<float> KeptPoints, KeptNormals;     // the kept placements, 3 floats each
   mutable std::unique_ptr<KdTree> KeptTree;               // over KeptPoints; stale when shorter
-  mutable std::size_t KeptTreeSize = 0, QueriesSincePlacement = 0;
+  mutable std::size_t KeptTreeSize = 0, GathersSincePlacement = 0;
 };
 } // namespace surfelkit

@@ -49,10 +49,11 @@ std::string createTemporary(const std::string& path)
   throw FileError("cannot write '" + path + "': no free temporary file name in its folder");
 }
 // A failed write or close, told by the errno the failing system call left (the stream
-// itself keeps no reason): no room is a DiskFullError.
-[[noreturn]] void throwWriteFailure(const std::string& path, const char* step)
+// itself keeps no reason): no room is a DiskFullError. A stream that failed without a
+// system call (systemFailure false: a writer set failbit) has no errno reason.
+[[noreturn]] void throwWriteFailure(const std::string& path, const char* step, bool systemFailure)
 {
-  const int reason = errno;
+  const int reason = systemFailure ? errno : 0;
   const std::string text = "cannot write '" + path + "': " + step + " failed";
   if (reason == ENOSPC || reason == EDQUOT || reason == EFBIG)
   {
@@ -94,16 +95,18 @@ void writeFileAtomically(const std::string& requested, const std::function<void(
       {
         throw FileError("cannot write '" + path + "': cannot open temporary file '" + temporary + "'");
       }
+      errno = 0; // a failing system call leaves its reason here; nothing earlier may
       write(stream);
       stream.flush();
       if (!stream)
       {
-        throwWriteFailure(path, "writing");
+        throwWriteFailure(path, "writing", stream.bad());
       }
+      errno = 0;
       stream.close();
       if (stream.fail())
       {
-        throwWriteFailure(path, "closing the file");
+        throwWriteFailure(path, "closing the file", true);
       }
     }
     if (std::rename(temporary.c_str(), path.c_str()) != 0)
