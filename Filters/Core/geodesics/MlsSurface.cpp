@@ -289,8 +289,8 @@ struct MlsSurface::Candidate
   Eigen::Vector3d Normal;
 };
 
-// Out of project(), whose fitting loop is the hot one: inlined there, the gather slowed
-// it by about a tenth (measured on the noisy level-7 sphere).
+// Out of project(), whose fitting loop is the hot one: inlined there, the gather made
+// paths on the noisy level-7 sphere 3 % slower.
 void MlsSurface::gather(const Eigen::Vector3d& centre, double gatherRadius, std::vector<Candidate>& candidates) const
 {
   // A displaced surfel lies within MaxShift of its input centre, where the tree has it.
