@@ -61,8 +61,8 @@ public:
   // and be safe to call from several threads. h comes from the mean radius of all the
   // surfels, left-out ones included (a surface fitted to the moved set alone takes it
   // from the kept ones: on libcgal-demo's blobby.xyz, with 24 % left out, h differs by
-  // 0.02 % and a path's length, MultiResolution off, by 0.18 %). project() and nearestSurfel() then add
-  // to the placements: not thread-safe on one instance.
+  // 0.02 % and a path's length, MultiResolution off, by 0.18 %). project() and
+  // nearestSurfel() then add to the placements: not thread-safe on one instance.
   MlsSurface(const SurfelView& surfels, const MlsOptions& options, SurfelMover mover, double maxShift);
 
   // Projects q onto the surface; normal (optional) receives the unit surface normal
