@@ -22,6 +22,10 @@ public:
     Index->buildIndex();
   }
 
+  // The index refers to Cloud, a member: a moved or copied tree would refer to the old one.
+  KdTree(const KdTree&) = delete;
+  KdTree& operator=(const KdTree&) = delete;
+
   std::size_t size() const { return Cloud.Count; }
   const float* point(std::size_t i) const { return Cloud.Points + 3 * i; }
 
