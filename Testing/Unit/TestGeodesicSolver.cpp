@@ -335,7 +335,7 @@ TEST(GeodesicSolver, DisplacedMlsSurfaceFitsTheSurfelsItsMoverKeeps)
       EXPECT_LT(std::abs(b.z()), 0.2 * r) << k; // not drawn toward the outlier
       if (round == 0 && k == 0)
       {
-        // Only the surfels near the query are placed (the 27 cells around it: 1,296 of 10,000).
+        // Only the surfels near the query are placed (the cells around it).
         EXPECT_GT(calls, 0);
         EXPECT_LT(calls, int(s.size()) / 4);
       }

@@ -55,13 +55,20 @@ constexpr double CutoffReach = 3.0, GatherReach = 3.5;
 // Float rounding of the placements and of the query: searches reach this much farther.
 constexpr double Slack = 1.0 + 1e-6;
 
-// Cell coordinate along one axis, clamped to [-2^20 + 1, 2^20 - 2]: with its neighbours
-// +-1 it packs into 21 bits. Clamping only merges the outer cells: points within a cell
-// width of each other stay in neighbouring cells.
+// Cells are 1 / CellSpan of the reach (gather radius plus MaxShift) wide, and the
+// (2 CellSpan + 1)^3 around a query's cell cover its reach. Thinner cells place fewer
+// surfels outside it: with 2 instead of 1, the first path on the noisy 262,146-surfel
+// sphere took 1.03 s instead of 1.15 s, three paths 2.82 s instead of 3.05 s.
+constexpr std::int64_t CellSpan = 2;
+
+// Cell coordinate along one axis, clamped so that with its neighbours +-CellSpan it
+// packs into 21 bits. Clamping only merges the outer cells: points within a reach of
+// each other stay within CellSpan cells.
 constexpr std::int64_t CellLimit = std::int64_t(1) << 20;
 std::int64_t cellCoordinate(double x, double cellSize)
 {
-  return std::int64_t(std::clamp(std::floor(x / cellSize), double(1 - CellLimit), double(CellLimit - 2)));
+  return std::int64_t(
+    std::clamp(std::floor(x / cellSize), double(CellSpan - CellLimit), double(CellLimit - 1 - CellSpan)));
 }
 
 std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z)
@@ -74,7 +81,7 @@ std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z)
 // Cells taken for placing (marked placed, so that none is taken twice) and their surfels.
 struct MlsSurface::Pending
 {
-  std::vector<std::uint32_t> Cells, Around, Members; // Around: cells whose 27 neighbours these complete
+  std::vector<std::uint32_t> Cells, Around, Members; // Around: cells whose neighbourhood these complete
 };
 
 MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options, SurfelMover mover, double maxShift)
@@ -86,7 +93,7 @@ MlsSurface::MlsSurface(const SurfelView& surfels, const MlsOptions& options, Sur
   }
   Mover = std::move(mover);
   MaxShift = maxShift;
-  CellSize = (GatherReach * Bandwidth + MaxShift) * Slack;
+  CellSize = (GatherReach * Bandwidth + MaxShift) * Slack / double(CellSpan);
   std::unordered_map<std::uint64_t, std::uint32_t> cellOf; // packed cell coordinates -> cell
   SurfelCell.resize(surfels.count);
   for (std::size_t i = 0; i < surfels.count; ++i)
@@ -142,11 +149,11 @@ void MlsSurface::takeAround(const Eigen::Vector3d& q, Pending& pending) const
   {
     return;
   }
-  for (std::int64_t dx = x - 1; dx <= x + 1; ++dx)
+  for (std::int64_t dx = x - CellSpan; dx <= x + CellSpan; ++dx)
   {
-    for (std::int64_t dy = y - 1; dy <= y + 1; ++dy)
+    for (std::int64_t dy = y - CellSpan; dy <= y + CellSpan; ++dy)
     {
-      for (std::int64_t dz = z - 1; dz <= z + 1; ++dz)
+      for (std::int64_t dz = z - CellSpan; dz <= z + CellSpan; ++dz)
       {
         const auto found = CellOf.find(cellKey(dx, dy, dz));
         if (found != CellOf.end())

@@ -99,13 +99,14 @@ private:
   double Bandwidth = 0;
 
   // Displaced surface. Cells are cubes of the input's space, CellSize wide: a surfel
-  // that lands within the gather radius of q starts in one of the 27 cells around q's.
+  // that lands within the gather radius of q starts in q's cell's neighbourhood, the
+  // 5 x 5 x 5 cells around it (see MlsSurface.cpp).
   SurfelMover Mover; // empty: the surfels as given
   double MaxShift = 0, CellSize = 0;
   std::unordered_map<std::uint64_t, std::uint32_t> CellOf; // packed cell coordinates -> cell
   std::vector<std::uint32_t> SurfelCell;                   // surfel -> its cell
   std::vector<std::uint32_t> CellStart, CellMembers;       // the surfels of each cell (CSR)
-  mutable std::vector<std::uint8_t> CellPlaced, AroundPlaced; // a cell / the 27 around it placed
+  mutable std::vector<std::uint8_t> CellPlaced, AroundPlaced; // a cell / its neighbourhood placed
   static constexpr std::uint32_t NotKept = ~std::uint32_t(0);
   mutable std::vector<std::uint32_t> KeptIndex;           // surfel -> its placed copy, or NotKept
   mutable std::vector<float> KeptPoints, KeptNormals;     // the kept placements, 3 floats each
