@@ -296,10 +296,12 @@ TEST(GeodesicSolver, DisplacedMlsSurfaceFitsTheSurfelsItsMoverKeeps)
   ASSERT_EQ(moved.size(), s.size() - 1); // the outlier alone is left out
   const MlsSurface full(moved.view());
   std::atomic<int> calls{ 0 }; // the mover runs on several threads
+  std::vector<std::atomic<int>> placements(s.size()); // per surfel
   const MlsSurface lazy(
     s.view(), {},
     [&](std::uint32_t i, Eigen::Vector3d& centre, Eigen::Vector3d& normal) {
       ++calls;
+      ++placements[i];
       const Eigen::Vector3d c(s.points[3 * i], s.points[3 * i + 1], s.points[3 * i + 2]);
       return averagedSurfel(surface, c, maxShift, centre, normal);
     },
@@ -344,6 +346,10 @@ TEST(GeodesicSolver, DisplacedMlsSurfaceFitsTheSurfelsItsMoverKeeps)
     {
       placedAfterFirstRound = calls;
       EXPECT_LE(placedAfterFirstRound, int(s.size())); // each surfel placed once at most
+      for (std::size_t i = 0; i < s.size(); ++i)
+      {
+        EXPECT_LE(placements[i].load(), 1) << i;
+      }
     }
   }
   EXPECT_EQ(calls, placedAfterFirstRound);

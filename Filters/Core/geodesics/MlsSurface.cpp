@@ -303,18 +303,18 @@ void MlsSurface::gather(const Eigen::Vector3d& centre, double gatherRadius, std:
   // A displaced surfel lies within MaxShift of its input centre, where the tree has it.
   const float searchRadius = static_cast<float>((gatherRadius + MaxShift) * Slack);
   const float qf[3] = { static_cast<float>(centre.x()), static_cast<float>(centre.y()), static_cast<float>(centre.z()) };
+  // Surfel k of float arrays, relative to centre.
+  const auto candidateOf = [&centre](const float* points, const float* normals, std::size_t k) {
+    const float* p = points + 3 * k;
+    const float* n = normals + 3 * k;
+    return Candidate{ Eigen::Vector3d(double(p[0]) - centre.x(), double(p[1]) - centre.y(), double(p[2]) - centre.z()),
+      Eigen::Vector3d(n[0], n[1], n[2]).normalized() };
+  };
   candidates.clear();
   if (!Mover)
   {
-    const float* points = Surfels.points;
-    const float* normals = Surfels.normals;
-    Tree.forEachWithin(qf, searchRadius, [&](std::uint32_t i, float) {
-      const float* p = points + 3 * std::size_t(i);
-      const float* ni = normals + 3 * std::size_t(i);
-      candidates.push_back({ Eigen::Vector3d(double(p[0]) - centre.x(), double(p[1]) - centre.y(),
-                               double(p[2]) - centre.z()),
-        Eigen::Vector3d(ni[0], ni[1], ni[2]).normalized() });
-    });
+    Tree.forEachWithin(qf, searchRadius,
+      [&](std::uint32_t i, float) { candidates.push_back(candidateOf(Surfels.points, Surfels.normals, i)); });
   }
   else
   {
@@ -333,12 +333,10 @@ void MlsSurface::gather(const Eigen::Vector3d& centre, double gatherRadius, std:
     const float* keptPoints = KeptPoints.data();
     const float* keptNormals = KeptNormals.data();
     auto add = [&](std::uint32_t k) {
-      const float* p = keptPoints + 3 * std::size_t(k);
-      const Eigen::Vector3d offset(double(p[0]) - centre.x(), double(p[1]) - centre.y(), double(p[2]) - centre.z());
-      if (offset.squaredNorm() <= gather2)
+      const Candidate c = candidateOf(keptPoints, keptNormals, k);
+      if (c.Offset.squaredNorm() <= gather2)
       {
-        const float* ni = keptNormals + 3 * std::size_t(k);
-        candidates.push_back({ offset, Eigen::Vector3d(ni[0], ni[1], ni[2]).normalized() });
+        candidates.push_back(c);
       }
     };
     if (KeptTreeSize == keptCount && KeptTree)
