@@ -173,7 +173,7 @@ void putLittleEndian(std::ostream& out, T value)
 }
 
 template <class T>
-T getLittleEndian(const std::string& bytes, std::size_t& at)
+T getLittleEndian(std::string_view bytes, std::size_t& at)
 {
   unsigned char b[sizeof(T)];
   std::memcpy(b, bytes.data() + at, sizeof(T));
@@ -357,11 +357,15 @@ void writeGdmDescriptor(const std::string& path, const GdmDescriptor& d)
 
 GdmDescriptor readGdmDescriptor(const std::string& path)
 {
-  const std::string bytes = readFileContent(path);
+  return parseGdmDescriptor(readFileContent(path), path);
+}
+
+GdmDescriptor parseGdmDescriptor(std::string_view bytes, const std::string& name)
+{
   const std::size_t header = sizeof(Magic) - 1 + 4 + 4 + 8;
   if (bytes.size() < header || bytes.compare(0, sizeof(Magic) - 1, Magic) != 0)
   {
-    throw Error(path + ": not a SurfelKit GDM descriptor file (bad header).");
+    throw Error(name + ": not a SurfelKit GDM descriptor file (bad header).");
   }
   std::size_t at = sizeof(Magic) - 1;
   GdmDescriptor d;
@@ -372,7 +376,7 @@ GdmDescriptor readGdmDescriptor(const std::string& path)
   if (m > std::uint64_t(std::numeric_limits<int>::max()) || b > std::uint64_t(std::numeric_limits<int>::max()) ||
     bytes.size() - header != 4 * values)
   {
-    throw Error(path + ": truncated or corrupt GDM descriptor (" + std::to_string(bytes.size()) + " bytes; its header's " +
+    throw Error(name + ": truncated or corrupt GDM descriptor (" + std::to_string(bytes.size()) + " bytes; its header's " +
       std::to_string(m) + " x " + std::to_string(b) + " histogram values need " + std::to_string(header) + " + 4 x " +
       std::to_string(m) + " x " + std::to_string(b) + ").");
   }
@@ -383,7 +387,7 @@ GdmDescriptor readGdmDescriptor(const std::string& path)
   {
     v = getLittleEndian<float>(bytes, at);
   }
-  requireValidDescriptor(d, path);
+  requireValidDescriptor(d, name);
   return d;
 }
 } // namespace surfelkit

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace surfelkit
@@ -82,6 +83,8 @@ GdmDescriptor rowHistograms(const std::vector<double>& matrix, int referenceCoun
 // HistogramRange and M * B float32. Written atomically (io/AtomicFile.h).
 void writeGdmDescriptor(const std::string& path, const GdmDescriptor& descriptor);
 GdmDescriptor readGdmDescriptor(const std::string& path);
+// The same from bytes already in memory; name is used in error messages.
+GdmDescriptor parseGdmDescriptor(std::string_view bytes, const std::string& name);
 // Throws unless M >= 2, B >= 1 and there are M * B finite, non-negative values.
 void requireValidDescriptor(const GdmDescriptor& descriptor, const std::string& who);
 } // namespace surfelkit
