@@ -21,7 +21,10 @@
  * the graph inside (Graph Geodesics, Energy Geodesic, Spherical Mapping, GDM) warn alike.
  *
  * Input: a surfel set (points with `Normals` and `Radius` point arrays, as made by the
- * SurfelKit readers, sources or vtkEstimateSurfels).
+ * SurfelKit readers, sources or vtkEstimateSurfels). With UseSurfelRadius, radii whose
+ * median exceeds 50 times the k-th neighbour distance are refused (real surfel sets stay
+ * under about 11): such spheres join surfels across the surface. Points scaled without
+ * their radii (ParaView's Transform) give that.
  *
  * @sa vtkGraphGeodesics vtkEstimateSurfels
  */

@@ -2,6 +2,7 @@
 // The eSIG against hand-made configurations and an O(N^2) reference construction.
 #include "common/Error.h"
 #include "graph/SurfelGraph.h"
+#include "surfaces/AnalyticSurfaces.h"
 
 #include <Eigen/Dense>
 
@@ -232,6 +233,39 @@ TEST(SurfelGraph, SurfelRadiusGrowsSpheres)
   o.UseSurfelRadius = false;
   g = SurfelGraph::build(s.view(), o);
   EXPECT_EQ(g.componentCount(), 2u);
+}
+
+TEST(SurfelGraph, RadiiFarBeyondTheSpacingAreRefused)
+{
+  // A level-4 sphere (radius over 4th-neighbour distance about 1) whose points were
+  // scaled without its radii, as ParaView's Transform does: at 1e-2 the graph would join
+  // almost every pair; at 1/20 the ratio, 20, is still that of real surfel sets.
+  const SurfelSet sphere = surfelkit::makeSphere(4);
+  auto shrunk = [&](float factor) {
+    SurfelSet out = sphere;
+    for (float& x : out.points)
+    {
+      x *= factor;
+    }
+    return out;
+  };
+  try
+  {
+    SurfelGraph::build(shrunk(1e-2f).view());
+    ADD_FAILURE() << "no error";
+  }
+  catch (const surfelkit::Error& e)
+  {
+    const std::string text = e.what();
+    EXPECT_NE(text.find("the surfel radii are far larger than the point spacing: the median radius is 10"),
+      std::string::npos) << text;
+    EXPECT_NE(text.find("scale Radius by the same factor"), std::string::npos) << text;
+  }
+  EXPECT_NO_THROW(SurfelGraph::build(shrunk(1.f / 20).view()));
+  SurfelGraphOptions noRadii;
+  noRadii.UseSurfelRadius = false;
+  const SurfelGraph g = SurfelGraph::build(shrunk(1e-2f).view(), noRadii);
+  EXPECT_EQ(g.edgeCount(), SurfelGraph::build(sphere.view(), noRadii).edgeCount());
 }
 
 TEST(SurfelGraph, OpposedNormalsArePrePruned)

@@ -76,6 +76,30 @@ void compressRows(std::size_t n, std::vector<std::vector<Candidate>>& lists, std
     std::vector<Candidate>().swap(list);
   }
 }
+// Surfel radii are about the point spacing: over libcgal-demo's meshes surfelized at
+// 2,000 to 20,000 surfels and at the default spacing, the median of radius over the k-th
+// neighbour distance (k = 4) is at most 11.3 (polygon_mesh at 2,000; bull 8.5), and on
+// the analytic surfaces and Estimate Surfels' output at most 1.7. Far above that the
+// spheres of influence take in whole stretches of the surface: chords through it come
+// out as graph edges, and the graph grows to O(N^2) (a level-6 sphere whose points a
+// ParaView Transform scaled by 1e-2, leaving Radius as it was: ratio 100, 117 million
+// edges in 51 s, and graph and energy paths alike cut through the sphere).
+void requireRadiiFitSpacing(std::vector<float> spread, std::size_t k)
+{
+  constexpr float MaxMedianSpread = 50;
+  auto middle = spread.begin() + spread.size() / 2;
+  std::nth_element(spread.begin(), middle, spread.end());
+  if (*middle > MaxMedianSpread)
+  {
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.3g", double(*middle));
+    throw Error(std::string(Who) + ": the surfel radii are far larger than the point spacing: the median radius is " +
+      ratio + " times the distance to a surfel's k-th nearest neighbour (k = " + std::to_string(k) + "), where " +
+      "surfels covering a surface give about 1, so the graph would join surfels across the surface. Points scaled " +
+      "without their Radius array do this (ParaView's Transform scales points and normals only): scale Radius by the " +
+      "same factor, e.g. with a Calculator.");
+  }
+}
 } // namespace
 
 SurfelGraph SurfelGraph::build(
@@ -153,6 +177,7 @@ SurfelGraph SurfelGraph::build(
   const bool joinCreases = opt.UseNormals && opt.JoinSharpCreases;
   std::vector<char> flat(joinCreases ? n : 0, 0);
   const float CosAgreeing = float(std::cos(30.0 * M_PI / 180.0)), FlatSine = 0.2f;
+  std::vector<float> spread(opt.UseSurfelRadius ? n : 0); // radius over k-th neighbour distance
   std::vector<std::array<Index, 2>> duplicates(workerCount(n), { 0, 0 });
   std::vector<char> hasDuplicate(duplicates.size(), 0);
   parallelChunks(n, [&](std::size_t b, std::size_t e, unsigned t) {
@@ -203,6 +228,7 @@ SurfelGraph SurfelGraph::build(
       float r = std::sqrt(d2[found - 1]);
       if (opt.UseSurfelRadius)
       {
+        spread[i] = s.radii[g.Order[i]] / r;
         r = std::max(r, s.radii[g.Order[i]]);
       }
       radius[i] = r;
@@ -216,6 +242,10 @@ SurfelGraph SurfelGraph::build(
       throw Error(std::string(Who) + ": points " + std::to_string(std::min(a, b)) + " and " +
         std::to_string(std::max(a, b)) + " are duplicates (same coordinates); remove duplicate points first.");
     }
+  }
+  if (opt.UseSurfelRadius)
+  {
+    requireRadiiFitSpacing(std::move(spread), k);
   }
   report(0.45);
 
