@@ -6,10 +6,13 @@
 #include "io/Color.h"
 
 #include <vtkCellArray.h>
+#include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkNew.h>
@@ -276,6 +279,17 @@ std::string vtkSurfelKitConversion::ErrorText(const std::exception& error)
       "): a smaller input, count or resolution needs less";
   }
   return error.what();
+}
+
+void vtkSurfelKitConversion::ClearOutputs(vtkInformationVector* outputVector)
+{
+  for (int port = 0; outputVector && port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    if (vtkDataObject* output = vtkDataObject::GetData(outputVector, port))
+    {
+      output->Initialize();
+    }
+  }
 }
 
 std::string vtkSurfelKitConversion::ErrorText(const char* filterName, const std::exception& error)

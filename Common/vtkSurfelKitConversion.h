@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+class vtkInformationVector;
 class vtkPolyData;
 class vtkDataArray;
 
@@ -84,6 +85,11 @@ public:
 
   /// The same, prefixed with the filter's name unless Core's input checks already named it.
   static std::string ErrorText(const char* filterName, const std::exception& error);
+
+  /// Empties every output of a failed request (points, cells, arrays, field data), so
+  /// that nothing downstream reads a half-made result or the field data VTK passed on
+  /// from the input as a sign of success.
+  static void ClearOutputs(vtkInformationVector* outputVector);
 
   /// Throws surfelkit::Error "property must be 0 (a), 1 (b) or 2 (c), got v" unless
   /// 0 <= value < names.size(): enumerations are checked, not clamped to an end.

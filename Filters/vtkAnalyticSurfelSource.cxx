@@ -33,6 +33,7 @@ int vtkAnalyticSurfelSource::RequestData(vtkInformation*, vtkInformationVector**
   }
   catch (const std::exception& e)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(e));
     return 0;
   }

@@ -278,6 +278,7 @@ int vtkEnergyGeodesic::RequestData(
   }
   catch (const std::exception& error)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;
   }

@@ -54,6 +54,7 @@ int vtkEstimateSurfels::RequestData(vtkInformation*, vtkInformationVector** inpu
   }
   catch (const std::exception& e)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(e));
     return 0;
   }

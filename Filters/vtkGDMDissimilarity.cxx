@@ -176,6 +176,7 @@ int vtkGDMDissimilarity::RequestData(
   }
   catch (const std::exception& error)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;
   }

@@ -155,6 +155,7 @@ int vtkGeodesicDistanceMatrix::RequestData(
   }
   catch (const std::exception& error)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     this->FailedAt = now;
     return 0;

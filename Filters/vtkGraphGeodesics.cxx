@@ -220,6 +220,7 @@ int vtkGraphGeodesics::RequestData(
   }
   catch (const std::exception& error)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;
   }

@@ -199,6 +199,7 @@ int vtkRetrievalScores::RequestData(
   }
   catch (const std::exception& error)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;
   }

@@ -144,6 +144,7 @@ int vtkSphericalMapping::RequestData(
   catch (const std::exception& error)
   {
     // Core's messages name the filter; the conversion's do not.
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(Who, error));
     return 0;
   }

@@ -92,6 +92,7 @@ int vtkSurfelGraph::RequestData(vtkInformation*, vtkInformationVector** inputVec
   }
   catch (const std::exception& error)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(error));
     return 0;
   }

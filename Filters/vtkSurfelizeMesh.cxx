@@ -129,6 +129,7 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
   }
   catch (const std::exception& e)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(e));
     return 0;
   }
@@ -162,6 +163,7 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
   }
   catch (const std::exception& e)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(e));
     return 0;
   }

@@ -26,6 +26,7 @@ int vtkSurfelFileReader::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!this->FileName || !*this->FileName)
   {
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< "No FileName set.");
     return 0;
   }
@@ -39,6 +40,7 @@ int vtkSurfelFileReader::RequestData(
   catch (const std::exception& error)
   {
     // surfelkit::Error for bad files; std::bad_alloc for files too large for memory.
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
     vtkErrorMacro(<< vtkSurfelKitConversion::ErrorText(error));
     return 0;
   }

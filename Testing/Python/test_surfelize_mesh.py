@@ -120,6 +120,13 @@ expect(labels.GetNumberOfPoints() > 0 and labels.GetPointData().GetArray("RGB") 
 # --- A point set is not a mesh: one clear error ---------------------------------------
 text = skt.expect_error(lambda: SurfelizeMesh(Input=PointSource(NumberOfPoints=10)).UpdatePipeline())
 expect("no faces" in text, "point input: %r" % text)
+# The output of a failed run is empty: before, VTK's passed-on field data (SurfelCount,
+# ...) of an upstream Surfelize Mesh looked like a result.
+twice = SurfelizeMesh(Input=box)
+text = skt.expect_error(lambda: twice.UpdatePipeline())
+failed = skt.fetch(twice)
+expect("no faces" in text and failed.GetNumberOfPoints() == 0 and failed.GetFieldData().GetNumberOfArrays() == 0,
+       "surfels of surfels: %r, %d field arrays" % (text, failed.GetFieldData().GetNumberOfArrays()))
 
 # --- Options out of range are refused by name, not clamped ------------------------------
 text = skt.expect_error(lambda: SurfelizeMesh(Input=Box(), LatticeSpacing=0).UpdatePipeline())
