@@ -110,7 +110,7 @@ int vtkGraphGeodesics::RequestData(
       else
       {
         // The graph's own checks suggest its properties; this filter has none of them.
-        const char* hint = "run 'Estimate Surfels' first, or put a 'Surfel Graph' without them before this filter";
+        const char* hint = "run 'Estimate Surfels' first (on a triangle mesh, 'Surfelize Mesh'), or put a 'Surfel Graph' without them before this filter";
         surfelkit::requirePoints(surfels.View, Who);
         surfelkit::requireNormals(surfels.View, Who, hint);
         surfelkit::requireRadii(surfels.View, Who, hint);

@@ -182,7 +182,8 @@ int vtkSphericalMapping::RequestData(
                                 : "give a mesh (surfels with their polygons), Method Dense, Bijective on";
       vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them). The "
                       << "stress optimum folds elongated parts (limbs, ears, spheroids from an axis ratio of about "
-                      << "3); for a fold-free map, " << remedy << ".");
+                      << "3); for a fold-free map, " << remedy << "."
+                      << (mesh ? "" : " A handle folds the map too, and the point-set handle test can miss one."));
     }
   }
   vtkNew<vtkIdTypeArray> references;

@@ -14,11 +14,11 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="Diameter" command="SetDiameter" number_of_elements="1" default_values="50">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Diameter of the cylinder.</Documentation>
+        <Documentation>Diameter of the cylinder, greater than 0.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Height" command="SetHeight" number_of_elements="1" default_values="50">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Height of the cylinder.</Documentation>
+        <Documentation>Height of the cylinder, greater than 0.</Documentation>
       </DoubleVectorProperty>
       <!-- The base proxy's properties come first in the panel (ParaView merges base
            definitions before the derived ones), so these get a heading of their own

@@ -10,7 +10,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="Size" command="SetSize" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Length of the longer side; cells are square, with spacing Size / (max(Resolution) - 1).</Documentation>
+        <Documentation>Length of the longer side, greater than 0; cells are square, with spacing Size / (max(Resolution) - 1).</Documentation>
       </DoubleVectorProperty>
       <!-- The base proxy's properties come first in the panel (ParaView merges base
            definitions before the derived ones), so these get a heading of their own

@@ -10,7 +10,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Radius of the sphere, centred at the origin.</Documentation>
+        <Documentation>Radius of the sphere, centred at the origin; must be greater than 0.</Documentation>
       </DoubleVectorProperty>
       <!-- The base proxy's properties come first in the panel (ParaView merges base
            definitions before the derived ones), so these get a heading of their own

@@ -630,7 +630,11 @@ TEST(SurfelGraph, FlippedNormalsAreCountedAndReported)
   s.normals[3 * centre + 2] = -1.f;
   g = SurfelGraph::build(s.view());
   EXPECT_EQ(g.oppositeSideBySidePairs(), 12u);
-  EXPECT_EQ(surfelkit::normalOrientationWarning(g), ""); // one surfel in 400 is no pattern
+  // One surfel in 400 is no pattern, but it is a component of its own, and a split graph
+  // hears of any flipped pair.
+  ASSERT_EQ(g.componentCount(), 2u);
+  EXPECT_NE(surfelkit::normalOrientationWarning(g).find("inconsistently oriented: 12 of"), std::string::npos);
+  EXPECT_NE(surfelkit::normalOrientationWarning(g).find("Single flipped surfels split off"), std::string::npos);
 
   for (std::size_t k = 0; k < s.size(); ++k)
   {

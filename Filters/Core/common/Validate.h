@@ -31,9 +31,9 @@ void requirePoints(const SurfelView& surfels, const std::string& who, const std:
 
 // Normals present, finite and of non-zero length. hint names a filter that makes them.
 void requireNormals(const SurfelView& surfels, const std::string& who,
-  const std::string& hint = "run 'Estimate Surfels' first");
+  const std::string& hint = "run 'Estimate Surfels' first (on a triangle mesh, 'Surfelize Mesh')");
 
 // Radii present, finite and positive.
 void requireRadii(const SurfelView& surfels, const std::string& who,
-  const std::string& hint = "run 'Estimate Surfels' first");
+  const std::string& hint = "run 'Estimate Surfels' first (on a triangle mesh, 'Surfelize Mesh')");
 } // namespace surfelkit

@@ -114,11 +114,11 @@ SurfelGraph SurfelGraph::build(
   requirePoints(s, Who);
   if (opt.UseNormals)
   {
-    requireNormals(s, Who, "run 'Estimate Surfels' first, or turn UseNormals off");
+    requireNormals(s, Who, "run 'Estimate Surfels' first (on a triangle mesh, 'Surfelize Mesh'), or turn UseNormals off");
   }
   if (opt.UseSurfelRadius)
   {
-    requireRadii(s, Who, "run 'Estimate Surfels' first, or turn UseSurfelRadius off");
+    requireRadii(s, Who, "run 'Estimate Surfels' first (on a triangle mesh, 'Surfelize Mesh'), or turn UseSurfelRadius off");
   }
   if (!(opt.MaxChordTilt >= 0.0))
   {
@@ -454,7 +454,10 @@ SurfelGraph SurfelGraph::build(
 std::string normalOrientationWarning(const SurfelGraph& graph)
 {
   const std::size_t opposite = graph.oppositeSideBySidePairs(), pairs = graph.meetingPairs();
-  if (opposite * 50 <= pairs)
+  // A split graph is told of any such pair: single flipped surfels split off as
+  // components of their own long before they reach 2 % of the pairs.
+  const bool split = graph.componentCount() > 1;
+  if (split ? opposite == 0 : opposite * 50 <= pairs)
   {
     return {};
   }
@@ -463,7 +466,8 @@ std::string normalOrientationWarning(const SurfelGraph& graph)
   return "The normals look inconsistently oriented: " + std::to_string(opposite) + " of " + std::to_string(pairs) +
     " neighbouring surfel pairs (" + share + " %, consistent input stays under 1 %) lie side by side with opposite "
     "normals. The surfel graph drops those pairs, so geodesics detour or cannot cross; orient the normals "
-    "consistently ('Estimate Surfels' recomputes and orients those of a point set; for a mesh, orient its faces). "
+    "consistently ('Estimate Surfels' recomputes and orients those of a point set; for a mesh, orient its faces). " +
+    (split ? "Single flipped surfels split off as components of their own. " : "") +
     "Two sheets closer than about a quarter of their spacing read like this too.";
 }
 
