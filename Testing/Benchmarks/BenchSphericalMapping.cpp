@@ -35,7 +35,8 @@
 // vertices (surfaces/MeshSurfels.h splitTriangles; the model is named MESH_splitK; the generated ellipsoids are
 // not split): the thesis' model sizes. --bijective on runs
 // the Bijective mode on every model with faces (the meshes, and the generated ellipsoids,
-// which then get their triangulation; --bijective-rounds sets BijectiveRounds). --quick:
+// which then get their triangulation; --bijective-rounds sets BijectiveRounds).
+// --mesh-start-rounds sets MeshStartRounds (0: Dense without the mesh start). --quick:
 // one small ellipsoid, two runs. Prints one JSON object; progress to stderr.
 //
 // Model size decides the Dense / SquareInterpolated comparison. The meshes' vertex sets
@@ -245,6 +246,7 @@ bool FoldRepair = SphericalMappingOptions().FoldRepair; // --fold-repair on|off
 int FoldRepairRounds = SphericalMappingOptions().FoldRepairRounds; // --fold-repair-rounds
 bool Bijective = SphericalMappingOptions().Bijective; // --bijective on|off
 int BijectiveRounds = SphericalMappingOptions().BijectiveRounds; // --bijective-rounds
+int MeshStartRounds = SphericalMappingOptions().MeshStartRounds; // --mesh-start-rounds
 
 // One mapping as a JSON object.
 std::string runJson(const Model& model, const Run& run)
@@ -261,6 +263,7 @@ std::string runJson(const Model& model, const Run& run)
   options.FoldRepairRounds = FoldRepairRounds;
   options.Bijective = Bijective && model.Mesh.faceCount() > 0;
   options.BijectiveRounds = BijectiveRounds;
+  options.MeshStartRounds = MeshStartRounds;
   options.ReferenceCount = run.References;
   options.Seed = Seed;
   options.ErrorSampleCount = ErrorSamples;
@@ -294,7 +297,7 @@ std::string runJson(const Model& model, const Run& run)
       << ", \"n_used\": " << r.References.size() << ", \"rms_mapping_error\": " << r.RMSMappingError
       << ", \"stress\": " << r.Stress << ", \"folded_fraction\": " << r.FoldedFraction
       << ", \"fold_repaired\": " << (r.FoldRepaired ? "true" : "false")
-      << ", \"bijective\": " << (r.Bijective ? "true" : "false") << ", \"inverted_triangles\": " << r.InvertedTriangles
+      << ", \"bijective\": " << (r.Bijective ? "true" : "false") << ", \"mesh_start_kept\": " << (r.MeshStartKept ? "true" : "false") << ", \"inverted_triangles\": " << r.InvertedTriangles
       << ", \"joint_attempts\": " << r.BijectiveJointAttempts << ", \"crushed_visits\": " << r.BijectiveCrushedVisits
       << ", \"folded_fraction_before_repair\": " << r.FoldedFractionBeforeRepair
       << ", \"patches_reflected\": " << r.PatchesReflected
@@ -470,6 +473,10 @@ int main(int argc, char* argv[])
     {
       BijectiveRounds = std::stoi(argv[++i]);
     }
+    else if (a == "--mesh-start-rounds" && i + 1 < argc)
+    {
+      MeshStartRounds = std::stoi(argv[++i]);
+    }
     else if (a == "--iterations" && i + 1 < argc)
     {
       OuterIterations = std::stoi(argv[++i]);
@@ -488,7 +495,7 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off] [--error-samples K] [--seed S] [--split-triangles K] [--bijective on|off] [--bijective-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--meshes DIR] [--models a,b,...] [--runs Dense:100,SquareInterpolated:1000,...] [--iterations K] [--validation K] [--partners K] [--partner-rounds R] [--fold-repair on|off] [--fold-repair-rounds R] [--cell-weights on|off] [--error-weights on|off] [--error-samples K] [--seed S] [--split-triangles K] [--bijective on|off] [--bijective-rounds R] [--mesh-start-rounds R] [--quick] [--large] [--huge]\n", argv[0]);
       return 2;
     }
   }

@@ -895,6 +895,7 @@ TEST(SphericalMapping, BijectiveLeavesNoFoldedFaceWhereTheStressFolds)
   // here, RMS 0.152, so they would not show what Bijective adds).
   o.CellWeights = false;
   o.ErrorWeights = false;
+  o.MeshStartRounds = 0; // which would leave the mirrored basin (next test)
   const SphericalMappingResult free = sphericalMapping(ears.view(), o, {}, &faces);
   // Measured: 322 of 5,120 faces folded, RMS 0.292 (the ears mirrored).
   EXPECT_GT(foldedFaces(faces, free.SphereCoordinates).Folded, 100u);
@@ -912,6 +913,34 @@ TEST(SphericalMapping, BijectiveLeavesNoFoldedFaceWhereTheStressFolds)
   const SphericalMappingResult again = sphericalMapping(ears.view(), o, {}, &faces);
   EXPECT_EQ(again.SphereCoordinates, bijective.SphereCoordinates);
   EXPECT_EQ(again.RMSMappingError, bijective.RMSMappingError);
+}
+
+// The mesh start: the uniform fits above end in a basin with both ears mirrored; from
+// one round of the fold-free map, steps 3-6 end at a lower stress, and that result is
+// kept. A point set has no mesh start.
+TEST(SphericalMapping, MeshStartLeavesAMirroredBasin)
+{
+  const SurfelSet ears = earedSphere();
+  const MeshFaces faces = facesOf(ears);
+  SphericalMappingOptions o = denseOptions(50);
+  o.CellWeights = false;
+  o.ErrorWeights = false;
+  o.MeshStartRounds = 0;
+  const SphericalMappingResult mirrored = sphericalMapping(ears.view(), o, {}, &faces);
+  EXPECT_FALSE(mirrored.MeshStartKept);
+  o.MeshStartRounds = SphericalMappingOptions().MeshStartRounds;
+  EXPECT_GT(o.MeshStartRounds, 0);
+  const SphericalMappingResult started = sphericalMapping(ears.view(), o, {}, &faces);
+  EXPECT_TRUE(started.MeshStartKept);
+  EXPECT_LT(started.Stress, mirrored.Stress);
+  // Measured: RMS 0.292 -> 0.179, faces folded 322 -> 66.
+  EXPECT_LT(started.RMSMappingError, 0.2);
+  EXPECT_GT(mirrored.RMSMappingError, 0.25);
+  EXPECT_LT(foldedFaces(faces, started.SphereCoordinates).Folded, 100u);
+  const SphericalMappingResult pointSet = sphericalMapping(ears.view(), o);
+  EXPECT_FALSE(pointSet.MeshStartKept);
+  o.MeshStartRounds = -1;
+  EXPECT_THROW(sphericalMapping(ears.view(), o, {}, &faces), surfelkit::Error);
 }
 
 // Where the stress optimum is fold-free the bijective map reaches it; on an elongated

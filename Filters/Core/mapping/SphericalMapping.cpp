@@ -97,6 +97,10 @@ void checkOptions(const SphericalMappingOptions& o)
   {
     fail("BijectiveRounds must be at least 1, got " + std::to_string(o.BijectiveRounds) + ".");
   }
+  if (o.MeshStartRounds < 0)
+  {
+    fail("MeshStartRounds must not be negative, got " + std::to_string(o.MeshStartRounds) + ".");
+  }
   if (!(o.Tolerance >= 0) || !std::isfinite(o.Tolerance))
   {
     fail("Tolerance must be a finite number >= 0.");
@@ -1884,83 +1888,98 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     // ending the iteration, when it raised their error; rounds go on while the stress
     // and that error drop.
     DenseRefinement& refine = *refinement;
-    if (o.Iterations > 0 && !o.Bijective)
-    {
-      const std::vector<SpherePoint> interpolated = x;
-      refine.fitNonReferences(20); // step 3
-      if (o.CellWeights || o.ErrorWeights)
+    auto step3 = [&] {
+      if (o.Iterations > 0)
       {
-        refine.carryReferences(interpolated);
+        const std::vector<SpherePoint> started = x;
+        refine.fitNonReferences(20);
+        if (o.CellWeights || o.ErrorWeights)
+        {
+          refine.carryReferences(started);
+        }
       }
-    }
-    double stress = refine.stress();
-    double check = refine.validationError();
-    result.ValidationError = check;
-    std::vector<SpherePoint> before;
-    // Ends a round: reports `done`, and undoes the round since `before` when it raised
-    // the held-out error (never without V).
-    auto undoneIfWorse = [&](double done, double newCheck, bool& rejected) {
-      if (progress)
-      {
-        progress(done);
-      }
-      if (data.ValidationSamples.empty() || newCheck <= check)
-      {
-        return false;
-      }
-      x = before;
-      rejected = true;
-      return true;
     };
-    for (int it = 0; it < (o.Bijective ? 0 : o.Iterations); ++it)
-    {
-      before = x;
-      refine.fitReferences(2); // step 4
-      refine.fitNonReferences(5);
-      refine.turnAndHoldPoles(o.PoleAngle); // step 5
-      refine.fitReferences(2);
-      refine.fitNonReferences(5);
-      refine.releaseAll();
-      refine.turnBack();
-      refine.fitNonReferences(5); // step 3 again, the pole surfels too
-      const double newStress = refine.stress();
-      const double newCheck = refine.validationError();
-      if (undoneIfWorse(0.62 + 0.33 * double(it + 1) / double(o.Iterations), newCheck, result.RelaxationRejected))
-      {
-        break;
-      }
-      result.OuterIterations = it + 1;
-      const bool settled = stress - newStress <= o.Tolerance * stress &&
-        (data.ValidationSamples.empty() || check - newCheck <= o.Tolerance * check);
-      stress = newStress;
-      check = newCheck;
+    // Steps 4-6 from x, reporting progress over [from, to]; the clock takes their stages
+    // (with step 3's) when `lap`.
+    auto steps4to6 = [&](double from, double to, bool lap) {
+      double stress = refine.stress();
+      double check = refine.validationError();
       result.ValidationError = check;
-      if (settled)
+      result.OuterIterations = 0;
+      result.RelaxationRejected = false;
+      result.PartnerRoundsKept = 0;
+      result.PartnerRejected = false;
+      std::vector<SpherePoint> before;
+      // Ends a round: reports `done`, and undoes the round since `before` when it raised
+      // the held-out error (never without V).
+      auto undoneIfWorse = [&](double done, double newCheck, bool& rejected) {
+        if (progress)
+        {
+          progress(from + (to - from) * done);
+        }
+        if (data.ValidationSamples.empty() || newCheck <= check)
+        {
+          return false;
+        }
+        x = before;
+        rejected = true;
+        return true;
+      };
+      for (int it = 0; it < o.Iterations; ++it)
       {
-        break;
+        before = x;
+        refine.fitReferences(2); // step 4
+        refine.fitNonReferences(5);
+        refine.turnAndHoldPoles(o.PoleAngle); // step 5
+        refine.fitReferences(2);
+        refine.fitNonReferences(5);
+        refine.releaseAll();
+        refine.turnBack();
+        refine.fitNonReferences(5); // step 3 again, the pole surfels too
+        const double newStress = refine.stress();
+        const double newCheck = refine.validationError();
+        if (undoneIfWorse(0.9 * double(it + 1) / double(o.Iterations), newCheck, result.RelaxationRejected))
+        {
+          break;
+        }
+        result.OuterIterations = it + 1;
+        const bool settled = stress - newStress <= o.Tolerance * stress &&
+          (data.ValidationSamples.empty() || check - newCheck <= o.Tolerance * check);
+        stress = newStress;
+        check = newCheck;
+        result.ValidationError = check;
+        if (settled)
+        {
+          break;
+        }
       }
-    }
-    clock.lap("steps3to5");
-    // Step 6, each round checked on V like the relaxation; not with Iterations 0, which
-    // stops after step 2.
-    for (int round = 0; !o.Bijective && o.Iterations > 0 && round < o.PartnerRounds && o.PartnerCount > 0; ++round)
-    {
-      before = x;
-      refine.fitPartners(o.PartnerCount, o.Seed * 0x100000001b3ull + std::uint64_t(round));
-      const double newCheck = refine.validationError();
-      if (undoneIfWorse(0.95 + 0.04 * double(round + 1) / double(o.PartnerRounds), newCheck, result.PartnerRejected))
+      if (lap)
       {
-        break;
+        clock.lap("steps3to5");
       }
-      result.PartnerRoundsKept = round + 1;
-      check = newCheck;
-      result.ValidationError = check;
-    }
-    clock.lap("step6");
-    if (o.Bijective)
-    {
-      // Replaces steps 3-6, whose folded optimum it cannot start from (the stress would
-      // have to unfold ears and limbs through their rims); FoldRepair has nothing to do.
+      // Step 6, each round checked on V like the relaxation; not with Iterations 0, which
+      // stops after step 2.
+      for (int round = 0; o.Iterations > 0 && round < o.PartnerRounds && o.PartnerCount > 0; ++round)
+      {
+        before = x;
+        refine.fitPartners(o.PartnerCount, o.Seed * 0x100000001b3ull + std::uint64_t(round));
+        const double newCheck = refine.validationError();
+        if (undoneIfWorse(0.9 + 0.1 * double(round + 1) / double(o.PartnerRounds), newCheck, result.PartnerRejected))
+        {
+          break;
+        }
+        result.PartnerRoundsKept = round + 1;
+        check = newCheck;
+        result.ValidationError = check;
+      }
+      if (lap)
+      {
+        clock.lap("step6");
+      }
+    };
+    // The fold-free map of a mesh (Bijective, and the mesh start below), with the
+    // weights of the Dense fits.
+    auto bijectiveMap = [&](int rounds, double from, double to) {
       BijectiveProblem problem;
       problem.N = N;
       problem.n = n;
@@ -1970,15 +1989,22 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       problem.ReferenceCell = refine.cells().data();
       problem.VertexWeight = refine.weights().data();
       problem.Points = surfels.points;
-      problem.FaceOffsets = faces ? faces->Offsets : nullptr;
-      problem.FaceIndices = faces ? faces->Indices : nullptr;
-      problem.FaceCount = faces ? faces->FaceCount : 0;
+      problem.FaceOffsets = faces->Offsets;
+      problem.FaceIndices = faces->Indices;
+      problem.FaceCount = faces->FaceCount;
       BijectiveOptions bo;
-      bo.Rounds = o.BijectiveRounds;
+      bo.Rounds = rounds;
       bo.PartnerCount = std::min(bo.PartnerCount, o.PartnerCount); // 0 switches partners off, as for step 6
       bo.Seed = o.Seed * 0x100000001b3ull;
-      BijectiveResult mapped = bijectiveSphericalMap(problem, bo, report(0.62, 0.99));
+      BijectiveResult mapped = bijectiveSphericalMap(problem, bo, report(from, to));
       x.swap(mapped.X);
+      return std::make_pair(problem, mapped);
+    };
+    if (o.Bijective)
+    {
+      // Replaces steps 3-6, whose folded optimum it cannot start from (the stress would
+      // have to unfold ears and limbs through their rims); FoldRepair has nothing to do.
+      const auto [problem, mapped] = bijectiveMap(o.BijectiveRounds, 0.62, 0.99);
       result.Bijective = true;
       result.InvertedTriangles = countInvertedTriangles(problem, x);
       result.ValidationError = refine.validationError();
@@ -1992,18 +2018,46 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       result.BijectiveJointAttempts = mapped.JointAttempts;
       result.BijectiveCrushedVisits = mapped.CrushedVisits;
     }
-    else if (o.FoldRepair)
+    else
     {
-      // Untangling only, as for the baseline: proposals from step 4's fits, tried first,
-      // gained nothing in eq. 3.3 under the guard (bunny00 .2260 vs .2262) and left
-      // more faces folded (2.82 % vs 2.45 %; camel 13.7 vs 13.2 %, homer 7.5 vs 6.7 %)
-      // at 3x the time: every step toward lower stress folds a fan, the stress
-      // preferring the mirrored patch.
-      result.FoldedFractionBeforeRepair = foldedShare(x);
-      result.PatchesReflected = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
-      result.FoldRepaired = true;
-      result.ValidationError = refine.validationError();
-      clock.lap("foldrepair");
+      const bool meshStart = faces && faces->FaceCount > 0 && o.MeshStartRounds > 0 && o.Iterations > 0;
+      step3();
+      steps4to6(0.62, meshStart ? 0.85 : 0.99, true);
+      if (meshStart)
+      {
+        // The mesh start (see the top): a few rounds of the fold-free map, then step 3;
+        // steps 4-6 only when that alone is already below the first result's S_D (a
+        // better basin), and kept when they end lower still.
+        const std::vector<SpherePoint> first = x;
+        const double firstStress = refine.stress();
+        const SphericalMappingResult firstResult = result;
+        bijectiveMap(o.MeshStartRounds, 0.85, 0.9);
+        step3();
+        if (refine.stress() < firstStress)
+        {
+          steps4to6(0.9, 0.99, false);
+          result.MeshStartKept = refine.stress() < firstStress;
+        }
+        if (!result.MeshStartKept)
+        {
+          x = first;
+          result = firstResult;
+        }
+        clock.lap("mesh_start");
+      }
+      if (o.FoldRepair)
+      {
+        // Untangling only, as for the baseline: proposals from step 4's fits, tried first,
+        // gained nothing in eq. 3.3 under the guard (bunny00 .2260 vs .2262) and left
+        // more faces folded (2.82 % vs 2.45 %; camel 13.7 vs 13.2 %, homer 7.5 vs 6.7 %)
+        // at 3x the time: every step toward lower stress folds a fan, the stress
+        // preferring the mirrored patch.
+        result.FoldedFractionBeforeRepair = foldedShare(x);
+        result.PatchesReflected = runFoldRepair(graph, surfels, x, o.FoldRepairRounds);
+        result.FoldRepaired = true;
+        result.ValidationError = refine.validationError();
+        clock.lap("foldrepair");
+      }
     }
     result.Stress = refine.stress();
   }

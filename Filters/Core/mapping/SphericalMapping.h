@@ -18,6 +18,13 @@
 //   Dense runs steps 1-2 twice, with 10 and with 30 references placed first, and goes
 //   on from the start of lower S_D (eq. 3.2): which one escapes a mirrored basin
 //   depends on the references (bunny00 at seed 4: 0.2086 -> 0.1916).
+//   Mesh start (ours, Dense on a mesh, MeshStartRounds > 0): after steps 3-6, x goes
+//           back to MeshStartRounds rounds of the fold-free map of the Bijective mode
+//           and through step 3 again; when that alone ends below the S_D of the first
+//           result, steps 4-6 follow, and the new result is kept if its S_D is lower.
+//           Every start of steps 1-2 can lie in a mirrored basin that the fold-free map
+//           does not have (bunny00 at the default seed 0: both first levels end at
+//           .197, SquareInterpolated n = 5000 at .196, the mesh start at .1735).
 //   Step 3: the non-reference surfels minimise the rectangular stress (eq. 3.2).
 //   Step 4: relaxation: the references move against all N surfels, then the others
 //           follow again.
@@ -168,6 +175,7 @@ struct SphericalMappingOptions
   int FoldRepairRounds = 3;        // guarded passes of the repair
   bool Bijective = false;          // Dense, meshes only: a fold-free map instead of steps 3-6 (BijectiveRefinement.h)
   int BijectiveRounds = 30;        // its target updates (each one damped Gauss-Newton step, then 3 guarded sweeps)
+  int MeshStartRounds = 1;         // Dense on a mesh: the mesh start's bijective rounds (see the top; 0: no mesh start)
   double PoleAngle = 10.0;         // degrees: step 5 holds surfels this close to a pole
   double BoundaryGapDegrees = 150; // see the input checks above
   int HandleSources = 6;           // point sets: the handle test sweeps this many first references (at most n; 0: none)
@@ -222,6 +230,7 @@ struct SphericalMappingResult
   int PartnerRoundsKept = 0;  // Dense: rounds of step 6 kept
   bool PartnerRejected = false; // Dense: a round of step 6 raised the validation error and was undone
   double ValidationError = 0; // Dense: eq. 3.3 against V (RMS) of the final mapping
+  bool MeshStartKept = false; // Dense on a mesh: the result came from the mesh start (lower S_D)
   int ConjugateGradientIterations = 0; // step 1
   // N: 1 where the mapping folds: with faces, on a face turned over on the sphere
   // (foldedFaces, exact); without, where the local orientation flips (foldedSurfels).
