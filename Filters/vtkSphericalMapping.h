@@ -49,6 +49,14 @@
  * loops; also an eSIG bridge between parts that nearly touch); others show as folded
  * surfels.
  *
+ * On a mesh, Dense also tries a second start, one round of the Bijective mode's
+ * fold-free map, and keeps it where it ends at a lower stress (the mesh start of
+ * surfelkit::sphericalMapping): a start from the references alone can leave parts
+ * mirrored (bunny00 at the default Seed 0: mapping error 0.197, from the mesh start
+ * 0.174). Where it is not kept it adds 0.1-1.2 s on libcgal-demo's meshes. Figures quoted below
+ * are at Seed 1; the error moves with the seed (bunny00 Dense over Seeds 0-5:
+ * 0.170-0.196).
+ *
  * @sa vtkSurfelGraph vtkGraphGeodesics
  */
 #ifndef vtkSphericalMapping_h

@@ -18,13 +18,6 @@
 //   Dense runs steps 1-2 twice, with 10 and with 30 references placed first, and goes
 //   on from the start of lower S_D (eq. 3.2): which one escapes a mirrored basin
 //   depends on the references (bunny00 at seed 4: 0.2086 -> 0.1916).
-//   Mesh start (ours, Dense on a mesh, MeshStartRounds > 0): after steps 3-6, x goes
-//           back to MeshStartRounds rounds of the fold-free map of the Bijective mode
-//           and through step 3 again; when that alone ends below the S_D of the first
-//           result, steps 4-6 follow, and the new result is kept if its S_D is lower.
-//           Every start of steps 1-2 can lie in a mirrored basin that the fold-free map
-//           does not have (bunny00 at the default seed 0: both first levels end at
-//           .197, SquareInterpolated n = 5000 at .196, the mesh start at .1735).
 //   Step 3: the non-reference surfels minimise the rectangular stress (eq. 3.2).
 //   Step 4: relaxation: the references move against all N surfels, then the others
 //           follow again.
@@ -36,6 +29,18 @@
 //           the distances estimated through the references (triangle-inequality bounds
 //           from the matrix, so memory stays O(nN)); after steps 3-5, none when
 //           Iterations is 0; see SphericalMapping.cpp.
+// Mesh start (ours, Dense on a mesh, MeshStartRounds > 0): after steps 3-6, x goes back
+// to MeshStartRounds rounds of the Bijective mode's fold-free map (below) and through
+// step 3 again; if that alone ends below the S_D of the first result, steps 4-6 follow,
+// and the new result is kept when its S_D is lower. Every start of steps 1-2 can lie in
+// a mirrored basin that the fold-free map does not share: bunny00 at the default seed 0
+// ends at .1972 from both first levels (SquareInterpolated n = 5000 .1961), and at .1735
+// from the mesh start. Measured, n = 100, eq. 3.3 against 100 partners, seeds 0-5
+// (BenchSphericalMapping --mesh-start-rounds 0 / 1): bunny00 seed 0 as above, seeds 1-5
+// unchanged (.1780 .1963 .1815 .1916 .1697); camel, armadillo and homer unchanged at all
+// six; blobby unchanged but at seed 3, kept there at .1409 against .1405. It costs a
+// round and a step 3 where it is not kept (camel 0.15 s, bunny00 about 1 s), steps 4-6
+// again where it is (bunny00 seed 0: 9.5 s against 5.0 s).
 // Weights in steps 3-6 (ours, Dense; CellWeights, ErrorWeights): the fits minimise the
 // expectation of eq. 3.3 over its random partners, the sum over pairs (i, j) of
 // (W_i + W_j) (d_ij - delta_ij)^2 with W_i = 1 / mean_j delta_ij^2 (eq. 3.3 divides each
