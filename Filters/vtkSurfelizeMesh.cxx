@@ -19,6 +19,7 @@
 #include <vtkTriangleFilter.h>
 
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -136,18 +137,27 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
   if (options.UseTargetCount &&
     std::abs(double(result.surfels.size()) - double(this->TargetCount)) > 0.1 * double(this->TargetCount))
   {
+    // The properties are fractions of the diagonal, the field data absolute: both here.
+    std::ostringstream spacing;
+    spacing << result.latticeSpacing << " (" << result.latticeSpacing / result.diagonal
+            << " of the bounding-box diagonal)";
     if (double(result.surfels.size()) > double(this->TargetCount))
     {
+      std::ostringstream relaxed;
+      if (result.featureRelaxation > 1)
+      {
+        relaxed << " even with OverEdgeError and RadiusRange[1] scaled up " << result.featureRelaxation << " times";
+      }
       vtkWarningMacro(<< "TargetCount " << this->TargetCount << " not met: " << result.surfels.size()
-                      << " surfels at lattice spacing " << result.latticeSpacing
-                      << " even with OverEdgeError and RadiusRange[1] relaxed " << result.featureRelaxation
-                      << " times (the crease and boundary rows need " << result.featureSurfels
-                      << ", small triangles one surfel each; a larger CreaseAngle needs fewer)");
+                      << " surfels at lattice spacing " << spacing.str() << relaxed.str()
+                      << ". The crease and boundary rows need " << result.featureSurfels
+                      << " surfels and every triangle smaller than a lattice pixel one, which sets a floor (a larger "
+                      << "CreaseAngle needs fewer rows).");
     }
     else
     {
       vtkWarningMacro(<< "TargetCount " << this->TargetCount << " not met: " << result.surfels.size()
-                      << " surfels at the finest lattice spacing " << result.latticeSpacing
+                      << " surfels at the finest lattice spacing " << spacing.str()
                       << " (lattice radius RadiusRange[0]; a smaller RadiusRange[0] allows more)");
     }
   }

@@ -48,7 +48,7 @@
           <Entry value="0" text="Spacing" />
           <Entry value="1" text="TargetCount" />
         </EnumerationDomain>
-        <Documentation>Spacing: rasterise with LatticeSpacing. TargetCount: find the lattice spacing that yields about TargetCount surfels (within a few percent). When even the coarsest lattice gives too many (the crease rows and small triangles set a floor), OverEdgeError and the maximum radius are scaled up with the spacing by a common factor of at most 100, reported in the field data as OverEdgeErrorUsed, MaxRadiusUsed and FeatureRelaxation; a warning tells when even that cannot reach the target.</Documentation>
+        <Documentation>Spacing: rasterise with LatticeSpacing. TargetCount: find the lattice spacing that yields about TargetCount surfels (within a few percent). When even the coarsest lattice gives too many (the crease rows and small triangles set a floor), OverEdgeError and the maximum radius are scaled up with the spacing by a common factor of at most 100, reported in the field data as OverEdgeErrorUsed, MaxRadiusUsed and FeatureRelaxation (those and LatticeSpacing there are absolute lengths, not fractions of the diagonal); a warning tells when even that cannot reach the target, as on meshes with more small triangles than the target (each gets a surfel).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="LatticeSpacing" command="SetLatticeSpacing" number_of_elements="1" default_values="0.002">
         <DoubleRangeDomain name="range" min="1e-6" max="1" />

@@ -1986,6 +1986,7 @@ SurfelizeResult surfelize(const PreparedMesh& mesh, const MeshView& source, cons
       " times the bounding-box diagonal squared, too thin to cover (a degenerate or near-degenerate mesh?)");
   }
   SurfelizeResult result;
+  result.diagonal = D;
   result.latticeSpacing = h;
   result.overEdgeError = s->overEdge;
   result.maxRadius = s->maxRadius;

@@ -122,6 +122,7 @@ struct SurfelizeOptions
 struct SurfelizeResult
 {
   SurfelSet surfels; // points, unit normals, radii, colours when the mesh has some
+  double diagonal = 0.0; // of the mesh's bounding box, the unit of the options' lengths
   double latticeSpacing = 0.0; // h used, absolute
   // e_max and r_max used, absolute: the options' unless TargetCount had to relax them
   // (featureRelaxation = k > 1, see above).
