@@ -14,6 +14,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkPointData.h>
 #include <vtkTable.h>
 
 #include <algorithm>
@@ -47,6 +48,12 @@ surfelkit::GdmResult vtkGDMDescriptorBridge::Compute(
   if (!input || input->GetNumberOfPoints() == 0)
   {
     throw surfelkit::Error(std::string(Who) + ": the input has no points.");
+  }
+  vtkPointData* pd = input->GetPointData();
+  if (pd->GetArray("SamplingOrder") && pd->GetArray("SurfelId") && !pd->GetArray("Normals"))
+  {
+    throw surfelkit::Error(std::string(Who) + ": the input is the reference points of a Geodesic Distance Matrix " +
+      "(its output port 0); connect its descriptor (output port 1) instead, or the surfels themselves.");
   }
   vtkSurfelKitConversion::BorrowedSurfels surfels;
   vtkSurfelKitConversion::Borrow(input, surfels);

@@ -139,6 +139,8 @@ assert "not in the classification" not in skt.messages(lambda: complete.UpdatePi
 cloud = PointSource(NumberOfPoints=500)  # points without normals, radii or faces
 text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=cloud).UpdatePipeline())
 assert "Geodesic Distance Matrix" in text and "Normals" in text, text
+text = skt.expect_error(lambda: GDMDissimilarity(Input=gdm, Source=OutputPort(gdm, 1)).UpdatePipeline())
+assert "reference points of a Geodesic Distance Matrix" in text and "output port 1" in text, text
 text = skt.expect_error(lambda: GDMDissimilarity(Input=OutputPort(gdm, 1)).UpdatePipeline())
 assert "Source input is missing" in text, text
 text = skt.expect_error(lambda: GDMDissimilarity(Input=sphere, DatabaseDirectory="/nonexistent").UpdatePipeline())
