@@ -31,7 +31,7 @@
       </InputProperty>
       <IntVectorProperty name="NeighborCount" command="SetNeighborCount" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="256" />
-        <Documentation>k: points in each normal-estimation neighbourhood, the point itself included. Raise it (to 100 or more) on point clouds whose noise is about their spacing; the filter warns when that is so. 0 chooses it from the points: the smallest of 10, 20, 40, 80 and 160 whose neighbourhoods are at the median no more than 0.6 times as thick as wide (field data NeighborCountUsed). 1 and 2 are refused: a plane needs at least 3 points.</Documentation>
+        <Documentation>k: points in each normal-estimation neighbourhood, the point itself included. Raise it (to 100 or more) on point clouds whose noise is about their spacing; the filter warns when that is so. 0 chooses it from the points: the smallest of 10, 20, 40, 80 and 160 whose neighbourhoods are at the median no more than 0.6 times as thick as wide, or when none is the thinnest, with the warning (field data NeighborCountUsed, MedianThickness). 1 and 2 are refused: a plane needs at least 3 points.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NormalFit" command="SetNormalFit" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">

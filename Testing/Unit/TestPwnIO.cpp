@@ -33,6 +33,17 @@ TEST(PwnIO, PointsWithNormals)
   EXPECT_EQ(s.normals, (std::vector<float>{ 0, 0, 1, 0.6f, 0.8f, 0 }));
 }
 
+TEST(PwnIO, AllZeroNormalsAreNone)
+{
+  // A placeholder column (blobby.xyz): no normals. One zero normal among others is data,
+  // for the filters to refuse by name.
+  const SurfelSet none = parsePwn("0 0 0 0 0 0\n1 0 0 0 0 0\n", "z.xyz");
+  EXPECT_EQ(none.points.size(), 6u);
+  EXPECT_FALSE(none.hasNormals());
+  const SurfelSet one = parsePwn("0 0 0 0 0 0\n1 0 0 0 0 1\n", "z.xyz");
+  EXPECT_EQ(one.normals, (std::vector<float>{ 0, 0, 0, 0, 0, 1 }));
+}
+
 TEST(PwnIO, LeadingCountLine)
 {
   const SurfelSet s = parsePwn("2\n1 2 3 0 0 1\n4 5 6 0 1 0\n", "c.xyz");

@@ -5,6 +5,7 @@
 #include "common/Error.h"
 #include "common/Validate.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace surfelkit
@@ -70,6 +71,10 @@ SurfelSet parsePwn(std::string_view content, const std::string& name)
   if (first)
   {
     throw Error(name + ": empty file, expected lines of 'x y z [nx ny nz]'");
+  }
+  if (std::all_of(out.normals.begin(), out.normals.end(), [](float c) { return c == 0.f; }))
+  {
+    out.normals.clear(); // a placeholder column (libcgal-demo's blobby.xyz), no normals
   }
   return out;
 }

@@ -6,7 +6,8 @@
 // checked against the points found. The first point decides whether the set has
 // normals and every later line must have the same number of values: other column
 // layouts (colours, intensities, CGAL's 9-value triangle soups) are rejected rather
-// than misread as normals. Errors name the file and "line N".
+// than misread as normals. Normals that are all 0 0 0 are a placeholder column and read
+// as none. Errors name the file and "line N".
 #include "common/SurfelSet.h"
 
 #include <string>

@@ -438,9 +438,13 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
         " are " + shown +
         " times as thick across their PCA planes as they are wide at the median (clean scans read under 0.1, "
         "coarse meshes under 0.45). Either the points scatter across the surface by about their spacing (noise), "
-        "or they are too few to sample its shape. For noise, raise NeighborCount: on libcgal-demo's "
-        "sphere_20k.xyz, 120 instead of 10 takes the normals from 42 to 4 degrees off at the median (the warning "
-        "clears near 80), and NeighborCount 0 chooses 80 there.";
+        "or they are too few to sample its shape. " +
+        (automatic ? std::string("Every count NeighborCount 0 tries (10 up to 160, at most an eighth of the points) "
+                                 "reads thicker, and this one the thinnest, so more neighbours do not help here: "
+                                 "likely the points are too few for the detail of the shape.")
+                   : std::string("For noise, raise NeighborCount (or set 0 to choose): on libcgal-demo's "
+                                 "sphere_20k.xyz, 120 instead of 10 takes the normals from 42 to 4 degrees off at "
+                                 "the median (the warning clears near 80), and NeighborCount 0 chooses 80 there."));
     }
   }
 
