@@ -433,6 +433,17 @@ TEST(SphericalMapping, RefusesOpenSurfaces)
   }
   const SurfelSet tube = makeCylinder(40, 20, 1.0, 1.0);
   EXPECT_THROW(sphericalMapping(tube.view(), denseOptions(10)), Error);
+  // Too few for a rim group of 8, yet flat: six surfels (as five in a row) used to map.
+  const SurfelSet six = makePlane(3, 2);
+  try
+  {
+    sphericalMapping(six.view(), denseOptions(4));
+    FAIL() << "six surfels in a plane were mapped";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("lie in one plane (or on a line)"), std::string::npos) << e.what();
+  }
   // With its triangles, the plane fails the exact mesh check, which counts the edges.
   const MeshFaces faces = facesOf(plane);
   try

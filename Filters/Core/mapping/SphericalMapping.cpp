@@ -1766,6 +1766,29 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       " surfels lie on the rim of a hole (groups of " + std::to_string(RimGroup) + " or more surfels" + gap +
       "): the surface has holes or is open; spherical mapping needs a closed genus-0 surface.");
   }
+  if (!checkedTopology)
+  {
+    // Too few surfels for the rim test's groups can still lie flat (5 in a row mapped,
+    // "100 % folded"): a closed surface encloses a volume.
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < surfels.count; ++i)
+    {
+      mean += Eigen::Vector3f(surfels.points + 3 * i).cast<double>();
+    }
+    mean /= double(surfels.count);
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (std::size_t i = 0; i < surfels.count; ++i)
+    {
+      const Eigen::Vector3d d = Eigen::Vector3f(surfels.points + 3 * i).cast<double>() - mean;
+      covariance += d * d.transpose();
+    }
+    const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
+    if (!(spread[0] > 1e-12 * spread[2]))
+    {
+      throw Error(std::string(Who) + ": the surfels lie in one plane (or on a line), so they enclose no volume "
+        "and sample no closed surface.");
+    }
+  }
   if (boundary.size() > allowed)
   {
     result.GapWarning = std::string(Who) + ": " + std::to_string(boundary.size()) + " of " +
