@@ -454,9 +454,23 @@ SurfelGraph SurfelGraph::build(
 std::string normalOrientationWarning(const SurfelGraph& graph)
 {
   const std::size_t opposite = graph.oppositeSideBySidePairs(), pairs = graph.meetingPairs();
-  // A split graph is told of any such pair: single flipped surfels split off as
-  // components of their own long before they reach 2 % of the pairs.
-  const bool split = graph.componentCount() > 1;
+  // Single flipped surfels split off as components of their own long before they reach
+  // 2 % of the pairs (1 % flipped on a level-5 sphere: 34 components at 1.8 %), so a
+  // graph with components of at most TinyComponent surfels is told of any such pair;
+  // not one that splits otherwise (libcgal-demo's man: 17,443 + 52 surfels, 0.7 % of
+  // its pairs from sheets that nearly touch).
+  constexpr std::size_t TinyComponent = 3;
+  std::size_t tiny = 0;
+  if (graph.componentCount() > 1 && opposite > 0)
+  {
+    std::vector<std::size_t> sizes(graph.componentCount(), 0);
+    for (SurfelGraph::Index v = 0; v < graph.vertexCount(); ++v)
+    {
+      ++sizes[graph.componentOfInternal(v)];
+    }
+    tiny = std::size_t(std::count_if(sizes.begin(), sizes.end(), [](std::size_t n) { return n <= TinyComponent; }));
+  }
+  const bool split = tiny > 0;
   if (split ? opposite == 0 : opposite * 50 <= pairs)
   {
     return {};
@@ -467,7 +481,8 @@ std::string normalOrientationWarning(const SurfelGraph& graph)
     " neighbouring surfel pairs (" + share + " %, consistent input stays under 1 %) lie side by side with opposite "
     "normals. The surfel graph drops those pairs, so geodesics detour or cannot cross; orient the normals "
     "consistently ('Estimate Surfels' recomputes and orients those of a point set; for a mesh, orient its faces). " +
-    (split ? "Single flipped surfels split off as components of their own. " : "") +
+    (split ? "Single flipped surfels split off as components of their own (" + std::to_string(tiny) +
+        " components of at most " + std::to_string(TinyComponent) + " surfels here). " : std::string()) +
     "Two sheets closer than about a quarter of their spacing read like this too.";
 }
 

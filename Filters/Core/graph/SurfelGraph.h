@@ -138,8 +138,8 @@ private:
 // half a spacing apart 0; sheets closer than about a quarter spacing count, see the .cpp).
 // With 5 % of the normals flipped at random it is 2.5-8 %, and
 // with half of them flipped 14-50 %. (With 1 % flipped it is 0.6-1.8 %, but the graph
-// then falls into dozens of components: a graph of more than one component is warned
-// of any such pair.) Such input splits the graph or makes its paths detour, since the
-// normal test drops the flipped pairs.
+// then falls into dozens of components: a graph with components of at most 3 surfels
+// is warned of any such pair.) Such input splits the graph or makes its paths detour,
+// since the normal test drops the flipped pairs.
 std::string normalOrientationWarning(const SurfelGraph& graph);
 } // namespace surfelkit
