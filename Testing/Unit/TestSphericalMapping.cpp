@@ -421,40 +421,28 @@ TEST(SphericalMapping, FarthestPointReferencesAreSpread)
 
 TEST(SphericalMapping, RefusesOpenSurfaces)
 {
+  const auto refusal = [](const SurfelSet& s, int n, const MeshFaces* faces = nullptr) {
+    try
+    {
+      sphericalMapping(s.view(), denseOptions(n), {}, faces);
+    }
+    catch (const Error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("mapped");
+  };
   const SurfelSet plane = makePlane(30, 30);
-  try
-  {
-    sphericalMapping(plane.view(), denseOptions(10));
-    FAIL() << "an open plane was mapped";
-  }
-  catch (const Error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find("the rim of a hole"), std::string::npos) << e.what();
-  }
-  const SurfelSet tube = makeCylinder(40, 20, 1.0, 1.0);
-  EXPECT_THROW(sphericalMapping(tube.view(), denseOptions(10)), Error);
+  std::string text = refusal(plane, 10);
+  EXPECT_NE(text.find("the rim of a hole"), std::string::npos) << text;
+  EXPECT_NE(refusal(makeCylinder(40, 20, 1.0, 1.0), 10), "mapped");
   // Too few for a rim group of 8, yet flat: six surfels (as five in a row) used to map.
-  const SurfelSet six = makePlane(3, 2);
-  try
-  {
-    sphericalMapping(six.view(), denseOptions(4));
-    FAIL() << "six surfels in a plane were mapped";
-  }
-  catch (const Error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find("lie in one plane (or on a line)"), std::string::npos) << e.what();
-  }
+  text = refusal(makePlane(3, 2), 4);
+  EXPECT_NE(text.find("lie in one plane (or on a line)"), std::string::npos) << text;
   // With its triangles, the plane fails the exact mesh check, which counts the edges.
   const MeshFaces faces = facesOf(plane);
-  try
-  {
-    sphericalMapping(plane.view(), denseOptions(10), {}, &faces);
-    FAIL() << "an open mesh was mapped";
-  }
-  catch (const Error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find("116 boundary edges"), std::string::npos) << e.what();
-  }
+  text = refusal(plane, 10, &faces);
+  EXPECT_NE(text.find("116 boundary edges"), std::string::npos) << text;
 }
 
 TEST(SphericalMapping, RimCountKeepsOnlyLongGroups)
@@ -895,18 +883,25 @@ SurfelSet earedSphere()
   surfels.faceIndices = mesh.faceIndices;
   return surfels;
 }
+
+// Dense n = 50 on earedSphere with uniform fits and no mesh start: it mirrors the ears
+// (the eq. 3.3 weights fold only 4 faces there, RMS 0.152, and the mesh start leaves
+// the mirrored basin), the premise of the next two tests.
+SphericalMappingOptions mirroringOptions()
+{
+  SphericalMappingOptions o = denseOptions(50);
+  o.CellWeights = false;
+  o.ErrorWeights = false;
+  o.MeshStartRounds = 0;
+  return o;
+}
 } // namespace
 
 TEST(SphericalMapping, BijectiveLeavesNoFoldedFaceWhereTheStressFolds)
 {
   const SurfelSet ears = earedSphere();
   const MeshFaces faces = facesOf(ears);
-  SphericalMappingOptions o = denseOptions(50);
-  // Uniform fits, the premise: they mirror the ears (the eq. 3.3 weights fold only 4 faces
-  // here, RMS 0.152, so they would not show what Bijective adds).
-  o.CellWeights = false;
-  o.ErrorWeights = false;
-  o.MeshStartRounds = 0; // which would leave the mirrored basin (next test)
+  SphericalMappingOptions o = mirroringOptions();
   const SphericalMappingResult free = sphericalMapping(ears.view(), o, {}, &faces);
   // Measured: 322 of 5,120 faces folded, RMS 0.292 (the ears mirrored).
   EXPECT_GT(foldedFaces(faces, free.SphereCoordinates).Folded, 100u);
@@ -933,10 +928,7 @@ TEST(SphericalMapping, MeshStartLeavesAMirroredBasin)
 {
   const SurfelSet ears = earedSphere();
   const MeshFaces faces = facesOf(ears);
-  SphericalMappingOptions o = denseOptions(50);
-  o.CellWeights = false;
-  o.ErrorWeights = false;
-  o.MeshStartRounds = 0;
+  SphericalMappingOptions o = mirroringOptions();
   const SphericalMappingResult mirrored = sphericalMapping(ears.view(), o, {}, &faces);
   EXPECT_FALSE(mirrored.MeshStartKept);
   o.MeshStartRounds = SphericalMappingOptions().MeshStartRounds;
