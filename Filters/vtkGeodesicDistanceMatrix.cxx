@@ -86,7 +86,10 @@ int vtkGeodesicDistanceMatrix::RequestData(
   const vtkMTimeType now = std::max(this->GetMTime(), input ? input->GetMTime() : 0);
   if (now == this->FailedAt)
   {
-    return 0; // the same inputs and properties as the failure just reported
+    // The same inputs and properties as the failure just reported; VTK has passed the
+    // input's field data on again.
+    vtkSurfelKitConversion::ClearOutputs(outputVector);
+    return 0;
   }
   vtkPolyData* points = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);

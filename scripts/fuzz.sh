@@ -20,6 +20,10 @@ command -v clang++ > /dev/null || { echo "fuzz.sh: needs clang++ (apt-get instal
 flags=(-std=c++17 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined
   -I "$top/Filters/Core" -I /usr/include/eigen3)
 mkdir -p "$out/obj"
+# A changed header can change any object: then all are rebuilt.
+if [[ ! -e "$out/libcore.a" || -n "$(find "$top/Filters/Core" -name '*.h' -newer "$out/libcore.a")" ]]; then
+  rm -f "$out"/obj/*.o
+fi
 # Core in full, compiled for coverage: the parsers call into common/ and io/.
 for source in "$top"/Filters/Core/*/*.cpp; do
   object="$out/obj/$(basename "$(dirname "$source")")_$(basename "$source" .cpp).o"
@@ -32,6 +36,11 @@ done | xargs -r -P "$(nproc)" -I{} sh -c \
 rm -f "$out/libcore.a"
 ar rcs "$out/libcore.a" "$out"/obj/*.o
 
+# The seed folders that exist (build/cgal-data only once fetched).
+seedDirs=()
+for dir in "$top/Testing/Data" "$top/build/cgal-data"; do
+  [[ -d "$dir" ]] && seedDirs+=("$dir")
+done
 status=0
 for format in "$@"; do
   case $format in
@@ -48,7 +57,7 @@ for format in "$@"; do
   clang++ "${flags[@]}" -fsanitize=fuzzer -DFUZZ_FORMAT=$number "$top/Testing/Fuzz/FuzzReaders.cpp" \
     "$out/libcore.a" -lpthread -o "$dir/fuzz"
   for pattern in "${patterns[@]}"; do
-    find "$top/Testing/Data" "$top/build/cgal-data" -name "$pattern" -size -64k 2> /dev/null |
+    find "${seedDirs[@]}" -name "$pattern" -size -64k |
       sed -n '1,40p' | xargs -r cp --backup=numbered -t "$dir/seeds"
   done
   case $format in

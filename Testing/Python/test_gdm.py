@@ -149,6 +149,13 @@ text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, ReferenceCo
 assert "exceeds the 4098 surfels" in text, text
 text = skt.expect_error(lambda: GeodesicDistanceMatrix(Input=sphere, HistogramRange=0).UpdatePipeline())
 assert "HistogramRange must be a positive number" in text, text
+# A failed run leaves all three outputs empty, without the field data VTK passes on from
+# the input (each port is requested in turn, the later ones after the failure).
+failed = GeodesicDistanceMatrix(Input=SurfelizeMesh(Input=Sphere()), HistogramRange=0)
+skt.expect_error(lambda: failed.UpdatePipeline())
+for port in range(3):
+    out = skt.fetch(failed, port)
+    assert out.GetFieldData().GetNumberOfArrays() == 0, (port, out.GetFieldData().GetNumberOfArrays())
 unset = GeodesicDistanceMatrix(Input=sphere, BinCount=0)
 text = skt.expect_error(lambda: unset.UpdatePipeline())
 assert "BinCount (B) must lie in 1..4096, got 0" in text, text
