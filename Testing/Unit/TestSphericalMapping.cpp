@@ -942,6 +942,21 @@ TEST(SphericalMapping, MeshStartLeavesAMirroredBasin)
   EXPECT_LT(foldedFaces(faces, started.SphereCoordinates).Folded, 100u);
   const SphericalMappingResult pointSet = sphericalMapping(ears.view(), o);
   EXPECT_FALSE(pointSet.MeshStartKept);
+  // With the eq. 3.3 weights nothing is mirrored here (4 faces folded): the mesh start is
+  // not kept, and the result is the first one, field for field.
+  SphericalMappingOptions weighted = denseOptions(50);
+  const SphericalMappingResult tried = sphericalMapping(ears.view(), weighted, {}, &faces);
+  weighted.MeshStartRounds = 0;
+  const SphericalMappingResult plain = sphericalMapping(ears.view(), weighted, {}, &faces);
+  EXPECT_FALSE(tried.MeshStartKept);
+  EXPECT_EQ(tried.SphereCoordinates, plain.SphereCoordinates);
+  EXPECT_EQ(tried.Stress, plain.Stress);
+  EXPECT_EQ(tried.ValidationError, plain.ValidationError);
+  EXPECT_EQ(tried.RMSMappingError, plain.RMSMappingError);
+  EXPECT_EQ(tried.OuterIterations, plain.OuterIterations);
+  EXPECT_EQ(tried.PartnerRoundsKept, plain.PartnerRoundsKept);
+  EXPECT_EQ(tried.RelaxationRejected, plain.RelaxationRejected);
+  EXPECT_EQ(tried.PartnerRejected, plain.PartnerRejected);
   o.MeshStartRounds = -1;
   EXPECT_THROW(sphericalMapping(ears.view(), o, {}, &faces), surfelkit::Error);
 }

@@ -2054,12 +2054,23 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
         const std::vector<SpherePoint> first = x;
         const double firstStress = refine.stress();
         const SphericalMappingResult firstResult = result;
-        bijectiveMap(o.MeshStartRounds, 0.85, 0.9);
-        step3();
-        if (refine.stress() < firstStress)
+        try
         {
-          steps4to6(0.9, 0.99, false);
-          result.MeshStartKept = refine.stress() < firstStress;
+          bijectiveMap(o.MeshStartRounds, 0.85, 0.9);
+          step3();
+          if (refine.stress() < firstStress)
+          {
+            steps4to6(0.9, 0.99, false);
+            // The held-out error too: a lower S_D alone can map worse (see steps 4-5).
+            result.MeshStartKept = refine.stress() < firstStress &&
+              (data.ValidationSamples.empty() || result.ValidationError <= firstResult.ValidationError);
+          }
+        }
+        catch (const Error&)
+        {
+          // A mesh the exact checks pass but the fold-free map cannot start from (a
+          // vertex on no face): the first result stands.
+          result.MeshStartKept = false;
         }
         if (!result.MeshStartKept)
         {
