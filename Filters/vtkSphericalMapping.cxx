@@ -89,6 +89,7 @@ vtkSphericalMapping::vtkSphericalMapping()
   this->FoldRepair = defaults.FoldRepair;
   this->Bijective = defaults.Bijective;
   this->BijectiveRounds = defaults.BijectiveRounds;
+  this->MeshStartRounds = defaults.MeshStartRounds;
 }
 
 vtkSphericalMapping::~vtkSphericalMapping() = default;
@@ -110,6 +111,7 @@ int vtkSphericalMapping::RequestData(
   options.FoldRepair = this->FoldRepair;
   options.Bijective = this->Bijective;
   options.BijectiveRounds = this->BijectiveRounds;
+  options.MeshStartRounds = this->MeshStartRounds;
 
   surfelkit::SphericalMappingResult result;
   surfelkit::SurfelSet derived; // the vertex surfels of a mesh without Normals or Radius
@@ -202,6 +204,7 @@ int vtkSphericalMapping::RequestData(
     addFieldValue(out, "Stress", result.Stress);
     addFieldValue(out, "FoldedFraction", result.FoldedFraction);
     addFieldValue(out, "DistanceScale", result.DistanceScale);
+    addFieldValue(out, "MeshStartKept", result.MeshStartKept ? 1.0 : 0.0);
     out->GetFieldData()->AddArray(references);
   }
   if (derived.size() > 0)
@@ -248,4 +251,5 @@ void vtkSphericalMapping::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FoldRepair: " << (this->FoldRepair ? "on" : "off") << "\n";
   os << indent << "Bijective: " << (this->Bijective ? "on" : "off") << "\n";
   os << indent << "BijectiveRounds: " << this->BijectiveRounds << "\n";
+  os << indent << "MeshStartRounds: " << this->MeshStartRounds << "\n";
 }

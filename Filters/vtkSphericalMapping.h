@@ -49,11 +49,13 @@
  * loops; also an eSIG bridge between parts that nearly touch); others show as folded
  * surfels.
  *
- * On a mesh, Dense also tries a second start, one round of the Bijective mode's
- * fold-free map, and keeps it where it ends at a lower stress (the mesh start of
- * surfelkit::sphericalMapping): a start from the references alone can leave parts
- * mirrored (bunny00 at the default Seed 0: mapping error 0.197, from the mesh start
- * 0.174). Where it is not kept it adds 0.1-1.2 s on libcgal-demo's meshes. Figures quoted below
+ * On a mesh, Dense also tries a second start (MeshStartRounds), one round of the
+ * Bijective mode's fold-free map from its Tutte start, and goes on from it when its
+ * stress after step 3 is already below the first result's; the result is kept where
+ * its stress and held-out error end lower (the mesh start of surfelkit::sphericalMapping):
+ * a start from the references alone can leave parts mirrored (bunny00 at the default
+ * Seed 0: mapping error 0.197, from the mesh start 0.174). Where it is not kept it adds
+ * 0.1-1.2 s on libcgal-demo's meshes (up to 37,706 vertices). Figures quoted below
  * are at Seed 1; the error moves with the seed (bunny00 Dense over Seeds 0-5:
  * 0.170-0.196).
  *
@@ -165,6 +167,18 @@ public:
   vtkGetMacro(BijectiveRounds, int);
   ///@}
 
+  ///@{
+  /**
+   * Rounds of the bijective map behind Dense's mesh start (default 1; 0 turns the mesh
+   * start off; meshes only, see the class doc). Field data `MeshStartKept` (0 or 1) says
+   * whether the result came from it. Where it is not kept it costs 0.1-1.2 s on
+   * libcgal-demo's meshes and about a third of the time on a 134,000-vertex ellipsoid
+   * mesh (12 s of 35 s on a loaded machine).
+   */
+  vtkSetMacro(MeshStartRounds, int);
+  vtkGetMacro(MeshStartRounds, int);
+  ///@}
+
 protected:
   vtkSphericalMapping();
   ~vtkSphericalMapping() override;
@@ -179,6 +193,7 @@ protected:
   bool FoldRepair;
   bool Bijective;
   int BijectiveRounds;
+  int MeshStartRounds;
 
 private:
   vtkSphericalMapping(const vtkSphericalMapping&) = delete;

@@ -50,7 +50,7 @@
           <Entry value="0" text="Dense" />
           <Entry value="1" text="Square Interpolated" />
         </EnumerationDomain>
-        <Documentation>Dense: the rectangular n x N stress of the thesis, every surfel placed by its own geodesic distances; on a mesh it also tries a second start from one round of the Bijective map and keeps it where the stress ends lower (bunny00 at Seed 0: mapping error 0.197 -> 0.174). Square Interpolated: the Elad-Kimmel baseline, the square stress of the references only, the other surfels interpolated.</Documentation>
+        <Documentation>Dense: the rectangular n x N stress of the thesis, every surfel placed by its own geodesic distances; on a mesh it also tries a second start from one round of the Bijective map (MeshStartRounds) and keeps it where the stress and the held-out error end lower (bunny00 at Seed 0: mapping error 0.197 -> 0.174). Square Interpolated: the Elad-Kimmel baseline, the square stress of the references only, the other surfels interpolated.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ReferenceCount" command="SetReferenceCount" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="4" max="10000" />
@@ -85,6 +85,12 @@
         <IntRangeDomain name="range" min="1" max="1000" />
         <Documentation>Rounds of the bijective mode: each gives every vertex a Gauss-Newton target, then guarded sweeps move the vertices toward them. The cost is proportional to the rounds. More rounds help where the start crushed limbs (camel: 0.246 with 30, 0.235 with 60) and not elsewhere (homer: 0.195 with 30, 0.196 with 60).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Bijective" value="1" /></Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="MeshStartRounds" command="SetMeshStartRounds" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>Dense on a mesh: rounds of the fold-free map that gives the second start (0 turns it off). After steps 3-6, the map restarts from one round of the Bijective mode's map and step 3; when that alone is already below the first result's stress, steps 4-6 follow, and the result is kept where its stress and held-out error end lower (field data MeshStartKept). bunny00 at Seed 0: mapping error 0.197 to 0.174. Where it is not kept it adds 0.1-1.2 s on libcgal-demo's meshes and about a third of the time on a 134,000-vertex ellipsoid mesh.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="SurfelKit" />

@@ -83,6 +83,15 @@ assert skt.fetch(bare).GetPointData().GetArray("Normals") is None
 assert bare_map.GetPointData().GetArray("Radius") is not None and bare_map.GetPointData().GetNormals() is not None
 assert field(bare_map, "FoldedFraction") == 0.0
 assert field(bare_map, "RMSMappingError") < 0.05, field(bare_map, "RMSMappingError")
+# Dense on that mesh tries the mesh start; MeshStartRounds 0 turns it off, and a point
+# set never has one. MeshStartKept says which result came out.
+dense_mesh = SphericalMapping(Input=mesh, ReferenceCount=30, Seed=2)
+assert field(skt.fetch(dense_mesh), "MeshStartKept") in (0.0, 1.0)
+dense_mesh.MeshStartRounds = 0
+assert field(skt.fetch(dense_mesh), "MeshStartKept") == 0.0
+assert field(skt.fetch(SphericalMapping(Input=sphere, ReferenceCount=30)), "MeshStartKept") == 0.0
+text = skt.expect_error(lambda: SphericalMapping(Input=mesh, MeshStartRounds=-1).UpdatePipeline())
+assert "MeshStartRounds must not be negative" in text, text
 # A point set has no triangles for it: refused, with the reason.
 text = skt.expect_error(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Bijective=1).UpdatePipeline())
 assert "Bijective needs a mesh" in text, text

@@ -437,7 +437,18 @@ TEST(SphericalMapping, RefusesOpenSurfaces)
   EXPECT_NE(text.find("the rim of a hole"), std::string::npos) << text;
   EXPECT_NE(refusal(makeCylinder(40, 20, 1.0, 1.0), 10), "mapped");
   // Too few for a rim group of 8, yet flat: six surfels (as five in a row) used to map.
-  text = refusal(makePlane(3, 2), 4);
+  SurfelSet six = makePlane(3, 2);
+  text = refusal(six, 4);
+  EXPECT_NE(text.find("lie in one plane (or on a line)"), std::string::npos) << text;
+  // Far from the origin and tilted, float rounding lifts it off its plane: still flat.
+  for (std::size_t i = 0; i < six.size(); ++i)
+  {
+    float* p = &six.points[3 * i];
+    const float x = p[0], z = p[2];
+    p[0] = 1e4f + 0.6f * x - 0.8f * z;
+    p[2] = 1e4f + 0.8f * x + 0.6f * z;
+  }
+  text = refusal(six, 4);
   EXPECT_NE(text.find("lie in one plane (or on a line)"), std::string::npos) << text;
   // With its triangles, the plane fails the exact mesh check, which counts the edges.
   const MeshFaces faces = facesOf(plane);

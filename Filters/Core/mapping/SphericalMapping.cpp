@@ -1771,9 +1771,12 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     // Too few surfels for the rim test's groups can still lie flat (5 in a row mapped,
     // "100 % folded"): a closed surface encloses a volume.
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    double largest = 0; // coordinate, for the float rounding of a flat set far out
     for (std::size_t i = 0; i < surfels.count; ++i)
     {
-      mean += Eigen::Vector3f(surfels.points + 3 * i).cast<double>();
+      const Eigen::Vector3d p = Eigen::Vector3f(surfels.points + 3 * i).cast<double>();
+      mean += p;
+      largest = std::max(largest, p.cwiseAbs().maxCoeff());
     }
     mean /= double(surfels.count);
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
@@ -1782,8 +1785,12 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       const Eigen::Vector3d d = Eigen::Vector3f(surfels.points + 3 * i).cast<double>() - mean;
       covariance += d * d.transpose();
     }
-    const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
-    if (!(spread[0] > 1e-12 * spread[2]))
+    // Root-mean-square spread along the principal axes, thinnest first.
+    const Eigen::Vector3d spread =
+      (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance / double(surfels.count)).eigenvalues())
+        .cwiseMax(0.0)
+        .cwiseSqrt();
+    if (!(spread[0] > std::max(1e-6 * spread[2], 8 * double(std::numeric_limits<float>::epsilon()) * largest)))
     {
       throw Error(std::string(Who) + ": the surfels lie in one plane (or on a line), so they enclose no volume "
         "and sample no closed surface.");

@@ -29,17 +29,20 @@
 //           the distances estimated through the references (triangle-inequality bounds
 //           from the matrix, so memory stays O(nN)); after steps 3-5, none when
 //           Iterations is 0; see SphericalMapping.cpp.
-// Mesh start (ours, Dense on a mesh, MeshStartRounds > 0): after steps 3-6, x goes back
-// to MeshStartRounds rounds of the Bijective mode's fold-free map (below) and through
-// step 3 again; if that alone ends below the S_D of the first result, steps 4-6 follow,
-// and the new result is kept when its S_D is lower. Every start of steps 1-2 can lie in
+// Mesh start (ours, Dense on a mesh, MeshStartRounds > 0): after steps 3-6, x is
+// replaced by MeshStartRounds rounds of the Bijective mode's fold-free map (below, from
+// its own Tutte start) and goes through step 3 again; if that alone ends below the S_D
+// of the first result, steps 4-6 follow, and the new result is kept when its S_D is
+// lower and its error on V not higher (a mesh the fold-free map cannot start from keeps
+// the first result). Every start of steps 1-2 can lie in
 // a mirrored basin that the fold-free map does not share: bunny00 at the default seed 0
 // ends at .1972 from both first levels (SquareInterpolated n = 5000 .1961), and at .1735
 // from the mesh start. Measured, n = 100, eq. 3.3 against 100 partners, seeds 0-5
 // (BenchSphericalMapping --mesh-start-rounds 0 / 1): bunny00 seed 0 as above, seeds 1-5
 // unchanged (.1780 .1963 .1815 .1916 .1697); camel, armadillo and homer unchanged at all
-// six; blobby unchanged but at seed 3, kept there at .1409 against .1405. It costs a
-// round and a step 3 where it is not kept (camel 0.15 s, bunny00 about 1 s), steps 4-6
+// six; blobby unchanged (at seed 3 the S_D alone would keep .1409 against .1405; V
+// does not). It costs the start, a round and a step 3 where it is not kept (camel
+// 0.15 s, bunny00 about 1 s, a 134,000-vertex ellipsoid mesh 12 s of 35 s), steps 4-6
 // again where it is (bunny00 seed 0: 9.5 s against 5.0 s).
 // Weights in steps 3-6 (ours, Dense; CellWeights, ErrorWeights): the fits minimise the
 // expectation of eq. 3.3 over its random partners, the sum over pairs (i, j) of

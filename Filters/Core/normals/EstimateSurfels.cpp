@@ -279,8 +279,9 @@ double neighbourhoodThickness(const float* points, const std::uint32_t* ids, std
 // none is, the thinnest. Noise of about the spacing reads thick at first and thinner
 // only past a few dozen neighbours (sphere_20k.xyz: 0.67 at 10, 0.70 at 40, 0.59 at 80),
 // so every candidate is probed rather than stopping at the first rise.
-std::size_t automaticNeighborCount(const float* points, std::size_t n, const KdTree& tree)
+std::size_t automaticNeighborCount(const float* points, std::size_t n, const KdTree& tree, bool& passed)
 {
+  passed = true;
   std::vector<std::size_t> candidates = { 10 };
   for (std::size_t k = 20; k <= 160 && k <= n / 8; k *= 2)
   {
@@ -318,6 +319,7 @@ std::size_t automaticNeighborCount(const float* points, std::size_t n, const KdT
       best = c;
     }
   }
+  passed = false;
   return candidates[best];
 }
 } // namespace
@@ -365,7 +367,9 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
   }
   const float* points = sorted.data();
   const KdTree tree(points, n);
-  const std::size_t k = automatic ? automaticNeighborCount(points, n, tree) : std::size_t(options.NeighborCount);
+  bool samplePassed = false; // NeighborCount 0: a candidate read under 0.6 on the sample
+  const std::size_t k =
+    automatic ? automaticNeighborCount(points, n, tree, samplePassed) : std::size_t(options.NeighborCount);
   report(0.1);
 
   std::vector<float> normals(3 * n), radii(n);
@@ -439,9 +443,13 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
         " times as thick across their PCA planes as they are wide at the median (clean scans read under 0.1, "
         "coarse meshes under 0.45). Either the points scatter across the surface by about their spacing (noise), "
         "or they are too few to sample its shape. " +
-        (automatic ? std::string("Every count NeighborCount 0 tries (10 up to 160, at most an eighth of the points) "
-                                 "reads thicker, and this one the thinnest, so more neighbours do not help here: "
-                                 "likely the points are too few for the detail of the shape.")
+        (automatic && !samplePassed
+            ? std::string("Every count NeighborCount 0 tries (10 up to 160, at most an eighth of the points) read "
+                          "thicker on its sample of the points, and this one the thinnest, so more neighbours do not "
+                          "help here: likely the points are too few for the detail of the shape.")
+         : automatic
+            ? std::string("NeighborCount 0 chose this count on a sample of the points, where it read thinner; for "
+                          "noise, a larger NeighborCount may still help.")
                    : std::string("For noise, raise NeighborCount (or set 0 to choose): on libcgal-demo's "
                                  "sphere_20k.xyz, 120 instead of 10 takes the normals from 42 to 4 degrees off at "
                                  "the median (the warning clears near 80), and NeighborCount 0 chooses 80 there."));
