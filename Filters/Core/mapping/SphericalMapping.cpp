@@ -2009,7 +2009,7 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
     };
     // The fold-free map of a mesh (Bijective, and the mesh start below), with the
     // weights of the Dense fits.
-    auto bijectiveMap = [&](int rounds, double from, double to) {
+    auto bijectiveProblem = [&] {
       BijectiveProblem problem;
       problem.N = N;
       problem.n = n;
@@ -2022,19 +2022,25 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       problem.FaceOffsets = faces->Offsets;
       problem.FaceIndices = faces->Indices;
       problem.FaceCount = faces->FaceCount;
+      return problem;
+    };
+    // Puts the map into x; returns its statistics.
+    auto bijectiveMap = [&](const BijectiveProblem& problem, int rounds, double from, double to) {
       BijectiveOptions bo;
       bo.Rounds = rounds;
       bo.PartnerCount = std::min(bo.PartnerCount, o.PartnerCount); // 0 switches partners off, as for step 6
       bo.Seed = o.Seed * 0x100000001b3ull;
       BijectiveResult mapped = bijectiveSphericalMap(problem, bo, report(from, to));
-      x.swap(mapped.X);
-      return std::make_pair(problem, mapped);
+      x = std::move(mapped.X);
+      mapped.X.clear();
+      return mapped;
     };
     if (o.Bijective)
     {
       // Replaces steps 3-6, whose folded optimum it cannot start from (the stress would
       // have to unfold ears and limbs through their rims); FoldRepair has nothing to do.
-      const auto [problem, mapped] = bijectiveMap(o.BijectiveRounds, 0.62, 0.99);
+      const BijectiveProblem problem = bijectiveProblem();
+      const BijectiveResult mapped = bijectiveMap(problem, o.BijectiveRounds, 0.62, 0.99);
       result.Bijective = true;
       result.InvertedTriangles = countInvertedTriangles(problem, x);
       result.ValidationError = refine.validationError();
@@ -2057,13 +2063,13 @@ SphericalMappingResult sphericalMapping(const SurfelView& surfels, const Spheric
       {
         // The mesh start (see the top): a few rounds of the fold-free map, then step 3;
         // steps 4-6 only when that alone is already below the first result's S_D (a
-        // better basin), and kept when they end lower still.
+        // better basin), and kept when they end lower still, V not higher.
         const std::vector<SpherePoint> first = x;
         const double firstStress = refine.stress();
         const SphericalMappingResult firstResult = result;
         try
         {
-          bijectiveMap(o.MeshStartRounds, 0.85, 0.9);
+          bijectiveMap(bijectiveProblem(), o.MeshStartRounds, 0.85, 0.9);
           step3();
           if (refine.stress() < firstStress)
           {
