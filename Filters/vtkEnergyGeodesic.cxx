@@ -222,7 +222,8 @@ int vtkEnergyGeodesic::RequestData(
     // averaging (PCA-plane normals), 1.05-1.08 times now; the surfels' and HP's paths
     // 1.2 and 1.3 times).
     constexpr double SuspectRatio = 1.5;
-    std::size_t suspect = 0;
+    std::size_t suspect = 0, left = 0;
+    vtkIdType leftStart = 0, leftEnd = 0;
     double worstRatio = 0;
     vtkIdType worstStart = 0, worstEnd = 0;
     for (std::size_t k = 0; k < pairs.size(); ++k)
@@ -252,6 +253,11 @@ int vtkEnergyGeodesic::RequestData(
       iterations->InsertNextValue(result.Iterations);
       converged->InsertNextValue(result.Converged ? 1 : 0);
       leftSurface->InsertNextValue(result.LeftSurface ? 1 : 0);
+      if (result.LeftSurface && left++ == 0)
+      {
+        leftStart = start;
+        leftEnd = end;
+      }
       startIds->InsertNextValue(start);
       endIds->InsertNextValue(end);
       this->UpdateProgress(setupShare + (1.0 - setupShare) * double(k + 1) / double(pairs.size()));
@@ -265,6 +271,14 @@ int vtkEnergyGeodesic::RequestData(
                       << " times as long as their eSIG initial path (the worst " << worst << " times, between "
                       << worstStart << " and " << worstEnd << "): the surface model led the minimisation away "
                       << "from the surfels. Compare with another SurfaceModel or Method.");
+    }
+    if (left > 0)
+    {
+      vtkWarningMacro(<< left << " of " << pairs.size() << " paths (the first between " << leftStart << " and "
+                      << leftEnd << ") left the surface when minimised, across a gap between two sheets or "
+                      << "through a thin part, and were minimised again in pieces between the vertices of "
+                      << "their eSIG path (cell array LeftSurface): those are longer than the geodesic by up to "
+                      << "the eSIG path's own error. Denser surfels across the thin part help.");
     }
     geodesics.fill(output);
     output->GetFieldData()->AddArray(initialLength);

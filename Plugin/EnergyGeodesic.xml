@@ -14,10 +14,12 @@
         instead. The first output holds one polyline per pair with the field arrays
         Length and InitialLength (one tuple per pair, in order) and the cell arrays
         Length, InitialLength, Iterations, Converged, LeftSurface, StartId and EndId
-        (LeftSurface is 1 where the minimised path crossed a gap between two sheets whose
-        disks overlap and was minimised again in pieces between eSIG path vertices; Surfels model
-        only; paths more than 1.5 times as long as their eSIG path are warned of); the second output holds the eSIG initial paths with Length, so both can be
-        shown together.
+        (LeftSurface is 1, with a warning, where the minimised path left the surface and was
+        minimised again in pieces between eSIG path vertices: across a gap between two
+        sheets whose disks overlap, Surfels model, or through a part thinner than the
+        surface model resolves, where it came out under half its eSIG path, either model;
+        paths more than 1.5 times as long as their eSIG path are warned of); the second
+        output holds the eSIG initial paths with Length, so both can be shown together.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

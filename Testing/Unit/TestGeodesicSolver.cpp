@@ -11,6 +11,7 @@
 #include "geodesics/PathEnergy.h"
 #include "geodesics/SurfelDenoising.h"
 #include "surfaces/AnalyticSurfaces.h"
+#include "surfelize/Surfelizer.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -655,6 +656,57 @@ TEST(GeodesicSolver, PathThatLeavesTheSurfaceAcrossASlitGoesDownIt)
   {
     // never in the open space of the slit: on a wall (x = 0 or 0.5) or near the floor
     EXPECT_FALSE(v.x() > 0.05 && v.x() < 0.45 && v.z() > -4.5) << v.transpose();
+  }
+}
+
+TEST(GeodesicSolver, PathThroughAThinPlateIsCaught)
+{
+  // A closed 1 x 1 x t box surfelized to 20,000 surfels (median radius 0.01), from the
+  // top surfel nearest (0.3, 0.5) to the bottom one under it. The eSIG goes round the
+  // rim at x = 0 (exact 0.6 + t); the minimised paths went straight through, within a
+  // disk radius of both sides' disks (Surfels, t = 0.01: 0.017) or of the MLS surface
+  // (t = 0.02: 0.037).
+  for (const auto& [thickness, model] : { std::pair{ 0.01, SurfaceModel::Surfels }, std::pair{ 0.02, SurfaceModel::MLS } })
+  {
+    SurfelSet box;
+    for (int i = 0; i < 8; ++i)
+    {
+      box.points.insert(box.points.end(), { float(i & 1), float((i >> 1) & 1), i & 4 ? float(thickness) : 0.f });
+    }
+    const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 },
+      { 1, 3, 7, 5 } };
+    box.faceOffsets.push_back(0);
+    for (const auto& q : quads)
+    {
+      box.faceIndices.insert(box.faceIndices.end(), { q[0], q[1], q[2], q[3] });
+      box.faceOffsets.push_back(static_cast<std::int64_t>(box.faceIndices.size()));
+    }
+    SurfelizeOptions surfelizing;
+    surfelizing.UseTargetCount = true;
+    surfelizing.TargetCount = 20000;
+    const SurfelSet s = surfelize(meshView(box), surfelizing).surfels;
+    const auto nearest = [&](float z) {
+      std::uint32_t best = 0;
+      double bestD = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < s.size(); ++i)
+      {
+        const Vec3 p = pointOf(s, i);
+        const double d = (p - Vec3(0.3, 0.5, z)).norm();
+        if (p.z() == z && d < bestD)
+        {
+          bestD = d;
+          best = std::uint32_t(i);
+        }
+      }
+      return best;
+    };
+    GeodesicOptions o;
+    o.Surface = model;
+    GeodesicSolver solver(s.view(), o);
+    const GeodesicResult r = solver.solve(nearest(float(thickness)), nearest(0.f));
+    EXPECT_TRUE(r.LeftSurface) << thickness;
+    EXPECT_GT(r.Length, 0.9 * (0.6 + thickness)) << thickness;
+    EXPECT_LE(r.Length, r.InitialLength) << thickness;
   }
 }
 

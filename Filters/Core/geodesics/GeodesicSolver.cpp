@@ -323,6 +323,23 @@ bool leavesSurface(const std::vector<Vec3>& path, const DiskDistance& disks, dou
   }
   return false;
 }
+
+// Whether a minimised path of `length` from a graph path of graphLength cut through the
+// solid: the eSIG keeps the two sides of a plate apart, but the distance terms do not
+// (both sides' disks, or the MLS surface, lie close to a path straight through it).
+// The graph path lies on the surface and is longer than the geodesic by the graph's
+// zigzag only: Dijkstra's RMS error is 2.5-3.6 % on the noisy rows of Table 2.6
+// (BenchEnergyGeodesics --energy-only --only noise) and 1-2 % on CGAL's meshes, so a
+// geodesic under half the graph path has cut through.
+// Measured (closed 1 x 1 x t boxes, 20,000 surfels, a top surfel to the one below it,
+// exact 0.61-0.65): Surfels t = 0.01 gave 0.017, MLS t = 0.02 0.037; a wedge of 4.6
+// degrees 0.42 from a graph path of 1.0 (exact 0.61).
+constexpr double CutRatio = 0.5;
+
+bool cutShort(double length, double graphLength)
+{
+  return length < CutRatio * graphLength;
+}
 } // namespace
 
 struct GeodesicSolver::Impl
@@ -356,6 +373,12 @@ struct GeodesicSolver::Impl
   // on the surface.
   Minimised minimiseHalves(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
   Minimised minimisePiece(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
+  // Whether a path minimised from a graph path of graphLength left the surface: across a
+  // gap (leavesSurface, Surfels model) or, either model, through the solid (cutShort).
+  bool left(const std::vector<Vec3>& minimised, double graphLength) const
+  {
+    return cutShort(polylineLength(minimised), graphLength) || (Disks && leavesSurface(minimised, *Disks, MeanRadius));
+  }
 };
 
 GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<Vec3> path, double graphLength) const
@@ -446,8 +469,9 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimisePiece(
     edge.Converged = true;
     return edge;
   }
-  Minimised whole = minimiseFrom(piece, polylineLength(piece));
-  if (!leavesSurface(whole.Path, *Disks, MeanRadius))
+  const double pieceLength = polylineLength(piece);
+  Minimised whole = minimiseFrom(piece, pieceLength);
+  if (!left(whole.Path, pieceLength))
   {
     return whole;
   }
@@ -649,12 +673,12 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
   }
 
   Impl::Minimised minimised = P->minimiseFrom(path, result.InitialLength);
-  // A path that left the surface across a gap is minimised again in pieces between
-  // graph-path vertices (see minimiseHalves), or is the graph path itself where that is
-  // shorter: both stay on the surface, and the geodesic is the shorter. Not an earlier
-  // stage: on the paths that left (camel, bull, surfelized) the first minimisation
-  // already had.
-  if (P->Disks && leavesSurface(minimised.Path, *P->Disks, P->MeanRadius))
+  // A path that left the surface (across a gap, or through the solid) is minimised again
+  // in pieces between graph-path vertices (see minimiseHalves), or is the graph path
+  // itself where that is shorter: both stay on the surface, and the geodesic is the
+  // shorter. Not an earlier stage: on the paths that left (camel, bull, surfelized) the
+  // first minimisation already had.
+  if (P->left(minimised.Path, result.InitialLength))
   {
     result.LeftSurface = true;
     const int iterations = minimised.Iterations;

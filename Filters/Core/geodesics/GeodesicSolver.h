@@ -6,8 +6,9 @@
 // (m_i the segment midpoints, d the distance to the surface model: the nearest surfel
 // disk, or the MLS surface), by Polak-Ribiere conjugate gradients with a Brent line
 // search. Control points are added at midpoints where the path turns sharply or a
-// midpoint lies far from the surface. On the Surfels model a minimised path that left
-// the surface across a gap (GeodesicResult::LeftSurface) is minimised again in pieces
+// midpoint lies far from the surface. A minimised path that left the surface
+// (GeodesicResult::LeftSurface: across a gap between sheets, Surfels model, or through
+// a thin part, under half its eSIG path, either model) is minimised again in pieces
 // between graph-path vertices. The Hofer-Pottmann method on the MLS surface is the
 // baseline, from the same initial path.
 #include "common/SurfelSet.h"
@@ -86,9 +87,10 @@ struct GeodesicResult
   double InitialLength = 0;
   int Iterations = 0;
   bool Converged = false;
-  // Surfels model: the minimised path left the surface across a gap between two sheets
-  // (see leavesSurface in GeodesicSolver.cpp), so Path was minimised in pieces between
-  // graph-path vertices (or is the graph path, where that is shorter).
+  // The minimised path left the surface: across a gap between two sheets (Surfels
+  // model; leavesSurface in GeodesicSolver.cpp) or through a thin part (under half the
+  // graph path; cutShort there), so Path was minimised in pieces between graph-path
+  // vertices (or is the graph path, where that is shorter).
   bool LeftSurface = false;
 };
 
