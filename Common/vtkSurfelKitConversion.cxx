@@ -167,6 +167,37 @@ void vtkSurfelKitConversion::ToSurfelSet(vtkPolyData* input, surfelkit::SurfelSe
   }
 }
 
+std::vector<std::uint32_t> vtkSurfelKitConversion::LineEdges(vtkPolyData* input)
+{
+  std::vector<std::uint32_t> ends;
+  vtkCellArray* lines = input->GetLines();
+  if (!lines || lines->GetNumberOfCells() == 0)
+  {
+    return ends;
+  }
+  ends.reserve(2 * lines->GetNumberOfCells());
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (lines->InitTraversal(); lines->GetNextCell(npts, pts);)
+  {
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      if (pts[k] < 0 || pts[k] >= n)
+      {
+        throw surfelkit::Error("a line cell refers to point " + std::to_string(pts[k]) + " of " + std::to_string(n) +
+          " points.");
+      }
+    }
+    for (vtkIdType k = 0; k + 1 < npts; ++k)
+    {
+      ends.push_back(static_cast<std::uint32_t>(pts[k]));
+      ends.push_back(static_cast<std::uint32_t>(pts[k + 1]));
+    }
+  }
+  return ends;
+}
+
 void vtkSurfelKitConversion::CollectFaces(
   vtkPolyData* input, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& indices)
 {

@@ -17,6 +17,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <cstdint>
 #include <exception>
 #include <initializer_list>
 #include <string>
@@ -52,6 +53,11 @@ public:
   /// followed by its triangle strips cut into triangles; both empty when it has none.
   static void CollectFaces(
     vtkPolyData* input, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& indices);
+
+  /// The undirected edges (pairs of point ids, end to end) of a polydata's line cells,
+  /// e.g. the eSIG a Surfel Graph outputs; empty when it has none. Throws
+  /// surfelkit::Error for a line cell that refers to a point out of range.
+  static std::vector<std::uint32_t> LineEdges(vtkPolyData* input);
 
   /// Fills a Core set from a polydata (points, normals, radii, colours, the faces of
   /// CollectFaces, and field arrays of one value as field values).

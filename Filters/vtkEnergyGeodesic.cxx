@@ -187,8 +187,10 @@ int vtkEnergyGeodesic::RequestData(
     }
 
     // The eSIG, kd-tree and MLS surface depend only on the input and the options,
-    // which are fixed during this update: build them once for all pairs.
-    surfelkit::GeodesicSolver solver(surfels.View, options);
+    // which are fixed during this update: build them once for all pairs. A Surfel Graph
+    // upstream gives the eSIG (its line cells), as to Graph Geodesics.
+    const std::vector<std::uint32_t> graphEdges = vtkSurfelKitConversion::LineEdges(input);
+    surfelkit::GeodesicSolver solver(surfels.View, options, &graphEdges);
     const std::string stiff = surfelkit::stiffPenaltyWarning(options);
     if (!stiff.empty())
     {

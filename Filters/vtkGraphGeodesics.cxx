@@ -81,30 +81,9 @@ int vtkGraphGeodesics::RequestData(
       this->Graph.reset();
       vtkSurfelKitConversion::BorrowedSurfels surfels;
       vtkSurfelKitConversion::Borrow(input, surfels);
-      vtkCellArray* lines = input->GetLines();
-      if (lines && lines->GetNumberOfCells() > 0)
+      const std::vector<std::uint32_t> ends = vtkSurfelKitConversion::LineEdges(input);
+      if (!ends.empty())
       {
-        std::vector<std::uint32_t> ends;
-        ends.reserve(2 * lines->GetNumberOfCells());
-        vtkIdType npts;
-        const vtkIdType* pts;
-        const vtkIdType n = input->GetNumberOfPoints();
-        for (lines->InitTraversal(); lines->GetNextCell(npts, pts);)
-        {
-          for (vtkIdType k = 0; k < npts; ++k)
-          {
-            if (pts[k] < 0 || pts[k] >= n)
-            {
-              throw surfelkit::Error("a line cell refers to point " + std::to_string(pts[k]) + " of " +
-                std::to_string(n) + " points.");
-            }
-          }
-          for (vtkIdType k = 0; k + 1 < npts; ++k)
-          {
-            ends.push_back(static_cast<std::uint32_t>(pts[k]));
-            ends.push_back(static_cast<std::uint32_t>(pts[k + 1]));
-          }
-        }
         this->Graph = std::make_unique<surfelkit::SurfelGraph>(surfelkit::SurfelGraph::fromEdges(surfels.View, ends));
       }
       else

@@ -29,7 +29,10 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <Documentation>A surfel set: points with Normals and Radius point arrays.</Documentation>
+        <Documentation>A surfel set: points with Normals and Radius point arrays. The
+        output of a Surfel Graph works too: its edges (line cells) are then the eSIG the
+        initial paths run on, as in Graph Geodesics; otherwise the filter builds the eSIG
+        with Surfel Graph's defaults.</Documentation>
       </InputProperty>
       <OutputPort name="Geodesic" index="0" />
       <OutputPort name="Initial Path" index="1" />

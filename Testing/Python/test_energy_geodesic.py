@@ -117,6 +117,16 @@ batch.IdPairs = []
 assert skt.fetch(batch, 0).GetNumberOfLines() == 1
 assert abs(field(skt.fetch(batch, 0), "Length") - exact(5, 6)) < 0.005 * exact(5, 6)
 
+# A Surfel Graph upstream gives the eSIG, as to Graph Geodesics: on a graph that keeps
+# only neighbours within 6 degrees (1.69 against 1.59) the initial path is that graph's
+# shortest path, not the default graph's.
+sparse = SurfelGraph(Input=sphere, MaxNormalAngle=6.0, JoinSharpCreases=0)
+on_sparse = field(skt.fetch(EnergyGeodesic(Input=sparse, StartId=start, EndId=end), 0), "InitialLength")
+graph_path = field(skt.fetch(GraphGeodesics(Input=sparse, SourceIds=[start], TargetId=end), 1), "Length")
+default_path = field(skt.fetch(EnergyGeodesic(Input=sphere, StartId=start, EndId=end), 0), "InitialLength")
+assert abs(on_sparse - graph_path) < 1e-6 * graph_path, (on_sparse, graph_path)
+assert abs(on_sparse - default_path) > 1e-4 * default_path, (on_sparse, default_path)
+
 # Identical start and end: the path is that one surfel, of length 0.
 same = skt.fetch(EnergyGeodesic(Input=sphere, StartId=7, EndId=7), 0)
 assert field(same, "Length") == 0.0 and field(same, "InitialLength") == 0.0

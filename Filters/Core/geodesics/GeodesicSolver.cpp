@@ -480,7 +480,8 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimisePiece(
   return halves;
 }
 
-GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options)
+GeodesicSolver::GeodesicSolver(
+  const SurfelView& surfels, const GeodesicOptions& options, const std::vector<std::uint32_t>* graphEdges)
   : P(std::make_unique<Impl>())
 {
   requirePoints(surfels, Who);
@@ -519,7 +520,7 @@ GeodesicSolver::GeodesicSolver(const SurfelView& surfels, const GeodesicOptions&
     o.PenaltyGrowth);
   P->Surfels = surfels;
   P->Options = options;
-  P->Graph = SurfelGraph::build(surfels);
+  P->Graph = graphEdges && !graphEdges->empty() ? SurfelGraph::fromEdges(surfels, *graphEdges) : SurfelGraph::build(surfels);
   P->Search = std::make_unique<PointToPointSearch>(P->Graph);
   P->MeanRadius = meanRadius(surfels);
   // Both surface models of the energy average noise they measure (the Hofer-Pottmann

@@ -107,8 +107,11 @@ class GeodesicSolver
 {
 public:
   // Builds what the options need (eSIG, kd-tree of the disks, MLS surface) once; the
-  // surfel arrays must outlive the solver. Throws surfelkit::Error on bad input.
-  GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options = {});
+  // surfel arrays must outlive the solver. graphEdges, when given and not empty, are
+  // the eSIG's edges (pairs of input ids, e.g. a Surfel Graph built with other options)
+  // instead of the default one. Throws surfelkit::Error on bad input.
+  GeodesicSolver(const SurfelView& surfels, const GeodesicOptions& options = {},
+    const std::vector<std::uint32_t>* graphEdges = nullptr);
   ~GeodesicSolver();
 
   // The geodesic between two surfels (input ids). Throws surfelkit::Error on ids out of
