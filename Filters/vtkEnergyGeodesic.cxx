@@ -201,6 +201,12 @@ int vtkEnergyGeodesic::RequestData(
     {
       vtkWarningMacro(<< orientation);
     }
+    const std::string small = surfelkit::smallRadiusWarning(solver.graph());
+    if (!small.empty() && options.Surface == surfelkit::SurfaceModel::Surfels &&
+      options.Method == surfelkit::GeodesicMethod::Energy)
+    {
+      vtkWarningMacro(<< small);
+    }
     const double setupShare = 0.1;
     this->UpdateProgress(setupShare);
 

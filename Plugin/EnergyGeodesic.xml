@@ -79,7 +79,7 @@
       <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="500"
         panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" />
-        <Documentation>Cap on the conjugate-gradient iterations (Hofer-Pottmann: sweeps); the cell array Converged tells whether the tolerance was reached first.</Documentation>
+        <Documentation>Cap on the conjugate-gradient iterations of each minimisation (Hofer-Pottmann: on its sweeps). A path is minimised once, then again in each multi-resolution and penalty round (and per piece where it left the surface), so the cell array Iterations, their sum, can exceed it; the cell array Converged tells whether the last minimisation reached the tolerance first.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="CurvatureThreshold" command="SetCurvatureThreshold" number_of_elements="1"
         default_values="0.5" panel_visibility="advanced">

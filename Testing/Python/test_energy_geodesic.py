@@ -149,6 +149,15 @@ assert "Alpha and Beta must be finite non-negative numbers" in text, text
 text = skt.messages(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3, Alpha=5000).UpdatePipeline())
 assert "weights over 1000 hold the path" in text and "PenaltyRounds" in text, text
 assert "hold the path" not in skt.messages(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3).UpdatePipeline())
+# Disks too small to cover the surface (radii scaled apart from the points) are warned of.
+def scaled_radii(factor):
+    return Calculator(Input=sphere, ResultArrayName="Radius", Function="Radius*%g" % factor)
+
+
+assert "radii are small" in skt.messages(
+    lambda: EnergyGeodesic(Input=scaled_radii(0.3), StartId=start, EndId=end).UpdatePipeline())
+assert "radii are small" not in skt.messages(
+    lambda: EnergyGeodesic(Input=scaled_radii(0.7), StartId=start, EndId=end).UpdatePipeline())
 text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3, SurfaceModel=1,
                                                MlsBandwidth=0).UpdatePipeline())
 assert "bandwidth factor must be positive" in text, text

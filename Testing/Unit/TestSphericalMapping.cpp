@@ -440,13 +440,14 @@ TEST(SphericalMapping, RefusesOpenSurfaces)
   SurfelSet six = makePlane(3, 2);
   text = refusal(six, 4);
   EXPECT_NE(text.find("lie in one plane (or on a line)"), std::string::npos) << text;
-  // Far from the origin and tilted, float rounding lifts it off its plane: still flat.
+  // Far from the origin (5e3, within requirePoints' 1e4 diagonals) and tilted, float
+  // rounding lifts it off its plane: still flat.
   for (std::size_t i = 0; i < six.size(); ++i)
   {
     float* p = &six.points[3 * i];
     const float x = p[0], z = p[2];
-    p[0] = 1e4f + 0.6f * x - 0.8f * z;
-    p[2] = 1e4f + 0.8f * x + 0.6f * z;
+    p[0] = 5e3f + 0.6f * x - 0.8f * z;
+    p[2] = 5e3f + 0.8f * x + 0.6f * z;
   }
   text = refusal(six, 4);
   EXPECT_NE(text.find("lie in one plane (or on a line)"), std::string::npos) << text;

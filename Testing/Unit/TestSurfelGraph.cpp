@@ -707,6 +707,19 @@ TEST(SurfelGraph, BadInputIsRefusedWithAClearMessage)
   bad = s;
   std::copy_n(&bad.points[9], 3, &bad.points[12]); // point 4 := point 3
   EXPECT_NE(message(bad).find("points 3 and 4 are duplicates"), std::string::npos);
+  // Far from the origin for its size, single precision would round it out of shape.
+  bad = s;
+  for (std::size_t i = 0; i < bad.size(); ++i)
+  {
+    bad.points[3 * i + 1] = 6e4f; // 1.2e4 diagonals away
+  }
+  EXPECT_NE(message(bad).find("lie 1.2e+04 times their bounding-box diagonal from the origin"), std::string::npos)
+    << message(bad);
+  for (std::size_t i = 0; i < bad.size(); ++i)
+  {
+    bad.points[3 * i + 1] = 4e4f;
+  }
+  EXPECT_EQ(message(bad), "no error");
   SurfelGraphOptions big;
   big.NeighborCount = 6;
   EXPECT_NE(message(s, big).find("too few for a surfel graph: it needs at least"), std::string::npos);

@@ -10,8 +10,14 @@ namespace surfelkit
 {
 namespace
 {
-// Bounding-box diagonal of the points (NaN when a coordinate is not finite).
-double boundingDiagonal(const SurfelView& s)
+// The points' bounding box (NaN when a coordinate is not finite): its diagonal, and how
+// far its centre lies from the origin.
+struct Bounds
+{
+  double diagonal, centreDistance;
+};
+
+Bounds bounds(const SurfelView& s)
 {
   double low[3] = { s.points[0], s.points[1], s.points[2] }, high[3] = { low[0], low[1], low[2] };
   for (std::size_t i = 0; i < 3 * s.count; ++i)
@@ -19,9 +25,21 @@ double boundingDiagonal(const SurfelView& s)
     low[i % 3] = std::min(low[i % 3], double(s.points[i]));
     high[i % 3] = std::max(high[i % 3], double(s.points[i]));
   }
-  return std::sqrt((high[0] - low[0]) * (high[0] - low[0]) + (high[1] - low[1]) * (high[1] - low[1]) +
-    (high[2] - low[2]) * (high[2] - low[2]));
+  double d2 = 0, c2 = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    d2 += (high[k] - low[k]) * (high[k] - low[k]);
+    c2 += 0.25 * (high[k] + low[k]) * (high[k] + low[k]);
+  }
+  return { std::sqrt(d2), std::sqrt(c2) };
 }
+
+// Surfels are stored in single precision, which rounds a coordinate by up to 6e-8 of its
+// size: a model lying far from the origin for its size loses its shape (measured, the
+// unit sphere moved by 1e5: geodesics 0.25 % short and the eSIG changed; by 1e6: points
+// 0.067 apart read as duplicates; bunny00 moved by 1e4 and surfelized: surfels rounded
+// onto one another). Within 1e4 diagonals the rounding stays under 6e-4 of the diagonal.
+constexpr double MaxCentreDistance = 1e4;
 } // namespace
 
 void requirePoints(const SurfelView& s, const std::string& who, const std::string& hint)
@@ -38,13 +56,38 @@ void requirePoints(const SurfelView& s, const std::string& who, const std::strin
         (hint.empty() ? std::string(".") : "; " + hint + "."));
     }
   }
-  const double diagonal = boundingDiagonal(s);
+  const auto [diagonal, centreDistance] = bounds(s);
   if (diagonal > 1e18 || (diagonal > 0.0 && diagonal < 1e-15))
   {
     throw Error(who + ": the points span a bounding-box diagonal of " + shortNumber(diagonal) +
       ", outside 1e-15 .. 1e18, where squared distances in single precision overflow or underflow; " +
       (hint.empty() ? std::string("rescale the input (a Transform filter)") : hint) + ".");
   }
+  if (diagonal > 0.0 && centreDistance > MaxCentreDistance * diagonal)
+  {
+    throw Error(who + ": the points lie " + shortNumber(centreDistance / diagonal) +
+      " times their bounding-box diagonal from the origin, where single precision (the surfels' storage) rounds "
+      "their coordinates by up to " + shortNumber(6e-8 * centreDistance / diagonal) + " of the diagonal, and "
+      "geodesics and graphs lose the model's shape; move it towards the origin first (e.g. a Transform filter "
+      "translating by minus its centre, " + shortNumber(centreDistance) + " away).");
+  }
+}
+
+std::string roundingNote(const SurfelView& s)
+{
+  if (s.count < 2 || !s.points)
+  {
+    return {};
+  }
+  const auto [diagonal, centreDistance] = bounds(s);
+  if (!(centreDistance > 100.0 * diagonal))
+  {
+    return {};
+  }
+  return " The points lie " + shortNumber(centreDistance / diagonal) + " times their bounding-box diagonal from the " +
+    "origin, where single precision (the surfels' storage) rounds coordinates by up to " +
+    shortNumber(6e-8 * centreDistance / diagonal) + " of the diagonal: points apart in the input can become one. " +
+    "Moving the model towards the origin (a Transform filter) keeps them apart.";
 }
 
 void requireNormals(const SurfelView& s, const std::string& who, const std::string& hint)
@@ -83,7 +126,7 @@ void requireRadii(const SurfelView& s, const std::string& who, const std::string
   // the eSIG's edges). Not any wider than the set: the centres of a few large disks span
   // less than the surface (the surfelizer turns a unit square into 2 disks of radius
   // 0.90 with centres 0.5 apart).
-  const double diagonal = s.points && s.count > 1 ? boundingDiagonal(s) : 0.0;
+  const double diagonal = s.points && s.count > 1 ? bounds(s).diagonal : 0.0;
   const float* widest = std::max_element(s.radii, s.radii + s.count);
   if (diagonal > 0.0 && *widest > 100.0 * diagonal)
   {

@@ -45,7 +45,7 @@ struct GeodesicOptions
   SurfaceModel Surface = SurfaceModel::Surfels;
   GeodesicMethod Method = GeodesicMethod::Energy;
   double Tolerance = 1e-7;          // stop when the relative energy (HP: length) change is below
-  int MaxIterations = 500;          // conjugate-gradient iterations (HP: sweeps)
+  int MaxIterations = 500;          // conjugate-gradient iterations of each minimisation round (HP: sweeps)
   // Degrees. On the graph path: a sharper turn at a vertex adds the midpoints beside it.
   // In the multi-resolution rounds: a segment is split when its length times the path's
   // curvature (measured over two mean surfel radii) exceeds it.
@@ -85,7 +85,7 @@ struct GeodesicResult
   std::vector<Eigen::Vector3d> InitialPath; // the eSIG shortest path
   double Length = 0;
   double InitialLength = 0;
-  int Iterations = 0;
+  int Iterations = 0; // summed over every minimisation round (so can exceed MaxIterations)
   bool Converged = false;
   // The minimised path left the surface: across a gap between two sheets (Surfels
   // model; leavesSurface in GeodesicSolver.cpp) or through a thin part (under half the

@@ -79,12 +79,15 @@ void compressRows(std::size_t n, std::vector<std::vector<Candidate>>& lists, std
 // Surfel radii are about the point spacing: over libcgal-demo's meshes surfelized at
 // 2,000 to 20,000 surfels and at the default spacing, the median of radius over the k-th
 // neighbour distance (k = 4) is at most 11.3 (polygon_mesh at 2,000; bull 8.5), and on
-// the analytic surfaces and Estimate Surfels' output at most 1.7. Far above that the
+// the analytic surfaces and Estimate Surfels' output at most 1.7; and it is at least
+// 0.6 (disks at mesh vertices, perVertexSurfels: knot1 0.61, bunny00 0.73; the
+// surfelizer's lattice 0.71; the sphere source 1.01). Far above that the
 // spheres of influence take in whole stretches of the surface: chords through it come
 // out as graph edges, and the graph grows to O(N^2) (a level-6 sphere whose points a
 // ParaView Transform scaled by 1e-2, leaving Radius as it was: ratio 100, 117 million
 // edges in 51 s, and graph and energy paths alike cut through the sphere).
-void requireRadiiFitSpacing(std::vector<float> spread, std::size_t k)
+// Returns that median.
+float requireRadiiFitSpacing(std::vector<float> spread, std::size_t k)
 {
   constexpr float MaxMedianSpread = 50;
   auto middle = spread.begin() + spread.size() / 2;
@@ -99,6 +102,7 @@ void requireRadiiFitSpacing(std::vector<float> spread, std::size_t k)
       "without their Radius array do this (ParaView's Transform scales points and normals only): scale Radius by the " +
       "same factor, e.g. with a Calculator.");
   }
+  return *middle;
 }
 } // namespace
 
@@ -240,12 +244,15 @@ SurfelGraph SurfelGraph::build(
     {
       Index a = g.Order[duplicates[t][0]], b = g.Order[duplicates[t][1]];
       throw Error(std::string(Who) + ": points " + std::to_string(std::min(a, b)) + " and " +
-        std::to_string(std::max(a, b)) + " are duplicates (same coordinates); remove duplicate points first.");
+        std::to_string(std::max(a, b)) + " are duplicates (same coordinates); remove duplicate points first." +
+        roundingNote(s));
     }
   }
   if (opt.UseSurfelRadius)
   {
-    requireRadiiFitSpacing(std::move(spread), k);
+    // As if to the 4th neighbour, whatever NeighborCount: on a surface the k-th
+    // neighbour's distance grows as sqrt(k).
+    g.MedianRadiusSpread = requireRadiiFitSpacing(std::move(spread), k) * float(std::sqrt(double(k) / 4.0));
   }
   report(0.45);
 
@@ -449,6 +456,22 @@ SurfelGraph SurfelGraph::build(
   g.finish(std::move(offsets), std::move(targets), shortest, longest);
   report(1.0);
   return g;
+}
+
+std::string smallRadiusWarning(const SurfelGraph& graph)
+{
+  constexpr float MinMedianSpread = 0.4f;
+  const float spread = graph.medianRadiusSpread();
+  if (spread == 0 || spread >= MinMedianSpread)
+  {
+    return {};
+  }
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.2g", double(spread));
+  return std::string("The surfel radii are small for the point spacing: the median radius is ") + ratio +
+    " times the distance to a surfel's 4th nearest neighbour, where disks that cover the surface give 0.6 or more, "
+    "so the disks leave gaps between them, and paths on them (SurfaceModel Surfels) come out long. Radii in "
+    "other units than the points, or scaled apart from them, do this: 'Estimate Surfels' sets radii that cover.";
 }
 
 std::string normalOrientationWarning(const SurfelGraph& graph)

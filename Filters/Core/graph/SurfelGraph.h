@@ -76,6 +76,10 @@ public:
   // Both 0 for fromEdges(); the second also when UseNormals is off.
   std::size_t meetingPairs() const { return MeetingPairs; }
   std::size_t oppositeSideBySidePairs() const { return OppositeSideBySidePairs; }
+  // build() with UseSurfelRadius: the median over the surfels of radius / distance to the
+  // k-th nearest neighbour, times sqrt(k / 4) (as if to the 4th; about 1 where the disks
+  // cover the surface); else 0.
+  float medianRadiusSpread() const { return MedianRadiusSpread; }
 
   // Calls visit(i, j, length) once per undirected edge, i < j, in input ids.
   template <class Visit>
@@ -129,6 +133,7 @@ private:
   std::size_t ComponentCount = 0;
   std::size_t MeetingPairs = 0, OppositeSideBySidePairs = 0;
   float ShortestEdge = 0, LongestEdge = 0;
+  float MedianRadiusSpread = 0;
 };
 
 // What to tell the user when the graph's input looks inconsistently oriented: more than
@@ -142,4 +147,12 @@ private:
 // is warned of any such pair.) Such input splits the graph or makes its paths detour,
 // since the normal test drops the flipped pairs.
 std::string normalOrientationWarning(const SurfelGraph& graph);
+
+// What to tell the user when the surfel disks are too small to cover the surface they
+// sample: medianRadiusSpread under 0.4 (disks by the surfelizer, at mesh vertices, from
+// Estimate Surfels and on the sources read 0.6-11.3; see SurfelGraph.cpp), so that a
+// model made of the disks has gaps (the Surfels model of Energy Geodesic: measured on the
+// level-5 sphere with its radii scaled by 0.3, paths 3-7 % long, no other sign).
+// Otherwise, and for graphs not built with UseSurfelRadius, empty.
+std::string smallRadiusWarning(const SurfelGraph& graph);
 } // namespace surfelkit

@@ -423,7 +423,8 @@ SurfelSet estimateSurfels(const SurfelView& cloud, const EstimateSurfelsOptions&
   {
     throw Error(std::string(Who) + ": points " + std::to_string(firstDuplicate->first) + " and " +
       std::to_string(firstDuplicate->second) +
-      " are at the same position; remove duplicate points first (e.g. with 'Clean').");
+      " are at the same position; remove duplicate points first (e.g. with 'Clean', which keeps only points that "
+      "cells use: give bare points vertex cells with 'Convert To Point Cloud' first)." + roundingNote(cloud));
   }
   report(0.6);
   if (diagnostics)
