@@ -666,7 +666,8 @@ TEST(GeodesicSolver, PathThroughAThinPlateIsCaught)
   // rim at x = 0 (exact 0.6 + t); the minimised paths went straight through, within a
   // disk radius of both sides' disks (Surfels, t = 0.01: 0.017) or of the MLS surface
   // (t = 0.02: 0.037).
-  for (const auto& [thickness, model] : { std::pair{ 0.01, SurfaceModel::Surfels }, std::pair{ 0.02, SurfaceModel::MLS } })
+  for (const auto& [thickness, model] :
+    { std::pair{ 0.01, SurfaceModel::Surfels }, std::pair{ 0.02, SurfaceModel::MLS } })
   {
     SurfelSet box;
     for (int i = 0; i < 8; ++i)

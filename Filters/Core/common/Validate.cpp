@@ -37,8 +37,10 @@ Bounds bounds(const SurfelView& s)
 // Surfels are stored in single precision, which rounds a coordinate by up to 6e-8 of its
 // size: a model lying far from the origin for its size loses its shape (measured, the
 // unit sphere moved by 1e5: geodesics 0.25 % short and the eSIG changed; by 1e6: points
-// 0.067 apart read as duplicates; bunny00 moved by 1e4 and surfelized: surfels rounded
-// onto one another). Within 1e4 diagonals the rounding stays under 6e-4 of the diagonal.
+// 0.067 apart read as duplicates). Within 1e4 diagonals the rounding stays under 6e-4 of
+// the diagonal, which the unit sphere moved by 1e4 measured as 7e-5 on its geodesics;
+// dense sets can still round points together there (bunny00 moved by 1e4, 6e3
+// diagonals, surfelized to 100,000), which roundingNote then explains.
 constexpr double MaxCentreDistance = 1e4;
 } // namespace
 

@@ -520,7 +520,8 @@ GeodesicSolver::GeodesicSolver(
     o.PenaltyGrowth);
   P->Surfels = surfels;
   P->Options = options;
-  P->Graph = graphEdges && !graphEdges->empty() ? SurfelGraph::fromEdges(surfels, *graphEdges) : SurfelGraph::build(surfels);
+  P->Graph = graphEdges && !graphEdges->empty() ? SurfelGraph::fromEdges(surfels, *graphEdges)
+                                                : SurfelGraph::build(surfels);
   P->Search = std::make_unique<PointToPointSearch>(P->Graph);
   P->MeanRadius = meanRadius(surfels);
   // Both surface models of the energy average noise they measure (the Hofer-Pottmann
