@@ -10,6 +10,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -188,8 +189,15 @@ int vtkEnergyGeodesic::RequestData(
 
     // The eSIG, kd-tree and MLS surface depend only on the input and the options,
     // which are fixed during this update: build them once for all pairs. A Surfel Graph
-    // upstream gives the eSIG (its line cells), as to Graph Geodesics.
-    const std::vector<std::uint32_t> graphEdges = vtkSurfelKitConversion::LineEdges(input);
+    // upstream (its EdgeCount field matching its line cells) gives the eSIG; other
+    // polylines (scan lines, say) are no surfel graph, and paths on them would detour.
+    std::vector<std::uint32_t> graphEdges;
+    vtkDataArray* edgeCount = input->GetFieldData() ? input->GetFieldData()->GetArray("EdgeCount") : nullptr;
+    if (edgeCount && edgeCount->GetNumberOfTuples() == 1 && input->GetLines() &&
+      edgeCount->GetTuple1(0) == double(input->GetLines()->GetNumberOfCells()))
+    {
+      graphEdges = vtkSurfelKitConversion::LineEdges(input);
+    }
     surfelkit::GeodesicSolver solver(surfels.View, options, &graphEdges);
     const std::string stiff = surfelkit::stiffPenaltyWarning(options);
     if (!stiff.empty())
@@ -201,7 +209,7 @@ int vtkEnergyGeodesic::RequestData(
     {
       vtkWarningMacro(<< orientation);
     }
-    const std::string small = surfelkit::smallRadiusWarning(solver.graph());
+    const std::string small = surfelkit::smallRadiusWarning(solver.graph(), surfels.View);
     if (!small.empty() && options.Surface == surfelkit::SurfaceModel::Surfels &&
       options.Method == surfelkit::GeodesicMethod::Energy)
     {

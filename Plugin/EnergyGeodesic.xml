@@ -30,9 +30,10 @@
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
         <Documentation>A surfel set: points with Normals and Radius point arrays. The
-        output of a Surfel Graph works too: its edges (line cells) are then the eSIG the
-        initial paths run on, as in Graph Geodesics; otherwise the filter builds the eSIG
-        with Surfel Graph's defaults.</Documentation>
+        output of a Surfel Graph works too: its edges (line cells, with its EdgeCount
+        field) are then the eSIG the initial paths run on, as in Graph Geodesics;
+        otherwise (other line cells are ignored) the filter builds the eSIG with Surfel
+        Graph's defaults.</Documentation>
       </InputProperty>
       <OutputPort name="Geodesic" index="0" />
       <OutputPort name="Initial Path" index="1" />

@@ -126,6 +126,20 @@ graph_path = field(skt.fetch(GraphGeodesics(Input=sparse, SourceIds=[start], Tar
 default_path = field(skt.fetch(EnergyGeodesic(Input=sphere, StartId=start, EndId=end), 0), "InitialLength")
 assert abs(on_sparse - graph_path) < 1e-6 * graph_path, (on_sparse, graph_path)
 assert abs(on_sparse - default_path) > 1e-4 * default_path, (on_sparse, default_path)
+# Other line cells are no surfel graph: scan lines along the sphere's points are ignored.
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
+
+scanned = vtkPolyData()
+scanned.ShallowCopy(skt.fetch(sphere))
+scan = vtkCellArray()
+scan.InsertNextCell(n)
+for i in range(n):
+    scan.InsertCellPoint(i)
+scanned.SetLines(scan)
+with_lines = TrivialProducer()
+with_lines.GetClientSideObject().SetOutput(scanned)
+on_lines = field(skt.fetch(EnergyGeodesic(Input=with_lines, StartId=start, EndId=end), 0), "InitialLength")
+assert abs(on_lines - default_path) < 1e-9 * default_path, (on_lines, default_path)
 
 # Identical start and end: the path is that one surfel, of length 0.
 same = skt.fetch(EnergyGeodesic(Input=sphere, StartId=7, EndId=7), 0)
@@ -158,6 +172,9 @@ assert "radii are small" in skt.messages(
     lambda: EnergyGeodesic(Input=scaled_radii(0.3), StartId=start, EndId=end).UpdatePipeline())
 assert "radii are small" not in skt.messages(
     lambda: EnergyGeodesic(Input=scaled_radii(0.7), StartId=start, EndId=end).UpdatePipeline())
+# Through a Surfel Graph too, whose graph does not measure the radii itself.
+assert "radii are small" in skt.messages(
+    lambda: EnergyGeodesic(Input=SurfelGraph(Input=scaled_radii(0.3)), StartId=start, EndId=end).UpdatePipeline())
 text = skt.expect_error(lambda: EnergyGeodesic(Input=sphere, StartId=0, EndId=3, SurfaceModel=1,
                                                MlsBandwidth=0).UpdatePipeline())
 assert "bandwidth factor must be positive" in text, text

@@ -16,7 +16,9 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <random>
@@ -708,6 +710,40 @@ TEST(GeodesicSolver, PathThroughAThinPlateIsCaught)
     EXPECT_TRUE(r.LeftSurface) << thickness;
     EXPECT_GT(r.Length, 0.9 * (0.6 + thickness)) << thickness;
     EXPECT_LE(r.Length, r.InitialLength) << thickness;
+  }
+}
+
+TEST(GeodesicSolver, ShortPathsOnNoiseAreNotTakenForCuts)
+{
+  // On noise the eSIG often joins near neighbours through a third surfel, over twice
+  // as long as the geodesic: that is no cut through the solid (the rule for long paths
+  // made such pairs up to 3.7 times too long, with LeftSurface set).
+  SurfacePerturbation noise;
+  noise.NoiseLevel = 100;
+  noise.Seed = 3;
+  const SurfelSet s = makePlane(50, 50, 1.0, noise);
+  for (const SurfaceModel model : { SurfaceModel::Surfels, SurfaceModel::MLS })
+  {
+    GeodesicOptions o;
+    o.Surface = model;
+    GeodesicSolver solver(s.view(), o);
+    std::mt19937 rng(5);
+    double worst = 0;
+    for (int k = 0; k < 100; ++k)
+    {
+      const int ax = int(rng() % 50), ay = int(rng() % 50);
+      const int bx = std::clamp(ax + int(rng() % 5) - 2, 0, 49), by = std::clamp(ay + int(rng() % 5) - 2, 0, 49);
+      const std::uint32_t a = std::uint32_t(ay * 50 + ax), b = std::uint32_t(by * 50 + bx);
+      if (a == b)
+      {
+        continue;
+      }
+      const GeodesicResult r = solver.solve(a, b);
+      const double planar = std::hypot(s.points[3 * a] - s.points[3 * b], s.points[3 * a + 1] - s.points[3 * b + 1]);
+      EXPECT_FALSE(r.LeftSurface) << a << " " << b;
+      worst = std::max(worst, r.Length / planar - 1);
+    }
+    EXPECT_LT(worst, 0.1);
   }
 }
 

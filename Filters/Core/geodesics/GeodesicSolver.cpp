@@ -327,18 +327,21 @@ bool leavesSurface(const std::vector<Vec3>& path, const DiskDistance& disks, dou
 // Whether a minimised path of `length` from a graph path of graphLength cut through the
 // solid: the eSIG keeps the two sides of a plate apart, but the distance terms do not
 // (both sides' disks, or the MLS surface, lie close to a path straight through it).
-// The graph path lies on the surface and is longer than the geodesic by the graph's
-// zigzag only: Dijkstra's RMS error is 2.5-3.6 % on the noisy rows of Table 2.6
-// (BenchEnergyGeodesics --energy-only --only noise) and 1-2 % on CGAL's meshes, so a
-// geodesic under half the graph path has cut through.
+// Over many edges the graph path is longer than the geodesic by the graph's zigzag only:
+// Dijkstra's RMS error is 2.5-3.6 % on the noisy rows of Table 2.6 (pairs at least 10
+// mean radii apart; BenchEnergyGeodesics --energy-only --only noise) and 1-2 % on
+// CGAL's meshes, so a geodesic under half of it has cut through. Over a few edges it is
+// not: on noise the eSIG often joins near neighbours through a third surfel (a noisy
+// plane, 100 %: a 0.020 pair by a 0.049 path), so paths shorter than CutMinRadii mean
+// radii are not judged by length.
 // Measured (closed 1 x 1 x t boxes, 20,000 surfels, a top surfel to the one below it,
-// exact 0.61-0.65): Surfels t = 0.01 gave 0.017, MLS t = 0.02 0.037; a wedge of 4.6
-// degrees 0.42 from a graph path of 1.0 (exact 0.61).
-constexpr double CutRatio = 0.5;
+// exact 0.61-0.65, 60 mean radii): Surfels t = 0.01 gave 0.017, MLS t = 0.02 0.037; a
+// wedge of 4.6 degrees 0.42 from a graph path of 1.0 (exact 0.61).
+constexpr double CutRatio = 0.5, CutMinRadii = 10.0;
 
-bool cutShort(double length, double graphLength)
+bool cutShort(double length, double graphLength, double meanRadius)
 {
-  return length < CutRatio * graphLength;
+  return graphLength >= CutMinRadii * meanRadius && length < CutRatio * graphLength;
 }
 } // namespace
 
@@ -377,7 +380,8 @@ struct GeodesicSolver::Impl
   // gap (leavesSurface, Surfels model) or, either model, through the solid (cutShort).
   bool left(const std::vector<Vec3>& minimised, double graphLength) const
   {
-    return cutShort(polylineLength(minimised), graphLength) || (Disks && leavesSurface(minimised, *Disks, MeanRadius));
+    return cutShort(polylineLength(minimised), graphLength, MeanRadius) ||
+      (Disks && leavesSurface(minimised, *Disks, MeanRadius));
   }
 };
 
@@ -680,7 +684,7 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
   // itself where that is shorter: both stay on the surface, and the geodesic is the
   // shorter. Not an earlier stage: on the paths that left (camel, bull, surfelized) the
   // first minimisation already had.
-  if (P->left(minimised.Path, result.InitialLength))
+  if (P->left(minimised.Path, polylineLength(path)))
   {
     result.LeftSurface = true;
     const int iterations = minimised.Iterations;

@@ -458,10 +458,28 @@ SurfelGraph SurfelGraph::build(
   return g;
 }
 
-std::string smallRadiusWarning(const SurfelGraph& graph)
+std::string smallRadiusWarning(const SurfelGraph& graph, const SurfelView& surfels)
 {
   constexpr float MinMedianSpread = 0.4f;
-  const float spread = graph.medianRadiusSpread();
+  float spread = graph.medianRadiusSpread();
+  if (spread == 0 && surfels.radii && surfels.count > 4)
+  {
+    // build() measures it on its own k-NN pass; here the 4th neighbours are looked up.
+    const KdTree tree(surfels.points, surfels.count);
+    std::vector<float> ratio(surfels.count);
+    parallelChunks(surfels.count, [&](std::size_t begin, std::size_t end, unsigned) {
+      std::uint32_t ids[5];
+      float d2[5];
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        tree.knn(surfels.points + 3 * i, 5, ids, d2);
+        ratio[i] = d2[4] > 0 ? surfels.radii[i] / std::sqrt(d2[4]) : 0.f;
+      }
+    });
+    auto middle = ratio.begin() + ratio.size() / 2;
+    std::nth_element(ratio.begin(), middle, ratio.end());
+    spread = *middle;
+  }
   if (spread == 0 || spread >= MinMedianSpread)
   {
     return {};

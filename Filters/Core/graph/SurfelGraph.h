@@ -153,6 +153,7 @@ std::string normalOrientationWarning(const SurfelGraph& graph);
 // Estimate Surfels and on the sources read 0.6-11.3; see SurfelGraph.cpp), so that a
 // model made of the disks has gaps (the Surfels model of Energy Geodesic: measured on the
 // level-5 sphere with its radii scaled by 0.3, paths 3-7 % long, no other sign).
-// Otherwise, and for graphs not built with UseSurfelRadius, empty.
-std::string smallRadiusWarning(const SurfelGraph& graph);
+// Otherwise empty. A graph built without the radii (UseSurfelRadius off, fromEdges)
+// carries no such median: it is then measured from the surfels (a k-NN pass).
+std::string smallRadiusWarning(const SurfelGraph& graph, const SurfelView& surfels);
 } // namespace surfelkit
