@@ -17,7 +17,8 @@
         (LeftSurface is 1, with a warning, where the minimised path left the surface and was
         minimised again in pieces between eSIG path vertices: across a gap between two
         sheets whose disks overlap, Surfels model, or through a part thinner than the
-        surface model resolves, where it came out under half its eSIG path, either model;
+        surface model resolves, where a path of 10 mean radii or more came out under half
+        its eSIG path, either model;
         paths more than 1.5 times as long as their eSIG path are warned of); the second
         output holds the eSIG initial paths with Length, so both can be shown together.
       </Documentation>
