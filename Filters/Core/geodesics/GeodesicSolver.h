@@ -8,8 +8,8 @@
 // search. Control points are added at midpoints where the path turns sharply or a
 // midpoint lies far from the surface. A minimised path that left the surface
 // (GeodesicResult::LeftSurface: across a gap between sheets, Surfels model, or through
-// a thin part, a long path under half its eSIG path, either model) is minimised again in pieces
-// between graph-path vertices. The Hofer-Pottmann method on the MLS surface is the
+// a thin part, a long path under half its eSIG path, either model) is minimised again
+// in pieces between graph-path vertices. The Hofer-Pottmann method on the MLS surface is the
 // baseline, from the same initial path.
 #include "common/SurfelSet.h"
 #include "geodesics/MlsSurface.h"
