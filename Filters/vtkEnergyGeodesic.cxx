@@ -209,11 +209,13 @@ int vtkEnergyGeodesic::RequestData(
     {
       vtkWarningMacro(<< orientation);
     }
-    const std::string small = surfelkit::smallRadiusWarning(solver.graph(), surfels.View);
-    if (!small.empty() && options.Surface == surfelkit::SurfaceModel::Surfels &&
-      options.Method == surfelkit::GeodesicMethod::Energy)
+    if (options.Surface == surfelkit::SurfaceModel::Surfels && options.Method == surfelkit::GeodesicMethod::Energy)
     {
-      vtkWarningMacro(<< small);
+      const std::string small = surfelkit::smallRadiusWarning(solver.graph(), surfels.View);
+      if (!small.empty())
+      {
+        vtkWarningMacro(<< small);
+      }
     }
     const double setupShare = 0.1;
     this->UpdateProgress(setupShare);
