@@ -290,12 +290,6 @@ void MlsSurface::nearestSurfel(const Eigen::Vector3d& q, Eigen::Vector3d& centre
   normal = Eigen::Vector3d(n[0], n[1], n[2]).normalized();
 }
 
-struct MlsSurface::Candidate
-{
-  Eigen::Vector3d Offset; // p_i - centre
-  Eigen::Vector3d Normal;
-};
-
 // Out of project(), whose fitting loop is the hot one: inlined there, the gather made
 // paths on the noisy level-7 sphere 3 % slower.
 void MlsSurface::gather(const Eigen::Vector3d& centre, double gatherRadius, std::vector<Candidate>& candidates) const
@@ -357,7 +351,8 @@ void MlsSurface::gather(const Eigen::Vector3d& centre, double gatherRadius, std:
   }
 }
 
-bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, Eigen::Vector3d* normal) const
+bool MlsSurface::project(
+  const Eigen::Vector3d& q0, Eigen::Vector3d& projected, Eigen::Vector3d* normal, Neighbourhood* keep) const
 {
   // The candidates within 3 h + margin of a gather centre are collected once into a
   // thread_local buffer (it only grows, so a projection allocates nothing in steady
@@ -365,7 +360,8 @@ bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, 
   // centre: the steps after the first are tiny, so one kd-tree query serves all of them.
   // Each iteration still keeps exactly the surfels within 3 h of the current q.
   // Offsets are taken relative to q, in double, so the float storage costs no precision.
-  thread_local std::vector<Candidate> candidates;
+  thread_local std::vector<Candidate> own;
+  std::vector<Candidate>& candidates = keep ? keep->Candidates : own;
 
   const double h = Bandwidth;
   const double invH2 = 1.0 / (h * h);
@@ -376,17 +372,21 @@ bool MlsSurface::project(const Eigen::Vector3d& q0, Eigen::Vector3d& projected, 
   const int maxIterations = Options.MaxIterations > 0 ? Options.MaxIterations : 1;
 
   Eigen::Vector3d q = q0;
-  Eigen::Vector3d centre = q0;
-  bool gathered = false;
+  Eigen::Vector3d centre = keep ? keep->Centre : q0;
+  bool gathered = keep != nullptr; // a kept neighbourhood stands until q leaves it
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   bool supported = false;
   for (int iteration = 0; iteration < maxIterations; ++iteration)
   {
-    if (!gathered || (q - centre).squaredNorm() > margin * margin)
+    if (!gathered || !((q - centre).squaredNorm() <= margin * margin))
     {
       centre = q;
       gather(centre, gatherRadius, candidates);
       gathered = true;
+      if (keep)
+      {
+        keep->Centre = centre;
+      }
     }
     // Weighted moments of the neighbours in a frame centred at q.
     double weightSum = 0, squareSum = 0, crossSum = 0;

@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -49,6 +50,21 @@ using SurfelMover = std::function<bool(std::uint32_t i, Eigen::Vector3d& centre,
 class MlsSurface
 {
 public:
+  // A surfel near a projection, relative to its gather centre.
+  struct Candidate
+  {
+    Eigen::Vector3d Offset; // p_i - centre
+    Eigen::Vector3d Normal;
+  };
+  // The surfels gathered around Centre for one projection, which a caller may keep for
+  // the next projection of a nearby point (the energy's minimiser moves each path point
+  // by small steps): project() reuses them while they still hold every surfel it needs.
+  struct Neighbourhood
+  {
+    Eigen::Vector3d Centre = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    std::vector<Candidate> Candidates;
+  };
+
   // Needs points, normals and radii; throws surfelkit::Error otherwise. The surfel
   // arrays must outlive the surface.
   MlsSurface(const SurfelView& surfels, const MlsOptions& options = {});
@@ -67,7 +83,10 @@ public:
 
   // Projects q onto the surface; normal (optional) receives the unit surface normal
   // there. Returns false when no surfel lies within 3 h of q (q is left unchanged).
-  bool project(const Eigen::Vector3d& q, Eigen::Vector3d& projected, Eigen::Vector3d* normal = nullptr) const;
+  // keep, when given, holds the gathered surfels between calls (see Neighbourhood);
+  // the result is the same but for the order of the sums.
+  bool project(const Eigen::Vector3d& q, Eigen::Vector3d& projected, Eigen::Vector3d* normal = nullptr,
+    Neighbourhood* keep = nullptr) const;
 
   // The centre and unit normal of the surfel nearest to q (displaced: the placement of
   // the input surfel nearest to q among those the mover keeps; the input's nearest when
@@ -82,8 +101,7 @@ public:
   double bandwidth() const { return Bandwidth; }
 
 private:
-  struct Candidate; // a surfel near a projection, relative to its gather centre
-  struct Pending;   // displaced: cells taken for placing
+  struct Pending; // displaced: cells taken for placing
   // The surfels within gatherRadius of centre (displaced: as placed, placing them first).
   void gather(const Eigen::Vector3d& centre, double gatherRadius, std::vector<Candidate>& candidates) const;
   // Displaced surface: take a cell / the cells around q not placed yet; place what was

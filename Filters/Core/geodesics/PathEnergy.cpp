@@ -287,10 +287,10 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
   return cache.Count ? best : 0.0;
 }
 
-double MlsDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, CandidateCache&) const
+double MlsDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, CandidateCache& cache) const
 {
   Vec3 p, n;
-  if (!Mls.project(q, p, &n))
+  if (!Mls.project(q, p, &n, &cache.Mls))
   {
     Mls.nearestSurfel(q, p, n);
   }

@@ -49,6 +49,7 @@ struct CandidateCache
   std::array<std::uint32_t, Size> Ids;
   std::size_t Count = 0;
   std::uint32_t Nearest = 0; // DiskDistance: the id of the disk the last query found nearest
+  MlsSurface::Neighbourhood Mls; // MlsDistance: the surfels around the point, kept likewise
 };
 
 // Squared distance to a surface model, its gradient and the surface normal nearby.
