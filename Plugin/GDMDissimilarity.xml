@@ -6,7 +6,7 @@
         long_help="Compares two GDM descriptors (or ranks a shape against a descriptor database) by the minimum-weight perfect matching of their row histograms.">
         Thesis section 4.6.3. Every row histogram of one descriptor is compared with every
         row histogram of the other (Chi Square, eq. 4.24, or Scale Search, eq. 4.23: the L1
-        distance of mean-aligned piecewise-linear densities at the best of 100 scales); the
+        distance of mean-aligned piecewise-linear densities at the best of 100 scales and 1); the
         exact minimum-weight perfect bipartite matching (Hungarian method) pairs the rows and
         the dissimilarity is the sum of the matched distances. Input and Source are surfel
         sets or meshes (described here with ReferenceCount, BinCount and Seed) or descriptor
@@ -48,7 +48,7 @@
           <Entry value="0" text="Chi Square" />
           <Entry value="1" text="Scale Search" />
         </EnumerationDomain>
-        <Documentation>Chi Square: 1/2 sum (a_k - b_k)^2 / (a_k + b_k) over the non-empty bins (eq. 4.24, fast). Scale Search: each histogram as a piecewise-linear density rescaled to mean 1, L1 distance minimised over 100 scales in [2/3, 3/2] (eq. 4.23, about 100 times slower).</Documentation>
+        <Documentation>Chi Square: 1/2 sum (a_k - b_k)^2 / (a_k + b_k) over the non-empty bins (eq. 4.24, fast). Scale Search: each histogram as a piecewise-linear density rescaled to mean 1, L1 distance minimised over 100 scales in [2/3, 3/2] and s = 1 (eq. 4.23, about 100 times slower).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ReferenceCount" command="SetReferenceCount" number_of_elements="1" default_values="256">
         <IntRangeDomain name="range" min="2" max="100000" />

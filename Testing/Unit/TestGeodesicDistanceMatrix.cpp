@@ -218,6 +218,10 @@ TEST(GeodesicDistanceMatrix, InvariantToSimilarityAndResampling)
     EXPECT_LT(3 * self, matchGdmDescriptors(model, d, HistogramDistance::ScaleSearch).Dissimilarity)
       << bentShapeClassName(other);
   }
+  // A descriptor against itself: 0 for both distances (Scale Search tries s = 1 too; its
+  // 100 spaced scales alone gave 1.8 on blobby).
+  EXPECT_EQ(matchGdmDescriptors(model, model).Dissimilarity, 0.0);
+  EXPECT_EQ(matchGdmDescriptors(model, model, HistogramDistance::ScaleSearch).Dissimilarity, 0.0);
   // The cost matrix (float lanes) agrees with eq. 4.24 computed plainly.
   const std::vector<double> cost = histogramCostMatrix(model, same, HistogramDistance::ChiSquare);
   for (int i = 0; i < 128; i += 7)

@@ -13,7 +13,10 @@ namespace surfelkit
 {
 namespace
 {
-constexpr int ScaleCount = 100;
+// 100 equally spaced scales and s = 1 itself, which they miss (the nearest is 1.0034):
+// without it a shape's Scale Search dissimilarity to itself was not 0 (blobby: 1.77 at
+// the defaults, 12 % of its distance to an ellipsoid).
+constexpr int SpacedScales = 100, ScaleCount = SpacedScales + 1;
 constexpr double SmallestScale = 2.0 / 3.0, LargestScale = 1.5;
 constexpr double SampledRange = 3.0; // x in [0, 3] mean distances
 
@@ -151,10 +154,10 @@ std::vector<double> histogramCostMatrix(const GdmDescriptor& a, const GdmDescrip
     return cost;
   }
   const int samples = 2 * bins;
-  std::vector<double> scales(ScaleCount);
-  for (int k = 0; k < ScaleCount; ++k)
+  std::vector<double> scales(ScaleCount, 1.0);
+  for (int k = 0; k < SpacedScales; ++k)
   {
-    scales[k] = SmallestScale + (LargestScale - SmallestScale) * k / (ScaleCount - 1);
+    scales[k] = SmallestScale + (LargestScale - SmallestScale) * k / (SpacedScales - 1);
   }
   const std::vector<float> fa = sampleRows(a, { 1.0 }, samples);
   const std::vector<float> fb = sampleRows(b, scales, samples);

@@ -19,8 +19,8 @@ enum class HistogramDistance
   ChiSquare,
   // Eq. 4.23: each histogram becomes a piecewise-linear density through its bin centres,
   // rescaled so that its mean is 1; the L1 distance between f_a(x) and s f_b(s x) is
-  // minimised over 100 equally spaced scales s in [2/3, 3/2] (sampled at 2B points of
-  // x in [0, 3]). About 100 times slower than ChiSquare.
+  // minimised over 100 equally spaced scales s in [2/3, 3/2] and s = 1 (sampled at 2B
+  // points of x in [0, 3]). About 100 times slower than ChiSquare.
   ScaleSearch
 };
 
