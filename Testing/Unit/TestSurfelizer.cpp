@@ -359,6 +359,42 @@ TEST(Surfelizer, DuplicatedVerticesAreWelded)
   EXPECT_EQ(prepared.eulerCharacteristic, 2); // the welded cube's, not the soup's 36 - 36 + 12
 }
 
+TEST(Surfelizer, RepeatedTrianglesAreDroppedEitherWayRound)
+{
+  // The cube with every face listed twice, the second time the same way round or
+  // reversed: the same surfels as the clean cube (they came out at the same points, and
+  // the reversed faces as a second sheet with opposite normals).
+  const Mesh clean = cube();
+  SurfelizeOptions options;
+  options.LatticeSpacing = 0.05;
+  const SurfelizeResult reference = surfelize(clean.view(), options);
+  for (const bool reversed : { false, true })
+  {
+    Mesh twice = clean;
+    const std::size_t faces = clean.set.faceOffsets.size() - 1;
+    for (std::size_t f = 0; f < faces; ++f)
+    {
+      const std::int64_t* ids = clean.set.faceIndices.data() + clean.set.faceOffsets[f];
+      if (reversed)
+      {
+        twice.face({ ids[0], ids[2], ids[1] });
+      }
+      else
+      {
+        twice.face({ ids[0], ids[1], ids[2] });
+      }
+    }
+    const PreparedMesh prepared = prepareMesh(twice.view(), 30.0);
+    EXPECT_EQ(prepared.droppedTriangles, 12u) << reversed;
+    EXPECT_EQ(prepared.creaseEdges, 12u) << reversed;
+    EXPECT_EQ(prepared.nonManifoldEdges, 0u) << reversed;
+    EXPECT_EQ(prepared.eulerCharacteristic, 2) << reversed;
+    const SurfelizeResult result = surfelize(twice.view(), options);
+    EXPECT_EQ(result.surfels.points, reference.surfels.points) << reversed;
+    EXPECT_EQ(result.surfels.normals, reference.surfels.normals) << reversed;
+  }
+}
+
 TEST(Surfelizer, FlatSquareHasNoCreasesAndStaysInside)
 {
   const Mesh m = square(4);

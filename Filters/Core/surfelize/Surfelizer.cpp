@@ -91,6 +91,60 @@ std::size_t prepareChunks(std::size_t n, std::size_t grain)
   return n <= grain ? 1 : chunksOf(n, grain / 8);
 }
 
+// A triangle listed twice (same three welded vertices, either way round: a face given
+// twice, or two coincident sheets) would be rasterised twice, its surfels on the same
+// points (a cube with each face twice: 1,800 of 9,564 surfels repeated, which the eSIG
+// then refuses). Keeps the first of each, in order, among the first T triangles; returns
+// how many are kept. An open-addressing table on the sorted ids: no sort of all of them.
+std::size_t dropRepeatedTriangles(PreparedMesh& mesh, std::size_t T)
+{
+  std::size_t capacity = 16;
+  while (capacity < 2 * T)
+  {
+    capacity *= 2;
+  }
+  std::vector<std::uint32_t> slots(capacity, 0); // triangle index + 1; 0: empty
+  const auto sorted = [&](std::size_t t) {
+    std::array<std::uint32_t, 3> v = mesh.triangles[t];
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < T; ++t)
+  {
+    const std::array<std::uint32_t, 3> v = sorted(t);
+    std::uint64_t hash = (v[0] * 0x9E3779B97F4A7C15ull) ^ (v[1] * 0xC2B2AE3D27D4EB4Full) ^ (v[2] * 0x165667B19E3779F9ull);
+    hash ^= hash >> 29;
+    bool repeated = false;
+    for (std::size_t slot = hash & (capacity - 1);; slot = (slot + 1) & (capacity - 1))
+    {
+      if (slots[slot] == 0)
+      {
+        slots[slot] = static_cast<std::uint32_t>(kept + 1);
+        break;
+      }
+      if (sorted(slots[slot] - 1) == v)
+      {
+        repeated = true;
+        break;
+      }
+    }
+    if (!repeated)
+    {
+      if (kept != t)
+      {
+        mesh.triangles[kept] = mesh.triangles[t];
+        mesh.colorCorners[kept] = mesh.colorCorners[t];
+        mesh.triangleFace[kept] = mesh.triangleFace[t];
+        mesh.areas[kept] = mesh.areas[t];
+        mesh.normals[kept] = mesh.normals[t];
+      }
+      ++kept;
+    }
+  }
+  return kept;
+}
+
 // The prepared mesh's vertex -> incident triangles rows.
 struct Incidence
 {
@@ -313,6 +367,7 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       }
       T += kept[c];
     }
+    T = dropRepeatedTriangles(mesh, T);
     mesh.droppedTriangles = fans - T;
     mesh.triangles.resize(T);
     mesh.colorCorners.resize(T);

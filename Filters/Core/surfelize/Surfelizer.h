@@ -5,7 +5,8 @@
 // 1. The mesh is cleaned: polygons are triangulated (a fan when convex, else by ear
 //    clipping, so concave ones stay inside themselves), vertices at exactly the same
 //    position are welded (triangle soups such as STL files share no vertex ids),
-//    triangles with a repeated vertex or zero area are dropped, and face orientation is
+//    triangles with a repeated vertex or zero area are dropped, as are repeats of a
+//    triangle (the same three vertices, either way round), and face orientation is
 //    made consistent by propagation across manifold edges; each connected component is
 //    then flipped outward when closed (positive signed volume) or, when open, to agree
 //    with the larger part of the input's own orientation.
@@ -92,7 +93,7 @@ struct PreparedMesh
   // vertexTriangles[vertexTriangleOffsets[v] .. vertexTriangleOffsets[v + 1]).
   std::vector<std::uint32_t> vertexTriangleOffsets, vertexTriangles;
   std::size_t creaseEdges = 0, boundaryEdges = 0, nonManifoldEdges = 0;
-  std::size_t droppedTriangles = 0; // repeated vertex or zero area
+  std::size_t droppedTriangles = 0; // repeated vertex, zero area or a repeat of another
   std::size_t weldedPoints = 0;     // points merged into an earlier one at the same place
   std::size_t components = 0; // of triangles joined across manifold edges
   std::size_t edgeCount = 0;
