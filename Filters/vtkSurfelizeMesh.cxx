@@ -151,8 +151,9 @@ int vtkSurfelizeMesh::RequestData(vtkInformation*, vtkInformationVector** inputV
       vtkWarningMacro(<< "TargetCount " << this->TargetCount << " not met: " << result.surfels.size()
                       << " surfels at lattice spacing " << spacing.str() << relaxed.str()
                       << ". The crease and boundary rows need " << result.featureSurfels
-                      << " surfels and every triangle smaller than a lattice pixel one, which sets a floor (a larger "
-                      << "CreaseAngle needs fewer rows).");
+                      << " surfels, and every triangle smaller than a lattice pixel that no vertex disk holds (the "
+                      << "mesh curved or noisy within FlatnessThreshold there) one, which sets a floor (a larger "
+                      << "CreaseAngle needs fewer rows, a larger FlatnessThreshold more vertex disks).");
     }
     else
     {

@@ -425,6 +425,29 @@ TEST(Surfelizer, FlatSquareHasNoCreasesAndStaysInside)
   EXPECT_GT(result.vertexSurfels, 0u);
 }
 
+TEST(Surfelizer, MeshesFinerThanTheLatticeTakeVertexDisks)
+{
+  // A square of 150 x 150 quads (45,000 triangles, their edges within r_max) on lattices
+  // coarser than its triangles: the lattice alone gives every triangle a surfel of its
+  // own, so a coarser lattice gave no fewer surfels. Its flat interior vertices now carry
+  // disks that hold their triangles.
+  const Mesh m = square(150);
+  const PreparedMesh prepared = prepareMesh(m.view(), 30.0);
+  std::size_t previous = std::numeric_limits<std::size_t>::max();
+  for (const double spacing : { 0.02, 0.03, 0.05 })
+  {
+    SurfelizeOptions options;
+    options.LatticeSpacing = spacing;
+    const SurfelizeResult result = surfelize(m.view(), options);
+    // The boundary's feature rows aside.
+    const std::size_t inside = result.vertexSurfels + result.latticeSurfels;
+    EXPECT_LT(inside, prepared.triangles.size() * 3 / 4) << spacing;
+    EXPECT_LE(inside, previous) << spacing;
+    previous = inside;
+    EXPECT_EQ(measureQuality(prepared, result.surfels, quickQuality()).coverage, 1.0) << spacing;
+  }
+}
+
 TEST(Surfelizer, ConcavePolygonsAreTriangulatedInsideThemselves)
 {
   // An L-shaped hexagon (the unit square without its upper right quarter), its corner

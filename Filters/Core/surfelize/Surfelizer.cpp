@@ -804,17 +804,23 @@ struct Setup
   {
     double radius;
     Vec3 normal;
+    double longestEdge; // of the vertex's triangles at it
+    bool coversRing;    // all its triangles lie inside it within d_t of its plane
   };
   std::vector<VertexDisk> disks;
   std::vector<std::uint32_t> diskTriangle; // a triangle at the vertex (its face colour)
   bool colored() const { return source.pointColors || source.faceColors; }
-  // The disk of vertex v on a lattice of pixel radius rPixel, 0 for none: only disks
-  // larger than a pixel's pay off, and none larger than 4 pixels', so that the lattice
-  // spacing sets the resolution everywhere (and a target count can be met).
+  // The disk of vertex v on a lattice of pixel radius rPixel, 0 for none: none larger
+  // than 4 pixels', so that the lattice spacing sets the resolution everywhere (and a
+  // target count can be met), and none smaller than a pixel's where the lattice covers
+  // its triangles with as few surfels and no tilt. Where they are all smaller than a
+  // pixel and inside it, the disk stays: the lattice would give each of them a surfel of
+  // its own (so coarser lattices gave more surfels: bunny00 75,468 at spacing 0.05,
+  // 69,668 at 0.01).
   double vertexRadius(std::uint32_t v, double rPixel) const
   {
-    const double r = disks[v].radius;
-    return r > rPixel ? std::min(r, 4.0 * rPixel) : 0.0;
+    const VertexDisk& d = disks[v];
+    return d.radius > rPixel ? std::min(d.radius, 4.0 * rPixel) : d.longestEdge <= rPixel && d.coversRing ? d.radius : 0.0;
   }
 };
 
@@ -827,7 +833,7 @@ void vertexDisks(Setup& s)
   {
     featureVertex[e[0]] = featureVertex[e[1]] = 1;
   }
-  s.disks.assign(mesh.pointCount, Setup::VertexDisk{ 0.0, Vec3::Zero() });
+  s.disks.assign(mesh.pointCount, Setup::VertexDisk{ 0.0, Vec3::Zero(), 0.0, false });
   s.diskTriangle.assign(mesh.pointCount, 0);
   const auto cornerPoint = [&](std::uint32_t t, int k) { return pointAt(mesh.points, mesh.triangles[t][k]); };
   // e_max over every preserved edge of triangle t: the disk may reach that far.
@@ -909,7 +915,16 @@ void vertexDisks(Setup& s)
       const double r = std::min(std::clamp(edge, s.minRadius, s.maxRadius), bound);
       if (r >= s.minRadius)
       {
-        s.disks[v] = { r, N };
+        bool covers = r * r >= maxEdge2;
+        for (std::uint32_t i = inc.offsets[v]; covers && i < inc.offsets[v + 1]; ++i)
+        {
+          const auto& tri = mesh.triangles[inc.triangles[i]];
+          for (int k = 0; k < 3 && covers; ++k)
+          {
+            covers = std::abs(N.dot(pointAt(mesh.points, tri[k]) - p)) <= s.flatness;
+          }
+        }
+        s.disks[v] = { r, N, std::sqrt(maxEdge2), covers };
         s.diskTriangle[v] = inc.triangles[inc.offsets[v]];
       }
     }
@@ -1999,7 +2014,8 @@ SurfelizeResult surfelize(const PreparedMesh& mesh, const MeshView& source, cons
     if (lattice.floorReached && lattice.error >= 0.01)
     {
       // Phase 2: even the coarsest lattice gives too many, the feature rows (spaced by
-      // 2 sqrt(2 r e_max)) and the one surfel of each small triangle setting the floor.
+      // 2 sqrt(2 r e_max)) and the one surfel of each small triangle no vertex disk holds
+      // setting the floor.
       // The user asked for a count: the feature budget grows with the spacing, e_max
       // and r_max by relax and h = sqrt 2 r_max relax (relax <= 100, r_max <= 1).
       const double most = std::max(1.0, std::min({ 100.0, 1.0 / o.MaxRadius, 1.0 / o.OverEdgeError }));

@@ -26,9 +26,10 @@
 //    radius min (a triangle of the vertex has a preserved edge) or max (otherwise)
 //    incident edge length, clamped to [r_min, r_max] and to e_max over the preserved
 //    edges of their own and their neighbours' triangles. A vertex disk no larger than a
-//    lattice pixel's is left out, since the lattice covers its triangles with as few
-//    surfels and no tilt; none is larger than 4 pixels', so that the lattice spacing sets
-//    the resolution everywhere (and a target count can be met).
+//    lattice pixel's is left out where the lattice covers its triangles with as few
+//    surfels and no tilt, and kept where they are all smaller than a pixel (the lattice
+//    would give each its own); none is larger than 4 pixels', so that the lattice
+//    spacing sets the resolution everywhere (and a target count can be met).
 // 5. The rest of every triangle is rasterised on a square lattice of spacing h aligned
 //    with its longest edge: one surfel per pixel at the pixel centre with radius h/sqrt 2
 //    (half the pixel diagonal). Triangles inside one of their vertex disks and pixels
@@ -41,7 +42,8 @@
 // d_t off their plane), and no disk sticks out over a preserved edge by more than e_max
 // (up to the split limit: when e_max < h / (64 sqrt 2) the last split ones may).
 // TargetCount searches h, with h / sqrt 2 kept in [r_min, r_max]. On meshes with many
-// preserved edges the rows and one surfel per small triangle set a floor to the count;
+// preserved edges the rows, and one surfel per small triangle that no vertex disk holds
+// (curved or noisy within d_t), set a floor to the count;
 // when even h = sqrt 2 r_max gives more than the target, the feature budget grows with
 // the spacing: e_max and r_max are scaled by a factor k in [1, 100] (r_max <= 1, e_max
 // <= 1) and h = sqrt 2 r_max k, k searched for the target. The result reports the e_max,
