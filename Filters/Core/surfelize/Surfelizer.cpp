@@ -94,55 +94,50 @@ std::size_t prepareChunks(std::size_t n, std::size_t grain)
 // A triangle listed twice (same three welded vertices, either way round: a face given
 // twice, or two coincident sheets) would be rasterised twice, its surfels on the same
 // points (a cube with each face twice: 1,800 of 9,564 surfels repeated, which the eSIG
-// then refuses). Keeps the first of each, in order, among the first T triangles; returns
-// how many are kept. An open-addressing table on the sorted ids: no sort of all of them.
-std::size_t dropRepeatedTriangles(PreparedMesh& mesh, std::size_t T)
+// then refuses). Flags the later ones among the first T triangles of a mesh of V points
+// (empty: none). Repeats share their lowest vertex: the triangles are bucketed by it (a
+// counting sort) and compared within each bucket, a handful.
+std::vector<std::uint8_t> repeatedTriangles(const PreparedMesh& mesh, std::size_t T, std::size_t V)
 {
-  std::size_t capacity = 16;
-  while (capacity < 2 * T)
-  {
-    capacity *= 2;
-  }
-  std::vector<std::uint32_t> slots(capacity, 0); // triangle index + 1; 0: empty
   const auto sorted = [&](std::size_t t) {
     std::array<std::uint32_t, 3> v = mesh.triangles[t];
     std::sort(v.begin(), v.end());
     return v;
   };
-  std::size_t kept = 0;
+  const auto lowest = [&](std::size_t t) {
+    const auto& v = mesh.triangles[t];
+    return std::min({ v[0], v[1], v[2] });
+  };
+  std::vector<std::uint32_t> start(V + 1, 0), order(T);
   for (std::size_t t = 0; t < T; ++t)
   {
-    const std::array<std::uint32_t, 3> v = sorted(t);
-    std::uint64_t hash = (v[0] * 0x9E3779B97F4A7C15ull) ^ (v[1] * 0xC2B2AE3D27D4EB4Full) ^ (v[2] * 0x165667B19E3779F9ull);
-    hash ^= hash >> 29;
-    bool repeated = false;
-    for (std::size_t slot = hash & (capacity - 1);; slot = (slot + 1) & (capacity - 1))
+    ++start[lowest(t) + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < T; ++t)
     {
-      if (slots[slot] == 0)
-      {
-        slots[slot] = static_cast<std::uint32_t>(kept + 1);
-        break;
-      }
-      if (sorted(slots[slot] - 1) == v)
-      {
-        repeated = true;
-        break;
-      }
-    }
-    if (!repeated)
-    {
-      if (kept != t)
-      {
-        mesh.triangles[kept] = mesh.triangles[t];
-        mesh.colorCorners[kept] = mesh.colorCorners[t];
-        mesh.triangleFace[kept] = mesh.triangleFace[t];
-        mesh.areas[kept] = mesh.areas[t];
-        mesh.normals[kept] = mesh.normals[t];
-      }
-      ++kept;
+      order[fill[lowest(t)]++] = static_cast<std::uint32_t>(t); // ascending t in each bucket
     }
   }
-  return kept;
+  std::vector<std::uint8_t> repeated;
+  for (std::size_t v = 0; v < V; ++v)
+  {
+    for (std::uint32_t i = start[v] + 1; i < start[v + 1]; ++i)
+    {
+      for (std::uint32_t j = start[v]; j < i; ++j)
+      {
+        if ((repeated.empty() || !repeated[order[j]]) && sorted(order[i]) == sorted(order[j]))
+        {
+          repeated.resize(T, 0);
+          repeated[order[i]] = 1; // the later one
+          break;
+        }
+      }
+    }
+  }
+  return repeated;
 }
 
 // The prepared mesh's vertex -> incident triangles rows.
@@ -171,7 +166,10 @@ MeshView meshView(const SurfelSet& mesh)
   return view;
 }
 
-PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
+namespace
+{
+// prepareMesh, dropping repeated triangles (see repeatedTriangles) when asked.
+PreparedMesh prepare(const MeshView& m, double creaseAngleDegrees, bool dropRepeats)
 {
   if (!m.points || m.pointCount == 0)
   {
@@ -367,7 +365,24 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       }
       T += kept[c];
     }
-    T = dropRepeatedTriangles(mesh, T);
+    if (dropRepeats)
+    {
+      const std::vector<std::uint8_t> repeated = repeatedTriangles(mesh, T, m.pointCount);
+      std::size_t kept = 0;
+      for (std::size_t t = 0; t < T; ++t)
+      {
+        if (repeated.empty() || !repeated[t])
+        {
+          mesh.triangles[kept] = mesh.triangles[t];
+          mesh.colorCorners[kept] = mesh.colorCorners[t];
+          mesh.triangleFace[kept] = mesh.triangleFace[t];
+          mesh.areas[kept] = mesh.areas[t];
+          mesh.normals[kept] = mesh.normals[t];
+          ++kept;
+        }
+      }
+      T = kept;
+    }
     mesh.droppedTriangles = fans - T;
     mesh.triangles.resize(T);
     mesh.colorCorners.resize(T);
@@ -753,6 +768,20 @@ PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
       }
     }
   });
+  return mesh;
+}
+} // namespace
+
+PreparedMesh prepareMesh(const MeshView& m, double creaseAngleDegrees)
+{
+  PreparedMesh mesh = prepare(m, creaseAngleDegrees, false);
+  // Repeats of a triangle make its edges non-manifold (but for a lone triangle given
+  // twice): only then are they looked for, at no cost to clean meshes (looking on every
+  // mesh cost bunny00 a quarter of its cleaning), and the mesh is prepared again without.
+  if (mesh.nonManifoldEdges > 0 && !repeatedTriangles(mesh, mesh.triangles.size(), m.pointCount).empty())
+  {
+    mesh = prepare(m, creaseAngleDegrees, true);
+  }
   return mesh;
 }
 

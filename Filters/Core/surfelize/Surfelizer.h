@@ -6,7 +6,8 @@
 //    clipping, so concave ones stay inside themselves), vertices at exactly the same
 //    position are welded (triangle soups such as STL files share no vertex ids),
 //    triangles with a repeated vertex or zero area are dropped, as are repeats of a
-//    triangle (the same three vertices, either way round), and face orientation is
+//    triangle (the same three vertices, either way round; looked for where edges are
+//    non-manifold, so a lone triangle given twice stays), and face orientation is
 //    made consistent by propagation across manifold edges; each connected component is
 //    then flipped outward when closed (positive signed volume) or, when open, to agree
 //    with the larger part of the input's own orientation.
