@@ -145,9 +145,10 @@ public:
    * fold-free start (Tutte embedding lifted to the sphere) is fitted to the same distances
    * by Gauss-Newton targets and per-vertex barrier steps that never turn a triangle over
    * (surfelkit::bijectiveSphericalMap). Faces fold only where the start crushed them
-   * too small for the sign of their area to be sure (Dense n = 100: camel 6 of 19,536;
-   * bunny00, armadillo, homer 0), at a higher error on limbed models (bunny00 0.184 against 0.178,
-   * homer 0.195 against 0.150, camel 0.246 against 0.172). A point set without
+   * too small for the sign of their area to be sure (Dense n = 100, seed 1: camel 6 of
+   * 19,536, bull 86 of 12,396; bunny00, armadillo, homer 0), at a higher error on limbed
+   * models (bunny00 0.184 against 0.178, homer 0.194 against 0.150, camel 0.268 against
+   * 0.173, bull 0.248 against 0.159). A point set without
    * polygons is refused with an error (the start and the guard need triangles).
    * FoldRepair is ignored when this is on.
    */
@@ -160,8 +161,8 @@ public:
   /**
    * Rounds of the bijective mode (default 30): each one Gauss-Newton target per vertex,
    * then guarded sweeps, at a cost proportional to the rounds. More rounds help where
-   * the start crushed limbs (camel: 0.246 with 30, 0.235 with 60) and not elsewhere
-   * (homer: 0.195 with 30, 0.196 with 60).
+   * the start crushed limbs (camel, seed 1: 0.268 with 30, 0.259 with 60) and not
+   * elsewhere (homer: 0.194 with 30, 0.197 with 60).
    */
   vtkSetMacro(BijectiveRounds, int);
   vtkGetMacro(BijectiveRounds, int);

@@ -68,10 +68,11 @@
 // Bijective (Dense, meshes only; off by default): steps 3-6 are replaced by
 // bijectiveSphericalMap (mapping/BijectiveRefinement.h), which starts from a fold-free
 // Tutte embedding and fits the same distances without ever turning a triangle over, so
-// ears and limbs are not mirrored; the error is higher on limbed models (Dense n = 100:
-// bunny00 0.184 against 0.178, homer 0.195 against 0.150, camel 0.246 against 0.172,
-// with 0-0.03 % folded faces against 19-50 %). A
-// point set is refused (the start and the guard need triangles); FoldRepair is skipped.
+// ears and limbs are not mirrored; the error is higher on limbed models (Dense n = 100,
+// seed 1, BenchSphericalMapping --bijective on / off: bunny00 0.184 against 0.178,
+// homer 0.194 against 0.150, camel 0.268 against 0.173, bull 0.248 against 0.159, with
+// 0-0.7 % folded faces against 19-49 %; bull's 86 of 12,396 are the most). A point set
+// is refused (the start and the guard need triangles); FoldRepair is skipped.
 // The folds are the stress's own optimum on elongated parts, not a failure to find a
 // fold-free one. A fold-free map covers the sphere once, so the girth loop whose image
 // halves the sphere's area maps onto a curve at least 2 pi long (the isoperimetric
@@ -248,7 +249,7 @@ struct SphericalMappingResult
   double FoldedFractionBeforeRepair = 0; // folded surfels before it (= FoldedFraction without it)
   std::size_t PatchesReflected = 0;  // mirrored patches it turned back
   bool Bijective = false;            // the bijective mode ran
-  std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way (crushed ones; camel 6 of 19,536)
+  std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way (crushed ones; camel 6 of 19,536, bull 86 of 12,396)
   std::string NormalOrientationWarning; // normalOrientationWarning of the eSIG (empty: none)
   std::string HandleWarning;            // point sets: findLevelSetHandle found one (empty: none)
   std::string GapWarning;               // point sets: many boundary surfels, all in small groups (empty: none)
