@@ -249,7 +249,8 @@ struct SphericalMappingResult
   double FoldedFractionBeforeRepair = 0; // folded surfels before it (= FoldedFraction without it)
   std::size_t PatchesReflected = 0;  // mirrored patches it turned back
   bool Bijective = false;            // the bijective mode ran
-  std::size_t InvertedTriangles = 0; // bijective mode: triangles turned the wrong way (crushed ones; camel 6 of 19,536, bull 86 of 12,396)
+  // Bijective mode: triangles turned the wrong way (crushed ones; camel 6 of 19,536, bull 86 of 12,396).
+  std::size_t InvertedTriangles = 0;
   std::string NormalOrientationWarning; // normalOrientationWarning of the eSIG (empty: none)
   std::string HandleWarning;            // point sets: findLevelSetHandle found one (empty: none)
   std::string GapWarning;               // point sets: many boundary surfels, all in small groups (empty: none)

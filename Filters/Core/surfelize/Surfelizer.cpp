@@ -849,7 +849,11 @@ struct Setup
   double vertexRadius(std::uint32_t v, double rPixel) const
   {
     const VertexDisk& d = disks[v];
-    return d.radius > rPixel ? std::min(d.radius, 4.0 * rPixel) : d.longestEdge <= rPixel && d.coversRing ? d.radius : 0.0;
+    if (d.radius > rPixel)
+    {
+      return std::min(d.radius, 4.0 * rPixel);
+    }
+    return d.longestEdge <= rPixel && d.coversRing ? d.radius : 0.0;
   }
 };
 
