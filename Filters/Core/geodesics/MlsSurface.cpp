@@ -355,9 +355,11 @@ bool MlsSurface::project(
   const Eigen::Vector3d& q0, Eigen::Vector3d& projected, Eigen::Vector3d* normal, Neighbourhood* keep) const
 {
   // The candidates within 3 h + margin of a gather centre are collected once into a
-  // thread_local buffer (it only grows, so a projection allocates nothing in steady
-  // state) and reused by the following iterations while q stays within margin of that
-  // centre: the steps after the first are tiny, so one kd-tree query serves all of them.
+  // buffer (the caller's Neighbourhood, else a thread_local one; either only grows, so
+  // a projection allocates nothing in steady state) and reused by the following
+  // iterations, and with keep by the following projections, while q stays within margin
+  // of that centre: the steps after the first are tiny, so one kd-tree query serves
+  // all of them.
   // Each iteration still keeps exactly the surfels within 3 h of the current q.
   // Offsets are taken relative to q, in double, so the float storage costs no precision.
   thread_local std::vector<Candidate> own;

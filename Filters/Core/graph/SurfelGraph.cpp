@@ -86,23 +86,29 @@ void compressRows(std::size_t n, std::vector<std::vector<Candidate>>& lists, std
 // out as graph edges, and the graph grows to O(N^2) (a level-6 sphere whose points a
 // ParaView Transform scaled by 1e-2, leaving Radius as it was: ratio 100, 117 million
 // edges in 51 s, and graph and energy paths alike cut through the sphere).
+float median(std::vector<float> values)
+{
+  auto middle = values.begin() + values.size() / 2;
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
 // Returns that median.
 float requireRadiiFitSpacing(std::vector<float> spread, std::size_t k)
 {
   constexpr float MaxMedianSpread = 50;
-  auto middle = spread.begin() + spread.size() / 2;
-  std::nth_element(spread.begin(), middle, spread.end());
-  if (*middle > MaxMedianSpread)
+  const float middle = median(std::move(spread));
+  if (middle > MaxMedianSpread)
   {
     char ratio[32];
-    std::snprintf(ratio, sizeof ratio, "%.3g", double(*middle));
+    std::snprintf(ratio, sizeof ratio, "%.3g", double(middle));
     throw Error(std::string(Who) + ": the surfel radii are far larger than the point spacing: the median radius is " +
       ratio + " times the distance to a surfel's k-th nearest neighbour (k = " + std::to_string(k) + "), where " +
       "surfels covering a surface give about 1, so the graph would join surfels across the surface. Points scaled " +
       "without their Radius array do this (ParaView's Transform scales points and normals only): scale Radius by the " +
       "same factor, e.g. with a Calculator.");
   }
-  return *middle;
+  return middle;
 }
 } // namespace
 
@@ -476,9 +482,7 @@ std::string smallRadiusWarning(const SurfelGraph& graph, const SurfelView& surfe
         ratio[i] = d2[4] > 0 ? surfels.radii[i] / std::sqrt(d2[4]) : 0.f;
       }
     });
-    auto middle = ratio.begin() + ratio.size() / 2;
-    std::nth_element(ratio.begin(), middle, ratio.end());
-    spread = *middle;
+    spread = median(std::move(ratio));
   }
   if (spread == 0 || spread >= MinMedianSpread)
   {
