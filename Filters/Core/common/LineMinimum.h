@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// One-dimensional minimisation along a search direction, shared by the conjugate
-// gradients of the accurate geodesics and of the spherical mapping.
+// One-dimensional minimisation along a search direction for the conjugate gradients
+// of the accurate geodesics (wolfeStep) and of the spherical mapping (lineMinimum).
+#include <algorithm>
 #include <cmath>
 
 namespace surfelkit
@@ -102,5 +103,107 @@ inline double lineMinimum(Phi&& phi, double phi0, double step, double& best)
   }
   best = fx;
   return x;
+}
+
+// A step along a descent direction that meets the strong Wolfe conditions
+//   phi(t) <= phi(0) + c1 t phi'(0),  |phi'(t)| <= c2 |phi'(0)|
+// (Nocedal and Wright, Numerical Optimization, algorithms 3.5 and 3.6: grow the step
+// until the minimum is bracketed, then narrow the bracket by safeguarded cubic
+// interpolation of the values and slopes at its ends). For objectives whose slope costs
+// no more than their value: phi(t, slope) returns phi(t) and sets slope = phi'(t). Where
+// the gradient comes with every evaluation this needs about 2 evaluations per step
+// against Brent's dozen (lineMinimum), and c2 = 0.1 keeps the steps exact enough for
+// nonlinear conjugate gradients. Returns the step (0 when none decreases phi: slope0 not
+// negative, or the decrease is lost in rounding) and phi there in `best`.
+template <class Phi>
+inline double wolfeStep(Phi&& phi, double phi0, double slope0, double step, double& best, double c1 = 1e-4,
+  double c2 = 0.1)
+{
+  best = phi0;
+  if (!(slope0 < 0) || !(step > 0))
+  {
+    return 0;
+  }
+  auto decreases = [&](double t, double f) { return f <= phi0 + c1 * t * slope0; }; // false for NaN
+  auto flat = [&](double slope) { return std::abs(slope) <= -c2 * slope0; };
+  // The bracket: lo satisfies sufficient decrease and has the lowest value seen; the
+  // minimum lies between lo and hi (either side of it).
+  double lo = 0, fLo = phi0, sLo = slope0, hi = 0, fHi = 0, sHi = 0;
+  bool bracketed = false;
+  double t = step;
+  for (int grow = 0; grow < 30 && !bracketed; ++grow)
+  {
+    double s;
+    const double f = phi(t, s);
+    if (!decreases(t, f) || (grow > 0 && f >= fLo))
+    {
+      hi = t, fHi = f, sHi = s;
+      bracketed = true;
+    }
+    else if (flat(s))
+    {
+      best = f;
+      return t;
+    }
+    else if (s >= 0)
+    {
+      hi = lo, fHi = fLo, sHi = sLo;
+      lo = t, fLo = f, sLo = s;
+      bracketed = true;
+    }
+    else
+    {
+      lo = t, fLo = f, sLo = s;
+      t *= 4;
+    }
+  }
+  for (int narrow = 0; bracketed && narrow < 30; ++narrow)
+  {
+    const double width = std::abs(hi - lo);
+    if (width <= 1e-12 * std::max(lo, hi))
+    {
+      break;
+    }
+    // Cubic through (lo, fLo, sLo) and (hi, fHi, sHi); bisection where it has no
+    // minimum or the far end is not finite. Kept 10 % of the width from both ends.
+    t = 0.5 * (lo + hi);
+    if (std::isfinite(fHi) && std::isfinite(sHi))
+    {
+      const double d1 = sLo + sHi - 3 * (fLo - fHi) / (lo - hi);
+      const double root = d1 * d1 - sLo * sHi;
+      if (root >= 0)
+      {
+        const double d2 = std::copysign(std::sqrt(root), hi - lo);
+        const double denominator = sHi - sLo + 2 * d2;
+        if (denominator != 0)
+        {
+          t = hi - (hi - lo) * (sHi + d2 - d1) / denominator;
+        }
+      }
+    }
+    const double a = std::min(lo, hi) + 0.1 * width, b = std::max(lo, hi) - 0.1 * width;
+    t = std::isfinite(t) ? std::clamp(t, a, b) : 0.5 * (lo + hi);
+    double s;
+    const double f = phi(t, s);
+    if (!decreases(t, f) || f >= fLo)
+    {
+      hi = t, fHi = f, sHi = s;
+    }
+    else
+    {
+      if (flat(s))
+      {
+        best = f;
+        return t;
+      }
+      if (s * (hi - lo) >= 0)
+      {
+        hi = lo, fHi = fLo, sHi = sLo;
+      }
+      lo = t, fLo = f, sLo = s;
+    }
+  }
+  best = fLo;
+  return lo;
 }
 } // namespace surfelkit

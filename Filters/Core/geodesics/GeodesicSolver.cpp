@@ -70,7 +70,9 @@ struct MinimiseResult
 };
 
 // Preconditioned Polak-Ribiere conjugate gradients (PR+, restarted when the direction
-// stops descending) on the interior points of path.
+// stops descending) on the interior points of path, with strong Wolfe steps (wolfeStep):
+// every energy evaluation yields the gradient at no extra kd-tree query, so the step
+// search uses slopes, and the gradient at the accepted step is the next iteration's.
 MinimiseResult minimise(PathEnergy& energy, std::vector<Vec3>& path, double alpha, double tolerance, int maxIterations)
 {
   MinimiseResult result;
@@ -79,83 +81,100 @@ MinimiseResult minimise(PathEnergy& energy, std::vector<Vec3>& path, double alph
     result.Converged = true;
     return result;
   }
-  std::vector<Vec3> g, normals, z, zOld, d, trial(path.size());
+  const std::size_t m = path.size();
+  auto dot = [m](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    double sum = 0;
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      sum += a[i].dot(b[i]);
+    }
+    return sum;
+  };
+  std::vector<Vec3> g, normals, z, zOld, d(m), trial(m), gTrial, normalsTrial;
   double f = energy.evaluate(path, &g, &normals);
   precondition(g, normals, alpha, z);
-  d.resize(path.size());
-  for (std::size_t i = 0; i < path.size(); ++i)
+  for (std::size_t i = 0; i < m; ++i)
   {
     d[i] = -z[i];
   }
-  double gz = 0;
-  for (std::size_t i = 0; i < path.size(); ++i)
-  {
-    gz += g[i].dot(z[i]);
-  }
-  double step = 1.0;
+  double gz = dot(g, z);
+  double step = 1.0, slope = -gz;
   for (int it = 0; it < maxIterations; ++it)
   {
     result.Iterations = it + 1;
-    auto phi = [&](double t) {
-      for (std::size_t i = 0; i < path.size(); ++i)
+    double evaluatedAt = -1, fTrial = 0;
+    auto phi = [&](double t, double& slopeAt) {
+      for (std::size_t i = 0; i < m; ++i)
       {
         trial[i] = path[i] + t * d[i];
       }
-      return energy.evaluate(trial, nullptr, nullptr);
+      fTrial = energy.evaluate(trial, &gTrial, &normalsTrial);
+      evaluatedAt = t;
+      slopeAt = dot(gTrial, d);
+      return fTrial;
     };
     double fNew;
-    const double t = lineMinimum(phi, f, step, fNew);
+    const double t = wolfeStep(phi, f, slope, step, fNew);
     if (t <= 0)
     {
       result.Converged = true; // no descent left along the preconditioned gradient
       break;
     }
-    step = t;
-    for (std::size_t i = 0; i < path.size(); ++i)
-    {
-      path[i] += t * d[i];
-    }
     const double fOld = f;
     zOld.swap(z); // z_k, for the Polak-Ribiere numerator g_{k+1} . (z_{k+1} - z_k)
-    f = energy.evaluate(path, &g, &normals);
+    if (evaluatedAt == t)
+    {
+      path.swap(trial);
+      g.swap(gTrial);
+      normals.swap(normalsTrial);
+      f = fTrial;
+    }
+    else
+    {
+      for (std::size_t i = 0; i < m; ++i)
+      {
+        path[i] += t * d[i];
+      }
+      f = energy.evaluate(path, &g, &normals);
+    }
     if (2.0 * std::abs(fOld - f) <= tolerance * (std::abs(fOld) + std::abs(f)) + 1e-300)
     {
       result.Converged = true;
       break;
     }
     precondition(g, normals, alpha, z);
-    double gzNew = 0, gzOld = 0, descent = 0;
-    for (std::size_t i = 0; i < path.size(); ++i)
-    {
-      gzNew += g[i].dot(z[i]);
-      gzOld += g[i].dot(zOld[i]);
-    }
+    const double gzNew = dot(g, z), gzOld = dot(g, zOld);
     const double beta = std::max(0.0, (gzNew - gzOld) / gz);
     gz = gzNew;
-    for (std::size_t i = 0; i < path.size(); ++i)
+    for (std::size_t i = 0; i < m; ++i)
     {
       d[i] = -z[i] + beta * d[i];
-      descent += d[i].dot(g[i]);
     }
+    double descent = dot(d, g);
     if (descent >= 0)
     {
-      for (std::size_t i = 0; i < path.size(); ++i)
+      for (std::size_t i = 0; i < m; ++i)
       {
         d[i] = -z[i];
       }
+      descent = -gzNew;
     }
+    // The first trial step expects the same decrease as the last step gave (Nocedal and
+    // Wright, eq. 3.60); a preconditioned step near 1 is the natural one.
+    step = std::min(1.0, t * slope / descent);
+    slope = descent;
   }
   return result;
 }
 
-// Up-sampling of thesis 2.4.3/2.4.4: the midpoints beside a vertex where the path turns
-// by more than the curvature threshold, and the midpoints farther from the surface than
-// mean + k * sd of all midpoint distances. Returns whether points were added.
-bool upsample(std::vector<Vec3>& path, PathEnergy& energy, double curvatureDegrees, double distanceK)
+// Up-sampling of thesis 2.4.3/2.4.4: the segments to split are those beside a vertex
+// where the path turns by more than the curvature threshold, and those whose midpoints
+// lie farther from the surface than mean + k * sd of all midpoint distances.
+std::vector<char> controlPoints(const std::vector<Vec3>& path, PathEnergy& energy, double curvatureDegrees, double distanceK)
 {
   if (path.size() < 2)
   {
-    return false;
+    return {};
   }
   const std::size_t segments = path.size() - 1;
   std::vector<char> split(segments, 0);
@@ -185,21 +204,31 @@ bool upsample(std::vector<Vec3>& path, PathEnergy& energy, double curvatureDegre
       split[i] = 1;
     }
   }
+  return split;
+}
+
+// Inserts the midpoints of the segments marked in split into the path and the energy's
+// caches; returns whether any was.
+bool splitSegments(std::vector<Vec3>& path, PathEnergy& energy, const std::vector<char>& split)
+{
+  if (std::find(split.begin(), split.end(), 1) == split.end())
+  {
+    return false;
+  }
   std::vector<Vec3> denser;
-  denser.reserve(path.size() + segments);
-  bool added = false;
-  for (std::size_t i = 0; i < segments; ++i)
+  denser.reserve(path.size() + split.size());
+  for (std::size_t i = 0; i < split.size(); ++i)
   {
     denser.push_back(path[i]);
     if (split[i])
     {
       denser.push_back(0.5 * (path[i] + path[i + 1]));
-      added = true;
     }
   }
   denser.push_back(path.back());
   path.swap(denser);
-  return added;
+  energy.splitSegments(split);
+  return true;
 }
 
 // Curvature of the path at each vertex measured over a window of at least `window` arc
@@ -245,34 +274,29 @@ std::vector<double> windowedCurvature(const std::vector<Vec3>& path, double wind
 
 // Multi-resolution step (thesis 2.4.4) with a bias model: on a surface of curvature k a
 // minimised path with spacing s sits inside the surface by about (s k)^2 / alpha of the
-// radius, so it is too short by that fraction. Segments whose turn s k exceeds the
-// threshold are split; `predictedGain` receives the length increase the split should
-// bring if the path only lost its bias (it lets the caller reject a refinement that
-// instead made the path follow surfel noise).
-bool refine(std::vector<Vec3>& path, double window, double thresholdRadians, double alpha, double& predictedGain)
+// radius, so it is too short by that fraction. The segments to split are those whose
+// turn s k exceeds the threshold; `predictedGain` receives the length increase the split
+// should bring if the path only lost its bias (it lets the caller reject a refinement
+// that instead made the path follow surfel noise).
+std::vector<char> curvedSegments(
+  const std::vector<Vec3>& path, double window, double thresholdRadians, double alpha, double& predictedGain)
 {
   const std::vector<double> kappa = windowedCurvature(path, window);
-  std::vector<Vec3> denser;
-  denser.reserve(2 * path.size());
+  std::vector<char> split(path.size() > 0 ? path.size() - 1 : 0, 0);
   double length = 0, bias = 0;
-  bool added = false;
   for (std::size_t i = 0; i + 1 < path.size(); ++i)
   {
     const double s = (path[i + 1] - path[i]).norm();
     const double turn = s * std::max(kappa[i], kappa[i + 1]);
     length += s;
-    denser.push_back(path[i]);
     if (turn > thresholdRadians)
     {
-      denser.push_back(0.5 * (path[i] + path[i + 1]));
+      split[i] = 1;
       bias += s * 0.75 * turn * turn / std::max(alpha, 1e-9); // halving s removes 3/4 of it
-      added = true;
     }
   }
-  denser.push_back(path.back());
-  path.swap(denser);
   predictedGain = length > 0 ? bias / length : 0;
-  return added;
+  return split;
 }
 
 // Whether a minimised path leaves the surface the surfels sample, across a gap between
@@ -389,13 +413,12 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
 {
   const GeodesicOptions& o = Options;
   Minimised result;
-  // Control points from the thesis' rules on the graph path, then minimise.
+  // Control points from the thesis' rules on the graph path, then minimise. One energy
+  // goes through every round, so that its candidate caches carry over (PathEnergy::
+  // splitSegments); a round that is not kept leaves it as it was.
+  PathEnergy energy(*Distance, o.Alpha, o.Beta, path.size());
+  splitSegments(path, energy, controlPoints(path, energy, o.CurvatureThreshold, o.DistanceThreshold));
   {
-    PathEnergy probe(*Distance, o.Alpha, o.Beta, path.size());
-    upsample(path, probe, o.CurvatureThreshold, o.DistanceThreshold);
-  }
-  {
-    PathEnergy energy(*Distance, o.Alpha, o.Beta, path.size());
     const MinimiseResult m = minimise(energy, path, o.Alpha, o.Tolerance, o.MaxIterations);
     result.Iterations = m.Iterations;
     result.Converged = m.Converged;
@@ -405,13 +428,14 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
   for (int round = 0; o.MultiResolution && round < o.MaxRefinements; ++round)
   {
     std::vector<Vec3> finer = path;
+    PathEnergy finerEnergy = energy;
     double predicted = 0;
-    if (!refine(finer, 2.0 * MeanRadius, o.CurvatureThreshold * M_PI / 180.0, o.Alpha, predicted))
+    if (!splitSegments(finer, finerEnergy,
+          curvedSegments(finer, 2.0 * MeanRadius, o.CurvatureThreshold * M_PI / 180.0, o.Alpha, predicted)))
     {
       break;
     }
-    PathEnergy energy(*Distance, o.Alpha, o.Beta, finer.size());
-    const MinimiseResult m = minimise(energy, finer, o.Alpha, o.Tolerance, o.MaxIterations);
+    const MinimiseResult m = minimise(finerEnergy, finer, o.Alpha, o.Tolerance, o.MaxIterations);
     const double before = polylineLength(path), after = polylineLength(finer);
     const double gain = (after - before) / before;
     if (gain > 2.0 * predicted + 10.0 * o.Tolerance)
@@ -421,6 +445,7 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
     result.Iterations += m.Iterations;
     result.Converged = m.Converged;
     path.swap(finer);
+    energy = std::move(finerEnergy);
     if (std::abs(gain) <= o.Tolerance)
     {
       break;
@@ -432,8 +457,9 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
     alpha *= o.PenaltyGrowth;
     beta *= o.PenaltyGrowth;
     std::vector<Vec3> stiffer = path;
-    PathEnergy energy(*Distance, alpha, beta, stiffer.size());
-    const MinimiseResult m = minimise(energy, stiffer, alpha, o.Tolerance, o.MaxIterations);
+    PathEnergy stifferEnergy = energy;
+    stifferEnergy.setWeights(alpha, beta);
+    const MinimiseResult m = minimise(stifferEnergy, stiffer, alpha, o.Tolerance, o.MaxIterations);
     // The graph path lies on the surface (its eSIG chords a little inside), so the
     // geodesic is not much shorter than it: a stiffer round that ends more than 5 %
     // longer than the graph path was pulled onto the wrong disks (across a gap of a
@@ -443,6 +469,7 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
       break;
     }
     path.swap(stiffer);
+    energy = std::move(stifferEnergy);
     result.Iterations += m.Iterations;
     result.Converged = m.Converged;
   }

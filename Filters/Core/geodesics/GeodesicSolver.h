@@ -4,8 +4,10 @@
 // shortest path, a piecewise-linear path v_0 .. v_{n+1} with fixed endpoints minimises
 //   E(P) = sum |v_{i+1} - v_i|^2 + Alpha sum d^2(v_i) + Beta sum d^2(m_i)^2 / |v_{i+1} - v_i|^2
 // (m_i the segment midpoints, d the distance to the surface model: the nearest surfel
-// disk, or the MLS surface), by Polak-Ribiere conjugate gradients with a Brent line
-// search. Control points are added at midpoints where the path turns sharply or a
+// disk, or the MLS surface), by Polak-Ribiere conjugate gradients. The thesis' Brent
+// line search is replaced by a strong Wolfe one on slopes (wolfeStep in LineMinimum.h):
+// the same EG and EP to 2-3 digits on every row of BenchEnergyGeodesics, 1.1-4.4x less
+// time per path. Control points are added at midpoints where the path turns sharply or a
 // midpoint lies far from the surface. A minimised path that left the surface
 // (GeodesicResult::LeftSurface: across a gap between sheets, Surfels model, or through
 // a thin part, a long path under half its eSIG path, either model) is minimised again

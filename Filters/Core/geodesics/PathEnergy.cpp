@@ -160,23 +160,30 @@ Vec3 closestOnDisk(const Disk& disk, const Vec3& q)
 
 double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, CandidateCache& cache) const
 {
-  if ((q - cache.Anchor).squaredNorm() > Refresh2)
+  CandidateCache::Candidates* set = &cache.Sets[cache.Current];
+  if ((q - set->Anchor).squaredNorm() > Refresh2)
+  {
+    // The other set, where it was found near q; else it is found anew there.
+    cache.Current = 1 - cache.Current;
+    set = &cache.Sets[cache.Current];
+  }
+  if ((q - set->Anchor).squaredNorm() > Refresh2)
   {
     const float query[3] = { float(q.x()), float(q.y()), float(q.z()) };
     std::uint32_t ids[CandidateCache::Size];
     float d2[CandidateCache::Size];
-    cache.Count = Tree.knn(query, CandidateCache::Size, ids, d2);
+    set->Count = Tree.knn(query, CandidateCache::Size, ids, d2);
     double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < cache.Count; ++k)
+    for (std::size_t k = 0; k < set->Count; ++k)
     {
-      cache.Disks[k] = disk(ids[k]);
-      cache.Ids[k] = ids[k];
+      set->Disks[k] = disk(ids[k]);
+      set->Ids[k] = ids[k];
       if (WideRadii)
       {
-        nearest = std::min(nearest, (q - closestOnDisk(cache.Disks[k], q)).norm());
+        nearest = std::min(nearest, (q - closestOnDisk(set->Disks[k], q)).norm());
       }
     }
-    if (WideRadii && cache.Count == CandidateCache::Size)
+    if (WideRadii && set->Count == CandidateCache::Size)
     {
       // Radii over orders of magnitude (a surfelized mesh: tiny disks along its edges,
       // large ones inside its triangles): the nearest centres need not include the disk
@@ -222,24 +229,24 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
       }
       for (std::size_t k = 0; k < count; ++k)
       {
-        cache.Disks[k] = disk(best[k].second);
-        cache.Ids[k] = best[k].second;
+        set->Disks[k] = disk(best[k].second);
+        set->Ids[k] = best[k].second;
       }
-      cache.Count = std::max<std::size_t>(count, 1);
+      set->Count = std::max<std::size_t>(count, 1);
       if (count == 0)
       {
-        cache.Disks[0] = disk(ids[0]);
-        cache.Ids[0] = ids[0];
+        set->Disks[0] = disk(ids[0]);
+        set->Ids[0] = ids[0];
       }
     }
-    cache.Anchor = q;
+    set->Anchor = q;
   }
   double best = std::numeric_limits<double>::infinity(), bestLength = best;
   Vec3 closest = q;
   std::size_t bestK = 0;
-  for (std::size_t k = 0; k < cache.Count; ++k)
+  for (std::size_t k = 0; k < set->Count; ++k)
   {
-    const Disk& d = cache.Disks[k];
+    const Disk& d = set->Disks[k];
     if (best < std::numeric_limits<double>::infinity())
     {
       // A disk is no nearer than the slab of offsets from its tangent plane that it
@@ -281,10 +288,10 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
   }
   if (normal)
   {
-    *normal = cache.Count ? cache.Disks[bestK].Normal : Vec3(Vec3::UnitZ());
+    *normal = set->Count ? set->Disks[bestK].Normal : Vec3(Vec3::UnitZ());
   }
-  cache.Nearest = cache.Count ? cache.Ids[bestK] : 0;
-  return cache.Count ? best : 0.0;
+  cache.Nearest = set->Count ? set->Ids[bestK] : 0;
+  return set->Count ? best : 0.0;
 }
 
 double MlsDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, CandidateCache& cache) const
@@ -306,7 +313,7 @@ double MlsDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candida
 }
 
 PathEnergy::PathEnergy(const SurfaceDistance& model, double alpha, double beta, std::size_t points)
-  : Model(model)
+  : Model(&model)
   , Alpha(alpha)
   , Beta(beta)
   , PointCache(points)
@@ -345,7 +352,7 @@ double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradi
     {
       continue;
     }
-    const double D = Model.squared(0.5 * (v[i] + v[i + 1]), gradient ? &g : nullptr, nullptr, MidCache[i]);
+    const double D = Model->squared(0.5 * (v[i] + v[i + 1]), gradient ? &g : nullptr, nullptr, MidCache[i]);
     const double ratio = D / s;
     energy += Beta * D * ratio;
     if (gradient)
@@ -358,7 +365,7 @@ double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradi
   }
   for (std::size_t i = 1; i + 1 < m; ++i)
   {
-    energy += Alpha * Model.squared(v[i], gradient ? &g : nullptr, gradient ? &n : nullptr, PointCache[i]);
+    energy += Alpha * Model->squared(v[i], gradient ? &g : nullptr, gradient ? &n : nullptr, PointCache[i]);
     if (gradient)
     {
       (*gradient)[i] += Alpha * g;
@@ -373,6 +380,33 @@ double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradi
   return energy;
 }
 
+void PathEnergy::splitSegments(const std::vector<char>& split)
+{
+  std::vector<CandidateCache> points, mids;
+  points.reserve(2 * split.size() + 1);
+  mids.reserve(2 * split.size());
+  for (std::size_t i = 0; i < split.size(); ++i)
+  {
+    points.push_back(i < PointCache.size() ? PointCache[i] : CandidateCache());
+    const CandidateCache mid = i < MidCache.size() ? MidCache[i] : CandidateCache();
+    mids.push_back(mid);
+    if (split[i])
+    {
+      points.push_back(mid); // the new point is the old midpoint
+      mids.push_back(mid);
+    }
+  }
+  points.push_back(split.size() < PointCache.size() ? PointCache[split.size()] : CandidateCache());
+  PointCache.swap(points);
+  MidCache.swap(mids);
+}
+
+void PathEnergy::setWeights(double alpha, double beta)
+{
+  Alpha = alpha;
+  Beta = beta;
+}
+
 std::vector<double> PathEnergy::midpointDistances(const std::vector<Vec3>& v)
 {
   if (MidCache.size() < v.size())
@@ -382,7 +416,7 @@ std::vector<double> PathEnergy::midpointDistances(const std::vector<Vec3>& v)
   std::vector<double> d(v.size() > 0 ? v.size() - 1 : 0);
   for (std::size_t i = 0; i + 1 < v.size(); ++i)
   {
-    d[i] = std::sqrt(Model.squared(0.5 * (v[i] + v[i + 1]), nullptr, nullptr, MidCache[i]));
+    d[i] = std::sqrt(Model->squared(0.5 * (v[i] + v[i + 1]), nullptr, nullptr, MidCache[i]));
   }
   return d;
 }
