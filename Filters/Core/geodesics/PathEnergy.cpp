@@ -170,20 +170,37 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
   if ((q - set->Anchor).squaredNorm() > Refresh2)
   {
     const float query[3] = { float(q.x()), float(q.y()), float(q.z()) };
-    std::uint32_t ids[CandidateCache::Size];
-    float d2[CandidateCache::Size];
-    set->Count = Tree.knn(query, CandidateCache::Size, ids, d2);
+    const bool wide = WideRadii && All.size() >= CandidateCache::Size;
+    // With wide radii the search below needs an upper bound on the distance to the
+    // nearest disk: the nearest of the disks kept for the last two places q was near
+    // (it moved little since), else of the 8 nearest centres' disks (a kd-tree query
+    // that was a sixth of the time of a path on bunny00 surfelized to 133 K).
     double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < set->Count; ++k)
+    for (const CandidateCache::Candidates& kept : cache.Sets)
     {
-      set->Disks[k] = disk(ids[k]);
-      set->Ids[k] = ids[k];
-      if (WideRadii)
+      for (std::size_t k = 0; wide && k < kept.Count; ++k)
       {
-        nearest = std::min(nearest, (q - closestOnDisk(set->Disks[k], q)).norm());
+        nearest = std::min(nearest, (q - closestOnDisk(kept.Disks[k], q)).norm());
       }
     }
-    if (WideRadii && set->Count == CandidateCache::Size)
+    std::uint32_t ids[CandidateCache::Size];
+    float d2[CandidateCache::Size];
+    std::size_t found = 0;
+    if (!wide || !(nearest < std::numeric_limits<double>::infinity()))
+    {
+      found = Tree.knn(query, CandidateCache::Size, ids, d2);
+      for (std::size_t k = 0; k < found; ++k)
+      {
+        set->Disks[k] = disk(ids[k]);
+        set->Ids[k] = ids[k];
+        if (wide)
+        {
+          nearest = std::min(nearest, (q - closestOnDisk(set->Disks[k], q)).norm());
+        }
+      }
+      set->Count = found;
+    }
+    if (wide)
     {
       // Radii over orders of magnitude (a surfelized mesh: tiny disks along its edges,
       // large ones inside its triangles): the nearest centres need not include the disk
@@ -232,11 +249,17 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
         set->Disks[k] = disk(best[k].second);
         set->Ids[k] = best[k].second;
       }
-      set->Count = std::max<std::size_t>(count, 1);
+      set->Count = count;
       if (count == 0)
       {
+        // None within reach (rounding): the disk of the nearest centre.
+        if (found == 0)
+        {
+          Tree.knn(query, 1, ids, d2);
+        }
         set->Disks[0] = disk(ids[0]);
         set->Ids[0] = ids[0];
+        set->Count = 1;
       }
     }
     set->Anchor = q;
