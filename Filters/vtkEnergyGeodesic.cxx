@@ -244,16 +244,22 @@ int vtkEnergyGeodesic::RequestData(
     vtkIdType leftStart = 0, leftEnd = 0;
     double worstRatio = 0;
     vtkIdType worstStart = 0, worstEnd = 0;
-    for (std::size_t k = 0; k < pairs.size(); ++k)
+    // The pairs run on every core (GeodesicSolver::solveAll); progress and ParaView's
+    // abort button are served from this thread. An aborted batch keeps the paths before
+    // the first one not done.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> ids;
+    for (const auto& [start, end] : pairs)
     {
-      // ParaView's abort button stops a long batch; the paths done so far are kept.
-      if (this->GetAbortExecute())
-      {
-        break;
-      }
+      ids.emplace_back(static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(end));
+    }
+    const std::vector<surfelkit::GeodesicResult> results = solver.solveAll(ids, [&](std::size_t done) {
+      this->UpdateProgress(setupShare + (1.0 - setupShare) * double(done) / double(pairs.size()));
+      return !this->GetAbortExecute();
+    });
+    for (std::size_t k = 0; k < results.size(); ++k)
+    {
       const auto [start, end] = pairs[k];
-      const surfelkit::GeodesicResult result =
-        solver.solve(static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(end));
+      const surfelkit::GeodesicResult& result = results[k];
       geodesics.add(result.Path, result.Length);
       const double ratio = result.InitialLength > 0 ? result.Length / result.InitialLength : 1.0;
       if (ratio > SuspectRatio)
@@ -278,7 +284,6 @@ int vtkEnergyGeodesic::RequestData(
       }
       startIds->InsertNextValue(start);
       endIds->InsertNextValue(end);
-      this->UpdateProgress(setupShare + (1.0 - setupShare) * double(k + 1) / double(pairs.size()));
     }
 
     if (suspect > 0)

@@ -16,7 +16,9 @@
  * and Pottmann on the MLS surface from the same initial path instead.
  *
  * One pair (StartId, EndId) or a batch (AddIdPair; a non-empty batch replaces
- * StartId/EndId). The surface model is built once per update and shared by the pairs.
+ * StartId/EndId). The surface model is built once per update and shared by the pairs,
+ * which run on every core (but for the MLS model on noisy input), with the same
+ * results as one after another.
  *
  * Output port 0: one polyline per pair (in order), with the field arrays `Length` and
  * `InitialLength` (one tuple per pair) and the cell arrays `Length`, `InitialLength`,

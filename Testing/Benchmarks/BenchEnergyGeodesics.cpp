@@ -46,6 +46,7 @@
 // defaults (GeodesicOptions) to explore them; --verbose prints every pair's g, EG and
 // EP to stderr. Prints one JSON object on stdout; progress goes to stderr. Timings are wall-clock on
 // this machine (single thread per path).
+#include "common/Parallel.h"
 #include "geodesics/GeodesicSolver.h"
 #include "geodesics/Polyline.h"
 #include "graph/ShortestPaths.h"
@@ -204,6 +205,10 @@ struct Score
   int LeftSurface = 0; // paths the solver minimised again in pieces (GeodesicResult::LeftSurface)
   int Failed = 0;
   double SetupSeconds = 0;
+  // Timing rows: the same pairs as one batch on every core (GeodesicSolver::solveAll).
+  double BatchSecondsPerPath = -1;
+  unsigned BatchThreads = 0;
+  bool BatchIdentical = false;
   double NoiseLevel = 0; // measured by the solver (Energy on surfels)
   bool NoiseAveraged = false;
 
@@ -260,6 +265,11 @@ struct Score
       {
         o << ", \"noise_level\": " << NoiseLevel << ", \"noise_averaged\": " << (NoiseAveraged ? "true" : "false");
       }
+    }
+    if (BatchSecondsPerPath >= 0)
+    {
+      o << ", \"batch\": {\"threads\": " << BatchThreads << ", \"ms_per_path\": " << 1e3 * BatchSecondsPerPath
+        << ", \"lengths_identical\": " << (BatchIdentical ? "true" : "false") << "}";
     }
     if (Failed > 0)
     {
@@ -372,6 +382,7 @@ std::string runRow(const Row& row)
     m.Result.SetupSeconds = now() - t0;
     m.Result.NoiseLevel = solver.noiseLevel();
     m.Result.NoiseAveraged = solver.noiseAveraged();
+    std::vector<double> lengths;
     for (std::size_t k = 0; k < m.Pairs; ++k)
     {
       const double t1 = now();
@@ -388,6 +399,7 @@ std::string runRow(const Row& row)
         continue;
       }
       const double t = now() - t1;
+      lengths.push_back(r.Length);
       const double g = exact[k].length;
       m.Result.add((r.Length - g) / g,
         std::max(rmsToPolyline(r.Path, exact[k].path), rmsToPolyline(exact[k].path, r.Path)) / g, t, r.Path.size(),
@@ -402,6 +414,24 @@ std::string runRow(const Row& row)
     }
     std::fprintf(stderr, "  %s: EG %.4f %%, %.2f ms/path\n", m.Name, 100 * Score::rms(m.Result.EG),
       1e3 * Score::mean(m.Result.Seconds));
+    if (row.Table == "2.3" && m.Result.Failed == 0)
+    {
+      // Table 2.3 rows: also as one batch on every core, on a fresh solver (no disk set
+      // up beforehand), as Energy Geodesic runs a batch.
+      GeodesicSolver batchSolver(view, m.Options);
+      const std::vector<std::pair<std::uint32_t, std::uint32_t>> batchPairs(pairs.begin(), pairs.begin() + m.Pairs);
+      m.Result.BatchThreads = hardwareThreads();
+      const double tb = now();
+      const std::vector<GeodesicResult> batch = batchSolver.solveAll(batchPairs, {}, m.Result.BatchThreads);
+      m.Result.BatchSecondsPerPath = (now() - tb) / double(std::max<std::size_t>(1, m.Pairs));
+      m.Result.BatchIdentical = batch.size() == m.Pairs;
+      for (std::size_t k = 0; m.Result.BatchIdentical && k < m.Pairs; ++k)
+      {
+        m.Result.BatchIdentical = batch[k].Length == lengths[k];
+      }
+      std::fprintf(stderr, "  %s as one batch on %u threads: %.2f ms/path\n", m.Name, m.Result.BatchThreads,
+        1e3 * m.Result.BatchSecondsPerPath);
+    }
   }
 
   const Thesis& th = row.Published;

@@ -108,9 +108,11 @@
 //    covering radii), as for a scan without connectivity.
 // Per set, EG = |g* - g| / g against the exact distance g for the eSIG initial path
 // (Dijkstra) and for Energy on surfels: RMS and mean signed error in percent, mean time
-// per path. Prints one JSON object; progress to stderr.
+// per path one pair after another, and ("batch") wall time per path when the pairs run as
+// one batch on every core. Prints one JSON object; progress to stderr.
 #include "common/Error.h"
 #include "geodesics/GeodesicSolver.h"
+#include "common/Parallel.h"
 #include "geodesics/PathEnergy.h"
 #include "io/OffIO.h"
 #include "common/KdTree.h"
@@ -327,6 +329,8 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   Errors dijkstra, energy, dijkstraClean, energyClean;
   Errors truthOnSphere, dijkstraOnSphere, energyOnSphere; // --unit-sphere
   int failed = 0, shortcuts = 0, leftSurface = 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> solved; // for the batch run
+  std::vector<double> serialLengths;
   std::FILE* dump = nullptr;
   if (!dumpPaths.empty() && !(dump = std::fopen(dumpPaths.c_str(), "w")))
   {
@@ -348,6 +352,8 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
     {
       const GeodesicResult r = solver.solve(p.Source, p.Target);
       const double t = seconds(t1);
+      solved.emplace_back(p.Source, p.Target);
+      serialLengths.push_back(r.Length);
       // The initial path is the eSIG search inside solve(); its time is not split out
       // (BenchGraphGeodesics times the search alone).
       dijkstra.add(r.InitialLength, p.Distance, 0.0);
@@ -396,6 +402,19 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   {
     std::fclose(dump);
   }
+  // The same pairs as one batch on every core (GeodesicSolver::solveAll, as Energy
+  // Geodesic runs a batch), on a fresh solver so that no disk is set up beforehand:
+  // wall time per path, and whether every length equals the one-by-one run's.
+  const unsigned threads = hardwareThreads();
+  GeodesicSolver batchSolver(surfels.view(), options);
+  const auto tb = std::chrono::steady_clock::now();
+  const std::vector<GeodesicResult> batch = batchSolver.solveAll(solved, {}, threads);
+  const double batchSeconds = seconds(tb);
+  bool identical = batch.size() == serialLengths.size();
+  for (std::size_t k = 0; identical && k < batch.size(); ++k)
+  {
+    identical = batch[k].Length == serialLengths[k];
+  }
   std::ostringstream ratio; // null when Energy is exact on every pair
   if (energy.Sum2 > 0)
   {
@@ -410,6 +429,8 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
     << ", \"noise_averaged\": " << (solver.noiseAveraged() ? "true" : "false") << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
     << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
     << ", \"dijkstra_over_energy_EG\": " << ratio.str()
+    << ", \"batch\": {\"threads\": " << threads << ", \"ms_per_path\": " << 1e3 * batchSeconds / std::max<std::size_t>(1, solved.size())
+    << ", \"lengths_identical\": " << (identical ? "true" : "false") << "}"
     << ", \"left_surface_pairs\": " << leftSurface << ", \"shortcut_pairs\": " << shortcuts
     << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
     << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}";

@@ -760,3 +760,98 @@ TEST(GeodesicSolver, StiffPenaltiesGetAWarning)
   o.Method = GeodesicMethod::HoferPottmann; // ignores the weights
   EXPECT_TRUE(stiffPenaltyWarning(o).empty());
 }
+
+namespace
+{
+// Random pairs of distinct surfels, the same for a given seed.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> randomPairs(std::size_t surfels, std::size_t count, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::uint32_t> id(0, static_cast<std::uint32_t>(surfels - 1));
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  while (pairs.size() < count)
+  {
+    const std::uint32_t a = id(rng), b = id(rng);
+    if (a != b)
+    {
+      pairs.emplace_back(a, b);
+    }
+  }
+  return pairs;
+}
+
+// solveAll on four threads against solve() on each pair in turn, on a fresh solver
+// each (lazily set up disks and placements start from nothing in both).
+void expectBatchEqualsOneByOne(const SurfelSet& s, const GeodesicOptions& options, std::size_t count)
+{
+  const auto pairs = randomPairs(s.size(), count, 5);
+  GeodesicSolver serial(s.view(), options), batch(s.view(), options);
+  const std::vector<GeodesicResult> all = batch.solveAll(pairs, {}, 4);
+  ASSERT_EQ(all.size(), pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+  {
+    const GeodesicResult one = serial.solve(pairs[k].first, pairs[k].second);
+    EXPECT_EQ(all[k].Path, one.Path) << "pair " << k;
+    EXPECT_EQ(all[k].InitialPath, one.InitialPath) << "pair " << k;
+    EXPECT_EQ(all[k].Length, one.Length) << "pair " << k;
+    EXPECT_EQ(all[k].Iterations, one.Iterations) << "pair " << k;
+    EXPECT_EQ(all[k].LeftSurface, one.LeftSurface) << "pair " << k;
+  }
+}
+} // namespace
+
+TEST(GeodesicSolver, BatchOnThreadsEqualsOnePairAfterAnother)
+{
+  // Curved disks (their curvature set up when first needed), noise-averaged disks, the
+  // MLS model plain and displaced (which runs on one thread), and Hofer-Pottmann.
+  const SurfelSet clean = makeSphere(4);
+  SurfacePerturbation noise;
+  noise.NoiseLevel = 100;
+  noise.Seed = 3;
+  const SurfelSet noisy = makeSphere(4, 1.0, noise);
+  GeodesicOptions surfels, mls, hp;
+  mls.Surface = SurfaceModel::MLS;
+  hp.Method = GeodesicMethod::HoferPottmann;
+  expectBatchEqualsOneByOne(clean, surfels, 24);
+  expectBatchEqualsOneByOne(noisy, surfels, 24);
+  expectBatchEqualsOneByOne(clean, mls, 6);
+  expectBatchEqualsOneByOne(noisy, mls, 6);
+  expectBatchEqualsOneByOne(clean, hp, 6);
+}
+
+TEST(GeodesicSolver, BatchReportsTheFirstBadPairAndStopsWhenAsked)
+{
+  const SurfelSet two = surfacetest::withShiftedCopy(makePlane(10, 10, 1.0), 5.f);
+  GeodesicSolver solver(two.view());
+  // Pairs 0-5 and 7 are fine; 6 joins the two planes, 9 names no surfel.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs = randomPairs(100, 10, 7);
+  pairs[6] = { 3, 150 };
+  pairs[9] = { 3, 500 };
+  try
+  {
+    solver.solveAll(pairs, {}, 4);
+    FAIL() << "no error";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("surfel 3 and the end surfel 150"), std::string::npos) << e.what();
+  }
+  // Stopped at the first report: on one thread that is after the first pair; on two the
+  // pairs kept are those before the first one not done, as solve() gives them.
+  const auto more = randomPairs(100, 40, 8);
+  std::size_t reports = 0;
+  auto stopAtOnce = [&](std::size_t done) {
+    ++reports;
+    EXPECT_GE(done, 1u);
+    return false;
+  };
+  EXPECT_EQ(solver.solveAll(more, stopAtOnce, 1).size(), 1u);
+  EXPECT_EQ(reports, 1u);
+  const std::vector<GeodesicResult> some = solver.solveAll(more, stopAtOnce, 2);
+  EXPECT_EQ(reports, 2u);
+  EXPECT_GE(some.size(), 1u);
+  for (std::size_t k = 0; k < some.size(); ++k)
+  {
+    EXPECT_EQ(some[k].Length, solver.solve(more[k].first, more[k].second).Length);
+  }
+}

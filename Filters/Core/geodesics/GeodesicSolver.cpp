@@ -3,6 +3,7 @@
 
 #include "common/Error.h"
 #include "common/LineMinimum.h"
+#include "common/Parallel.h"
 #include "common/Validate.h"
 #include "geodesics/HoferPottmann.h"
 #include "geodesics/PathEnergy.h"
@@ -15,6 +16,9 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <exception>
+#include <thread>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -400,6 +404,10 @@ struct GeodesicSolver::Impl
   // on the surface.
   Minimised minimiseHalves(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
   Minimised minimisePiece(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
+  // GeodesicSolver::solve with the given search workspace (one per thread).
+  GeodesicResult solve(PointToPointSearch& search, std::uint32_t start, std::uint32_t end) const;
+  // Whether solve may run on several threads at once (see GeodesicSolver::solveAll).
+  bool threadSafe() const;
   // Whether a path minimised from a graph path of graphLength left the surface: across a
   // gap (leavesSurface, Surfels model) or, either model, through the solid (cutShort).
   bool left(const std::vector<Vec3>& minimised, double graphLength) const
@@ -650,10 +658,93 @@ const SurfelGraph& GeodesicSolver::graph() const
 
 GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
 {
-  const SurfelView& s = P->Surfels;
-  requireVertexId(P->Graph, start, "start");
-  requireVertexId(P->Graph, end, "end");
-  const GraphPath initial = P->Search->find(start, end);
+  return P->solve(*P->Search, start, end);
+}
+
+bool GeodesicSolver::Impl::threadSafe() const
+{
+  // Only the MLS model on noisy input fits a displaced surface, which places surfels
+  // as projections first need them (MlsSurface): one thread at a time.
+  return !(Mls && Averaging && Options.Method == GeodesicMethod::Energy);
+}
+
+std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+  const std::function<bool(std::size_t)>& progress, unsigned threads)
+{
+  const std::size_t count = pairs.size();
+  threads = threads == 0 ? hardwareThreads() : threads;
+  threads = P->threadSafe() ? static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(count, 1))) : 1;
+  std::vector<GeodesicResult> results(count);
+  std::vector<char> done(count, 0);
+  std::vector<std::exception_ptr> errors(count);
+  // Pairs are handed out in order, and after a failure no pair past it is started, so
+  // the error thrown is the one solve() would meet first, whatever the threads' timing.
+  std::atomic<std::size_t> next{ 0 }, finished{ 0 }, firstFailure{ count };
+  std::atomic<bool> stop{ false };
+  auto work = [&](PointToPointSearch& search, bool reports) {
+    for (;;)
+    {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= count || k > firstFailure.load() || stop.load())
+      {
+        return;
+      }
+      try
+      {
+        results[k] = P->solve(search, pairs[k].first, pairs[k].second);
+        done[k] = 1;
+      }
+      catch (...)
+      {
+        errors[k] = std::current_exception();
+        std::size_t seen = firstFailure.load();
+        while (k < seen && !firstFailure.compare_exchange_weak(seen, k))
+        {
+        }
+      }
+      const std::size_t all = finished.fetch_add(1) + 1;
+      if (reports && progress && !progress(all))
+      {
+        stop = true;
+      }
+    }
+  };
+  // The calling thread is one of the workers, and the one that reports progress.
+  std::vector<std::unique_ptr<PointToPointSearch>> searches;
+  std::vector<std::thread> helpers;
+  try
+  {
+    for (unsigned t = 1; t < threads; ++t)
+    {
+      searches.push_back(std::make_unique<PointToPointSearch>(P->Graph));
+      helpers.emplace_back(work, std::ref(*searches.back()), false);
+    }
+  }
+  catch (...)
+  {
+    // A thread that could not start: the others share its pairs.
+  }
+  work(*P->Search, true);
+  for (std::thread& helper : helpers)
+  {
+    helper.join();
+  }
+  if (firstFailure.load() < count)
+  {
+    std::rethrow_exception(errors[firstFailure.load()]);
+  }
+  // Stopped early: the pairs before the first one not done.
+  results.resize(std::size_t(std::find(done.begin(), done.end(), 0) - done.begin()));
+  return results;
+}
+
+GeodesicResult GeodesicSolver::Impl::solve(PointToPointSearch& search, std::uint32_t start, std::uint32_t end) const
+{
+  const SurfelView& s = Surfels;
+  requireVertexId(Graph, start, "start");
+  requireVertexId(Graph, end, "end");
+  const GraphPath initial = search.find(start, end);
+
   if (!initial.Reachable)
   {
     throw Error("the start surfel " + std::to_string(start) + " and the end surfel " + std::to_string(end) +
@@ -666,28 +757,28 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
   }
   result.InitialLength = polylineLength(result.InitialPath);
   std::vector<Vec3> path = result.InitialPath;
-  if (P->Averaging)
+  if (Averaging)
   {
     // Noisy input: the path joins the surfels' places on the noise-averaged surface and
     // starts from the graph path's vertices moved there.
     for (std::size_t k = 0; k < path.size(); ++k)
     {
-      if (P->Disks)
+      if (Disks)
       {
-        path[k] = P->Disks->disk(initial.Vertices[k]).Centre;
+        path[k] = Disks->disk(initial.Vertices[k]).Centre;
       }
       else
       {
         Vec3 normal;
-        averagedSurfel(*P->Averaging, path[k], P->MaxShift, path[k], normal);
+        averagedSurfel(*Averaging, path[k], MaxShift, path[k], normal);
       }
     }
   }
-  if (P->Mls)
+  if (Mls)
   {
-    P->Mls->placeNear(path); // noisy input: the surfels around the path, in one parallel pass
+    Mls->placeNear(path); // noisy input: the surfels around the path, in one parallel pass
   }
-  const GeodesicOptions& o = P->Options;
+  const GeodesicOptions& o = Options;
   if (path.size() < 2)
   {
     result.Path = path;
@@ -697,7 +788,7 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
 
   if (o.Method == GeodesicMethod::HoferPottmann)
   {
-    HoferPottmannResult hp = hoferPottmann(*P->Mls, path, o.Tolerance, o.MaxIterations);
+    HoferPottmannResult hp = hoferPottmann(*Mls, path, o.Tolerance, o.MaxIterations);
     result.Path = std::move(hp.Path);
     result.Iterations = hp.Iterations;
     result.Converged = hp.Converged;
@@ -705,17 +796,17 @@ GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
     return result;
   }
 
-  Impl::Minimised minimised = P->minimiseFrom(path, result.InitialLength);
+  Minimised minimised = minimiseFrom(path, result.InitialLength);
   // A path that left the surface (across a gap, or through the solid) is minimised again
   // in pieces between graph-path vertices (see minimiseHalves), or is the graph path
   // itself where that is shorter: both stay on the surface, and the geodesic is the
   // shorter. Not an earlier stage: on the paths that left (camel, bull, surfelized) the
   // first minimisation already had.
-  if (P->left(minimised.Path, polylineLength(path)))
+  if (left(minimised.Path, polylineLength(path)))
   {
     result.LeftSurface = true;
     const int iterations = minimised.Iterations;
-    minimised = P->minimiseHalves(path, 0, path.size() - 1);
+    minimised = minimiseHalves(path, 0, path.size() - 1);
     minimised.Iterations += iterations;
     if (polylineLength(minimised.Path) > polylineLength(path))
     {

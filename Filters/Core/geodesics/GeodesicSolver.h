@@ -22,6 +22,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace surfelkit
@@ -120,6 +121,15 @@ public:
   // range and when the two lie in different components of the eSIG. Not thread-safe:
   // solve() reuses the solver's search workspace; use one solver per thread.
   GeodesicResult solve(std::uint32_t start, std::uint32_t end);
+
+  // The geodesics of many pairs, on `threads` threads (0: every hardware thread; the
+  // MLS model on noisy input always runs on one), the same bit for bit as solve() on
+  // each pair in turn. progress, when given, is called on the calling thread with the
+  // number of pairs done so far; returning false stops the batch, and the results then
+  // hold the pairs before the first one left undone. Throws the error solve() would
+  // throw for the first bad pair.
+  std::vector<GeodesicResult> solveAll(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+    const std::function<bool(std::size_t)>& progress = {}, unsigned threads = 0);
 
   // The noise level measured from the input (0 when not measured: Hofer-Pottmann, or
   // NoiseThreshold < 0) and whether it was averaged (disks or surfels moved).

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace surfelkit
 {
@@ -20,7 +21,11 @@ DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface
   , Refresh2(refresh * refresh)
 {
   All.resize(s.count);
-  Ready.assign(s.count, averaging || Curved ? 0 : 1);
+  Ready.reset(new std::atomic<std::uint8_t>[s.count]);
+  for (std::size_t i = 0; i < s.count; ++i)
+  {
+    Ready[i].store(averaging || Curved ? Raw : Done, std::memory_order_relaxed);
+  }
   double smallest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.count; ++i)
   {
@@ -54,7 +59,28 @@ DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface
 const Disk& DiskDistance::disk(std::uint32_t i) const
 {
   Disk& d = All[i];
-  if (!Ready[i])
+  std::atomic<std::uint8_t>& state = Ready[i];
+  if (state.load(std::memory_order_acquire) == Done)
+  {
+    return d;
+  }
+  // Set up by the first thread to need it; others wait (it takes microseconds). Curving
+  // a disk reads its neighbours' centres and normals, which nothing writes: only
+  // averaging moves them, and averaged disks are not curved.
+  std::uint8_t expected = Raw;
+  if (!state.compare_exchange_strong(expected, Busy, std::memory_order_acquire))
+  {
+    while (state.load(std::memory_order_acquire) != Done)
+    {
+      if (state.load(std::memory_order_relaxed) == Raw)
+      {
+        return disk(i); // the thread setting it up failed and gave it back
+      }
+      std::this_thread::yield();
+    }
+    return d;
+  }
+  try
   {
     if (Averaging)
     {
@@ -104,8 +130,13 @@ const Disk& DiskDistance::disk(std::uint32_t i) const
       d.CapSin = std::sin(angle);
       d.CapDepth = d.Curvature != 0 ? (1.0 - d.CapCos) / std::abs(d.Curvature) : 0.0;
     }
-    Ready[i] = 1;
   }
+  catch (...)
+  {
+    state.store(Raw, std::memory_order_release);
+    throw;
+  }
+  state.store(Done, std::memory_order_release);
   return d;
 }
 

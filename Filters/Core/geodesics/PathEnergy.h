@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -81,8 +82,8 @@ public:
 // (radius kept); a disk without MLS support, or whose projection lies farther than
 // maxShift from its centre, stays as it is. A disk is projected when a query first
 // needs it: a path touches a few thousand disks, so a million-surfel set costs no
-// million projections up front. That makes squared() not thread-safe on one instance
-// (as GeodesicSolver::solve already is not); `averaging` must outlive the instance.
+// million projections up front, and is safe from several threads at once (each with its
+// own caches); `averaging` must outlive the instance.
 //
 // With `curved`, each disk (not averaged ones) is a spherical cap. Its curvature comes
 // from the shape operator fitted to the surfel's 8 nearest neighbours (dn = S dc, least
@@ -111,7 +112,9 @@ private:
   double MaxShift; // an averaged disk moves at most this far
   bool Curved;
   mutable std::vector<Disk> All;
-  mutable std::vector<std::uint8_t> Ready; // disk i averaged / given its curvature yet
+  // Disk i averaged / given its curvature yet: Raw, Busy (being set up), Done.
+  enum : std::uint8_t { Raw, Busy, Done };
+  std::unique_ptr<std::atomic<std::uint8_t>[]> Ready;
   double Refresh2;
   double MaxRadius = 0; // bounds the candidate search (see squared())
   // Radii spanning more than this factor pick candidates by disk distance (see squared()).
