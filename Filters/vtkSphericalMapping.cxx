@@ -32,6 +32,8 @@ vtkStandardNewMacro(vtkSphericalMapping);
 namespace
 {
 const char* const Who = "Spherical Mapping";
+// Fewer references than this let the map come out mirrored in parts (see the fold warning).
+constexpr int FewReferences = 10;
 
 void addFieldValue(vtkPolyData* output, const char* name, double value)
 {
@@ -177,6 +179,16 @@ int vtkSphericalMapping::RequestData(
     {
       vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them) although "
                       << "Bijective was on: " << result.InvertedTriangles << " faces stayed turned over.");
+    }
+    else if (this->ReferenceCount < FewReferences)
+    {
+      // Measured (Dense, seeds 0-2): the level-5 sphere folds 50 % with 4 references and
+      // none with 5; the 3:2:1 ellipsoid 35-48 % with 4, 11-21 % with 5, none with 6-10.
+      vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them). With "
+                      << this->ReferenceCount << " references a surfel's distances to them fit its mirror image "
+                      << "almost as well as itself (4 references of a sphere lie on one great circle, which fits "
+                      << "it exactly), so parts come out mirrored; give ReferenceCount " << FewReferences
+                      << " or more (the default is 100).");
     }
     else
     {

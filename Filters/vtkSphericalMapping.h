@@ -85,7 +85,9 @@ public:
   ///@{
   /**
    * n, the number of reference surfels picked by farthest point sampling on the eSIG
-   * (default 100; clamped to the number of surfels; at least 4).
+   * (default 100; clamped to the number of surfels; at least 4). Under 10, parts of the
+   * map can come out mirrored: a surfel's few distances fit its mirror image almost as
+   * well (4 references of a sphere lie on one great circle); the fold warning says so.
    */
   vtkSetMacro(ReferenceCount, int);
   vtkGetMacro(ReferenceCount, int);

@@ -54,7 +54,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="ReferenceCount" command="SetReferenceCount" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="4" max="10000" />
-        <Documentation>n, the number of reference surfels picked by farthest point sampling on the eSIG (clamped to the number of surfels). Memory grows as n times the number of surfels.</Documentation>
+        <Documentation>n, the number of reference surfels picked by farthest point sampling on the eSIG (clamped to the number of surfels). Memory grows as n times the number of surfels. Under 10, parts of the map can come out mirrored (a surfel's few distances fit its mirror image almost as well; 4 references of a sphere lie on one great circle), and the fold warning says so.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="0">
         <Documentation>Seed of the farthest point sampling's start and of the 100 random surfels of the mapping error; the same seed gives the same result.</Documentation>

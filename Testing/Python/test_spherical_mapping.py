@@ -116,6 +116,12 @@ assert "Bijective" in text, text
 assert not np.asarray(skt.point_array(surfels, "Folded")).any()
 text = skt.messages(lambda: SphericalMapping(Input=sphere, ReferenceCount=30, Seed=2).UpdatePipeline())
 assert "folds" not in text and "handle" not in text, text
+# Four references of a sphere lie on one great circle: half the map comes out mirrored,
+# and the warning names the reference count, not elongated parts.
+few = SphericalMapping(Input=sphere, ReferenceCount=4)
+text = skt.messages(lambda: few.UpdatePipeline())
+assert field(skt.fetch(few, 0), "FoldedFraction") > 0.3, field(skt.fetch(few, 0), "FoldedFraction")
+assert "With 4 references" in text and "ReferenceCount 10 or more" in text and "elongated" not in text, text
 
 # A torus point cloud (read as points, surfels estimated) has a handle: mapped, with a
 # warning that says so.
