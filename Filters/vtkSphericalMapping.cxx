@@ -180,15 +180,16 @@ int vtkSphericalMapping::RequestData(
       vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them) although "
                       << "Bijective was on: " << result.InvertedTriangles << " faces stayed turned over.");
     }
-    else if (this->ReferenceCount < FewReferences)
+    else if (result.References.size() < std::size_t(FewReferences))
     {
       // Measured (Dense, seeds 0-2): the level-5 sphere folds 50 % with 4 references and
       // none with 5; the 3:2:1 ellipsoid 35-48 % with 4, 11-21 % with 5, none with 6-10.
       vtkWarningMacro(<< "The map folds " << percent << " % of the surfels (point array Folded marks them). With "
-                      << this->ReferenceCount << " references a surfel's distances to them fit its mirror image "
-                      << "almost as well as itself (4 references of a sphere lie on one great circle, which fits "
-                      << "it exactly), so parts come out mirrored; give ReferenceCount " << FewReferences
-                      << " or more (the default is 100).");
+                      << result.References.size() << " references a surfel's distances to them fit its mirror "
+                      << "image almost as well as itself (4 references of a sphere lie on one great circle, which "
+                      << "fits it exactly), so parts come out mirrored; give ReferenceCount " << FewReferences
+                      << " or more (the default is 100)"
+                      << (mesh ? ", or turn Bijective on (Method Dense) for a map without folds." : "."));
     }
     else
     {

@@ -46,18 +46,25 @@ fewer = MaskPoints(Input=cow, OnRatio=2, GenerateVertices=1, MaximumNumberofPoin
 text = skt.expect_error(lambda: SphericalMapping(Input=fewer, ReferenceCount=30).UpdatePipeline())
 assert "the rim of a hole" in text or "connected components" in text, text
 
-# blobby.xyz, a noisy scan, measures a
-# noise level of 0.78. Without noise handling, on plane-fit normals, the MLS model leads a
-# path 2.3 times as long as its eSIG path, which is reported; on the default quadric
-# normals, fitted to the noise-averaged surfels, it gives 1.08 times, and the surfel
-# disks 1.22 times (that eSIG path cuts across a gap). The MLS runs skip the
-# multi-resolution rounds (seconds instead of 12 s).
+# blobby.xyz, a noisy scan, measures a noise level of 0.78. Without noise handling, on
+# plane-fit normals, the raw MLS model gave a path 2.3 times as long as its eSIG path
+# with Brent's line search (whose far trial steps led it off the surfels) and 1.22 times
+# with the Wolfe steps; stiff weights without the penalty rounds still lead it away (18
+# times), which is reported. On the default quadric normals, fitted to the
+# noise-averaged surfels, it gives 1.08 times, and the surfel disks 1.22 times (that eSIG
+# path cuts across a gap). The MLS runs skip the multi-resolution rounds (seconds
+# instead of 40 s).
 reader = PWNReader(FileName=os.path.join(cgal, "points_3", "blobby.xyz"))
 blobby = EstimateSurfels(Input=reader)
-# On the plane-fit normals: the quadric ones steady the raw MLS surface to 1.12 times.
-raw = EnergyGeodesic(Input=EstimateSurfels(Input=reader, NormalFit="Plane"), StartId=0, EndId=3287,
-                     SurfaceModel="MLS", NoiseThreshold=-1, MultiResolution=0)
+plane_fit = EstimateSurfels(Input=reader, NormalFit="Plane")
+raw = EnergyGeodesic(Input=plane_fit, StartId=0, EndId=3287, SurfaceModel="MLS", NoiseThreshold=-1, MultiResolution=0)
 text = skt.messages(lambda: raw.UpdatePipeline())
+assert "times as long" not in text, text
+ratio = field(skt.fetch(raw), "Length") / field(skt.fetch(raw), "InitialLength")
+assert 1.0 < ratio < 1.3, ratio  # measured 1.222
+stiff = EnergyGeodesic(Input=plane_fit, StartId=0, EndId=3287, SurfaceModel="MLS", NoiseThreshold=-1,
+                       MultiResolution=0, Alpha=100, Beta=100, PenaltyRounds=0)
+text = skt.messages(lambda: stiff.UpdatePipeline())
 assert "1 of 1 paths came out more than 1.5 times as long as their eSIG initial path" in text, text
 for model in ("MLS", "Surfels"):
     g = EnergyGeodesic(Input=blobby, StartId=0, EndId=3287, SurfaceModel=model, MultiResolution=model == "Surfels")

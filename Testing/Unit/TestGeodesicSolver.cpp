@@ -22,6 +22,7 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <stdexcept>
 
 using namespace surfelkit;
 using Vec3 = Eigen::Vector3d;
@@ -836,22 +837,27 @@ TEST(GeodesicSolver, BatchReportsTheFirstBadPairAndStopsWhenAsked)
   {
     EXPECT_NE(std::string(e.what()).find("surfel 3 and the end surfel 150"), std::string::npos) << e.what();
   }
-  // Stopped at the first report: on one thread that is after the first pair; on two the
-  // pairs kept are those before the first one not done, as solve() gives them.
+  // A stop asked for before the batch starts runs no pair; one asked after the first
+  // pair keeps that pair on one thread, and on two the pairs before the first one not
+  // done, as solve() gives them.
   const auto more = randomPairs(100, 40, 8);
   std::size_t reports = 0;
-  auto stopAtOnce = [&](std::size_t done) {
-    ++reports;
-    EXPECT_GE(done, 1u);
-    return false;
-  };
-  EXPECT_EQ(solver.solveAll(more, stopAtOnce, 1).size(), 1u);
+  EXPECT_TRUE(solver.solveAll(more, [&](std::size_t) { return ++reports, false; }, 2).empty());
   EXPECT_EQ(reports, 1u);
-  const std::vector<GeodesicResult> some = solver.solveAll(more, stopAtOnce, 2);
-  EXPECT_EQ(reports, 2u);
+  auto afterOne = [](std::size_t done) { return done < 1; };
+  EXPECT_EQ(solver.solveAll(more, afterOne, 1).size(), 1u);
+  const std::vector<GeodesicResult> some = solver.solveAll(more, afterOne, 2);
   EXPECT_GE(some.size(), 1u);
   for (std::size_t k = 0; k < some.size(); ++k)
   {
     EXPECT_EQ(some[k].Length, solver.solve(more[k].first, more[k].second).Length);
   }
+  // A progress callback that throws stops the batch and its error comes through.
+  EXPECT_THROW(solver.solveAll(more, [](std::size_t done) -> bool {
+    if (done > 0)
+    {
+      throw std::runtime_error("observer failed");
+    }
+    return true;
+  }, 2), std::runtime_error);
 }

@@ -111,10 +111,13 @@ inline double lineMinimum(Phi&& phi, double phi0, double step, double& best)
 // until the minimum is bracketed, then narrow the bracket by safeguarded cubic
 // interpolation of the values and slopes at its ends). For objectives whose slope costs
 // no more than their value: phi(t, slope) returns phi(t) and sets slope = phi'(t). Where
-// the gradient comes with every evaluation this needs about 2 evaluations per step
-// against Brent's dozen (lineMinimum), and c2 = 0.1 keeps the steps exact enough for
-// nonlinear conjugate gradients. Returns the step (0 when none decreases phi: slope0 not
-// negative, or the decrease is lost in rounding) and phi there in `best`.
+// the gradient comes with every evaluation this needs about 3 evaluations per step
+// against Brent's dozen (lineMinimum; measured in the geodesics' conjugate gradients),
+// and c2 = 0.1 keeps the steps exact enough for nonlinear conjugate gradients. Returns
+// the step and phi there in `best`; 0 when no step was found to decrease phi enough:
+// slope0 not negative, or 30 narrowings without one (in practice the decrease is lost
+// in rounding, near the minimum), which the caller takes for convergence as it did
+// Brent's step 0.
 template <class Phi>
 inline double wolfeStep(Phi&& phi, double phi0, double slope0, double step, double& best, double c1 = 1e-4,
   double c2 = 0.1)

@@ -17,11 +17,12 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <exception>
-#include <thread>
+#include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <string>
+#include <thread>
 
 namespace surfelkit
 {
@@ -680,7 +681,24 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
   // Pairs are handed out in order, and after a failure no pair past it is started, so
   // the error thrown is the one solve() would meet first, whatever the threads' timing.
   std::atomic<std::size_t> next{ 0 }, finished{ 0 }, firstFailure{ count };
+  std::atomic<unsigned> running{ 0 };
   std::atomic<bool> stop{ false };
+  // Progress, on the calling thread only; a callback that throws stops the batch too.
+  std::exception_ptr progressError;
+  auto report = [&] {
+    try
+    {
+      if (progress && !stop && !progress(finished.load()))
+      {
+        stop = true;
+      }
+    }
+    catch (...)
+    {
+      progressError = std::current_exception();
+      stop = true;
+    }
+  };
   auto work = [&](PointToPointSearch& search, bool reports) {
     for (;;)
     {
@@ -702,14 +720,16 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
         {
         }
       }
-      const std::size_t all = finished.fetch_add(1) + 1;
-      if (reports && progress && !progress(all))
+      finished.fetch_add(1);
+      if (reports)
       {
-        stop = true;
+        report();
       }
     }
   };
-  // The calling thread is one of the workers, and the one that reports progress.
+  report(); // a batch started with abort already asked for runs no pair
+  // The calling thread is one of the workers; once it runs out of pairs it goes on
+  // reporting (and polling for an abort) until the helpers are done.
   std::vector<std::unique_ptr<PointToPointSearch>> searches;
   std::vector<std::thread> helpers;
   try
@@ -717,7 +737,21 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
     for (unsigned t = 1; t < threads; ++t)
     {
       searches.push_back(std::make_unique<PointToPointSearch>(P->Graph));
-      helpers.emplace_back(work, std::ref(*searches.back()), false);
+      ++running;
+      try
+      {
+        helpers.emplace_back(
+          [&](PointToPointSearch& search) {
+            work(search, false);
+            --running;
+          },
+          std::ref(*searches.back()));
+      }
+      catch (...)
+      {
+        --running;
+        throw;
+      }
     }
   }
   catch (...)
@@ -725,16 +759,27 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
     // A thread that could not start: the others share its pairs.
   }
   work(*P->Search, true);
+  while (running.load() > 0)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    report();
+  }
   for (std::thread& helper : helpers)
   {
     helper.join();
   }
-  if (firstFailure.load() < count)
+  if (progressError)
+  {
+    std::rethrow_exception(progressError);
+  }
+  // The pairs before the first one not done: all of them unless stopped. A pair that
+  // failed past them, started before the stop, does not cost the user those.
+  const std::size_t kept = std::size_t(std::find(done.begin(), done.end(), 0) - done.begin());
+  if (firstFailure.load() < count && !(stop && firstFailure.load() > kept))
   {
     std::rethrow_exception(errors[firstFailure.load()]);
   }
-  // Stopped early: the pairs before the first one not done.
-  results.resize(std::size_t(std::find(done.begin(), done.end(), 0) - done.begin()));
+  results.resize(kept);
   return results;
 }
 

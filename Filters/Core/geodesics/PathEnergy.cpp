@@ -203,13 +203,15 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
     const float query[3] = { float(q.x()), float(q.y()), float(q.z()) };
     const bool wide = WideRadii && All.size() >= CandidateCache::Size;
     // With wide radii the search below needs an upper bound on the distance to the
-    // nearest disk: the nearest of the disks kept for the last two places q was near
-    // (it moved little since), else of the 8 nearest centres' disks (a kd-tree query
-    // that was a sixth of the time of a path on bunny00 surfelized to 133 K).
+    // nearest disk: the nearest of the disks kept for the last two places q was near,
+    // where it was near (within two refresh distances: a far trial step would widen
+    // the search by its length), else of the 8 nearest centres' disks (a kd-tree
+    // query that was a sixth of the time of a path on bunny00 surfelized to 133 K).
     double nearest = std::numeric_limits<double>::infinity();
     for (const CandidateCache::Candidates& kept : cache.Sets)
     {
-      for (std::size_t k = 0; wide && k < kept.Count; ++k)
+      const bool near = (q - kept.Anchor).squaredNorm() <= 4.0 * Refresh2;
+      for (std::size_t k = 0; wide && near && k < kept.Count; ++k)
       {
         nearest = std::min(nearest, (q - closestOnDisk(kept.Disks[k], q)).norm());
       }
