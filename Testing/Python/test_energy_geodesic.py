@@ -112,6 +112,9 @@ for k, (a, b) in enumerate(pairs):
     assert abs(lengths.GetValue(k) - exact(a, b)) < 0.005 * exact(a, b), (k, lengths.GetValue(k), exact(a, b))
     assert out.GetCellData().GetArray("StartId").GetValue(k) == a
     assert out.GetCellData().GetArray("EndId").GetValue(k) == b
+    # The batch runs on every core, with the same result as the pair alone.
+    alone = field(skt.fetch(EnergyGeodesic(Input=sphere, StartId=a, EndId=b), 0), "Length")
+    assert lengths.GetValue(k) == alone, (k, lengths.GetValue(k), alone)
 # Clearing the batch brings StartId/EndId back.
 batch.IdPairs = []
 assert skt.fetch(batch, 0).GetNumberOfLines() == 1
