@@ -212,13 +212,12 @@ std::vector<char> controlPoints(const std::vector<Vec3>& path, PathEnergy& energ
   return split;
 }
 
-// Inserts the midpoints of the segments marked in split into the path and the energy's
-// caches; returns whether any was.
-bool splitSegments(std::vector<Vec3>& path, PathEnergy& energy, const std::vector<char>& split)
+// The path with the midpoints of the segments marked in split inserted; empty when none is.
+std::vector<Vec3> withMidpoints(const std::vector<Vec3>& path, const std::vector<char>& split)
 {
   if (std::find(split.begin(), split.end(), 1) == split.end())
   {
-    return false;
+    return {};
   }
   std::vector<Vec3> denser;
   denser.reserve(path.size() + split.size());
@@ -231,9 +230,7 @@ bool splitSegments(std::vector<Vec3>& path, PathEnergy& energy, const std::vecto
     }
   }
   denser.push_back(path.back());
-  path.swap(denser);
-  energy.splitSegments(split);
-  return true;
+  return denser;
 }
 
 // Curvature of the path at each vertex measured over a window of at least `window` arc
@@ -424,9 +421,17 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
   Minimised result;
   // Control points from the thesis' rules on the graph path, then minimise. One energy
   // goes through every round, so that its candidate caches carry over (PathEnergy::
-  // splitSegments); a round that is not kept leaves it as it was.
+  // withMidpoints); a refinement that is not kept leaves it as it was.
   PathEnergy energy(*Distance, o.Alpha, o.Beta, path.size());
-  splitSegments(path, energy, controlPoints(path, energy, o.CurvatureThreshold, o.DistanceThreshold));
+  {
+    const std::vector<char> split = controlPoints(path, energy, o.CurvatureThreshold, o.DistanceThreshold);
+    std::vector<Vec3> denser = withMidpoints(path, split);
+    if (!denser.empty())
+    {
+      path.swap(denser);
+      energy = energy.withMidpoints(split);
+    }
+  }
   {
     const MinimiseResult m = minimise(energy, path, o.Alpha, o.Tolerance, o.MaxIterations);
     result.Iterations = m.Iterations;
@@ -436,14 +441,15 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
   // finer path only while its length grows no more than removing the bias explains.
   for (int round = 0; o.MultiResolution && round < o.MaxRefinements; ++round)
   {
-    std::vector<Vec3> finer = path;
-    PathEnergy finerEnergy = energy;
     double predicted = 0;
-    if (!splitSegments(finer, finerEnergy,
-          curvedSegments(finer, 2.0 * MeanRadius, o.CurvatureThreshold * M_PI / 180.0, o.Alpha, predicted)))
+    const std::vector<char> split =
+      curvedSegments(path, 2.0 * MeanRadius, o.CurvatureThreshold * M_PI / 180.0, o.Alpha, predicted);
+    std::vector<Vec3> finer = withMidpoints(path, split);
+    if (finer.empty())
     {
       break;
     }
+    PathEnergy finerEnergy = energy.withMidpoints(split);
     const MinimiseResult m = minimise(finerEnergy, finer, o.Alpha, o.Tolerance, o.MaxIterations);
     const double before = polylineLength(path), after = polylineLength(finer);
     const double gain = (after - before) / before;
@@ -460,15 +466,16 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
       break;
     }
   }
+  // The penalty rounds work on the energy itself: a round that is not kept ends them,
+  // and its caches, moved with the stiffer path, still check their own distance.
   double alpha = o.Alpha, beta = o.Beta;
   for (int round = 0; round < o.PenaltyRounds; ++round)
   {
     alpha *= o.PenaltyGrowth;
     beta *= o.PenaltyGrowth;
     std::vector<Vec3> stiffer = path;
-    PathEnergy stifferEnergy = energy;
-    stifferEnergy.setWeights(alpha, beta);
-    const MinimiseResult m = minimise(stifferEnergy, stiffer, alpha, o.Tolerance, o.MaxIterations);
+    energy.setWeights(alpha, beta);
+    const MinimiseResult m = minimise(energy, stiffer, alpha, o.Tolerance, o.MaxIterations);
     // The graph path lies on the surface (its eSIG chords a little inside), so the
     // geodesic is not much shorter than it: a stiffer round that ends more than 5 %
     // longer than the graph path was pulled onto the wrong disks (across a gap of a
@@ -478,7 +485,6 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
       break;
     }
     path.swap(stiffer);
-    energy = std::move(stifferEnergy);
     result.Iterations += m.Iterations;
     result.Converged = m.Converged;
   }

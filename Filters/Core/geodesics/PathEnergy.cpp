@@ -436,25 +436,24 @@ double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradi
   return energy;
 }
 
-void PathEnergy::splitSegments(const std::vector<char>& split)
+PathEnergy PathEnergy::withMidpoints(const std::vector<char>& split) const
 {
-  std::vector<CandidateCache> points, mids;
-  points.reserve(2 * split.size() + 1);
-  mids.reserve(2 * split.size());
+  PathEnergy denser(*Model, Alpha, Beta, 0);
+  denser.PointCache.reserve(2 * split.size() + 1);
+  denser.MidCache.reserve(2 * split.size());
   for (std::size_t i = 0; i < split.size(); ++i)
   {
-    points.push_back(i < PointCache.size() ? PointCache[i] : CandidateCache());
+    denser.PointCache.push_back(i < PointCache.size() ? PointCache[i] : CandidateCache());
     const CandidateCache mid = i < MidCache.size() ? MidCache[i] : CandidateCache();
-    mids.push_back(mid);
+    denser.MidCache.push_back(mid);
     if (split[i])
     {
-      points.push_back(mid); // the new point is the old midpoint
-      mids.push_back(mid);
+      denser.PointCache.push_back(mid); // the new point is the old midpoint
+      denser.MidCache.push_back(mid);
     }
   }
-  points.push_back(split.size() < PointCache.size() ? PointCache[split.size()] : CandidateCache());
-  PointCache.swap(points);
-  MidCache.swap(mids);
+  denser.PointCache.push_back(split.size() < PointCache.size() ? PointCache[split.size()] : CandidateCache());
+  return denser;
 }
 
 void PathEnergy::setWeights(double alpha, double beta)

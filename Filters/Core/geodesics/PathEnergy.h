@@ -166,11 +166,11 @@ public:
   // Distances of the segment midpoints to the surface (for up-sampling).
   std::vector<double> midpointDistances(const std::vector<Eigen::Vector3d>& path);
 
-  // For a path that gets a midpoint in every segment i with split[i] (the control points
-  // and multi-resolution rounds): each new point and segment keeps the candidates of the
-  // segment it came from, found within half a segment of it, so that a round starts
-  // without a kd-tree query per point (the caches check their own distance).
-  void splitSegments(const std::vector<char>& split);
+  // The energy of the path with a midpoint in every segment i with split[i] (the control
+  // points and multi-resolution rounds): each new point and segment starts with the
+  // candidates of the segment it came from, found within half a segment of it, so that
+  // a round starts without a kd-tree query per point (the caches check their own distance).
+  PathEnergy withMidpoints(const std::vector<char>& split) const;
   void setWeights(double alpha, double beta);
 
 private:
