@@ -88,3 +88,19 @@ TEST(WolfeStep, StepsBackFromWhereTheFunctionIsNotFinite)
   expectWolfe(guarded, t, best);
   EXPECT_TRUE(std::isfinite(best));
 }
+
+TEST(WolfeStep, SettlesWithinOnePercentWhereTheSlopesAreNoisy)
+{
+  // A projection solved to a tolerance (the MLS surface) gives slopes off by more than
+  // the curvature condition allows: the bracket is narrowed to 1 % of the step and its
+  // best end taken, not narrowed 30 times (that tripled the evaluations of MLS paths).
+  Counted noisy{ [](double t) { return (t - 1) * (t - 1); },
+    [](double t) { return 2 * (t - 1) + 0.5 * std::cos(1e4 * t); } };
+  double best = 0;
+  const double t = wolfeStep(noisy, 1.0, -2.0, 0.3, best);
+  EXPECT_GT(t, 0.5);
+  EXPECT_LT(t, 1.5);
+  EXPECT_EQ(best, noisy.F(t));
+  EXPECT_LE(best, 1.0 - 1e-4 * t * 2.0);
+  EXPECT_LE(noisy.Evaluations, 10); // measured 6; 20 without the 1 % stop
+}

@@ -117,7 +117,10 @@ inline double lineMinimum(Phi&& phi, double phi0, double step, double& best)
 // the step and phi there in `best`; 0 when no step was found to decrease phi enough:
 // slope0 not negative, or 30 narrowings without one (in practice the decrease is lost
 // in rounding, near the minimum), which the caller takes for convergence as it did
-// Brent's step 0.
+// Brent's step 0. Once a decreasing step is bracketed within 1 % (Brent's tolerance
+// here), its best end is taken even if the slope there is not flat enough: slopes from
+// a projection solved to a tolerance (the MLS surface) are too noisy for the curvature
+// condition, and narrowing on took the MLS model's paths 2-3x the evaluations.
 template <class Phi>
 inline double wolfeStep(Phi&& phi, double phi0, double slope0, double step, double& best, double c1 = 1e-4,
   double c2 = 0.1)
@@ -163,7 +166,7 @@ inline double wolfeStep(Phi&& phi, double phi0, double slope0, double step, doub
   for (int narrow = 0; bracketed && narrow < 30; ++narrow)
   {
     const double width = std::abs(hi - lo);
-    if (width <= 1e-12 * std::max(lo, hi))
+    if (width <= 1e-12 * std::max(lo, hi) || (lo > 0 && width <= 1e-2 * lo))
     {
       break;
     }
