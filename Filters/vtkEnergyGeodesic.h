@@ -121,10 +121,10 @@ public:
   /**
    * The surface the distance d refers to: SURFELS (nearest surfel disk, default) or
    * MLS (the moving-least-squares projection). Ignored by HOFER_POTTMANN, which always
-   * works on the MLS surface. MLS costs 3-55 times more per path than SURFELS on clean
-   * input and 4-35 times more on input measured noisy (BenchEnergyGeodesics; its noisy
-   * 65 K-surfel spheres: 0.28-0.29 s per path on average; 12 s for one path on
-   * libcgal-demo's 3,288-point blobby.xyz, 1 s there without MultiResolution). On noisy input the surfels are moved
+   * works on the MLS surface. MLS costs 3-45 times more per path than SURFELS on clean
+   * input and 4-21 times more on input measured noisy (BenchEnergyGeodesics; its noisy
+   * 65 K-surfel spheres: 0.18-0.20 s per path on average; 6.8 s for one path on
+   * libcgal-demo's 3,288-point blobby.xyz, 0.9 s there without MultiResolution). On noisy input the surfels are moved
    * onto the averaging surface as the paths reach them, not all before the first: set-up
    * and first path 2.2 s on a 262 K noisy sphere, 5.4 s on 1 M (moving them all first
    * took 9.8 and 42 s). On those rows it is also the more accurate model on

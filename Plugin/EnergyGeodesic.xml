@@ -60,7 +60,7 @@
           <Entry value="0" text="Surfels" />
           <Entry value="1" text="MLS" />
         </EnumerationDomain>
-        <Documentation>The surface the distance d refers to: Surfels (the nearest surfel disk) or MLS (the projection onto the moving-least-squares surface). Hofer-Pottmann always uses the MLS surface. MLS costs 3-55 times more per path than Surfels on clean input and 4-35 times more on noisy input (0.28-0.29 s per path on average on 65,000 noisy surfels; turning MultiResolution off cuts that several times; the surfels are moved onto the noise-averaging surface as the paths reach them: set-up and first path 2.2 s on 262,000 noisy surfels, 5.4 s on a million); on noisy planes and cylinders it is the more accurate of the two.</Documentation>
+        <Documentation>The surface the distance d refers to: Surfels (the nearest surfel disk) or MLS (the projection onto the moving-least-squares surface). Hofer-Pottmann always uses the MLS surface. MLS costs 3-45 times more per path than Surfels on clean input and 4-21 times more on noisy input (0.18-0.20 s per path on average on 65,000 noisy surfels; turning MultiResolution off cuts that several times; the surfels are moved onto the noise-averaging surface as the paths reach them: set-up and first path 2.2 s on 262,000 noisy surfels, 5.4 s on a million); on noisy planes and cylinders it is the more accurate of the two.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Method" value="0" /></Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.7">

@@ -52,8 +52,8 @@ assert "the rim of a hole" in text or "connected components" in text, text
 # with the Wolfe steps; stiff weights without the penalty rounds still lead it away (18
 # times), which is reported. On the default quadric normals, fitted to the
 # noise-averaged surfels, it gives 1.08 times, and the surfel disks 1.22 times (that eSIG
-# path cuts across a gap). The MLS runs skip the multi-resolution rounds (seconds
-# instead of 40 s).
+# path cuts across a gap). The MLS runs skip the multi-resolution rounds (about a
+# second each instead of 7-20 s).
 reader = PWNReader(FileName=os.path.join(cgal, "points_3", "blobby.xyz"))
 blobby = EstimateSurfels(Input=reader)
 plane_fit = EstimateSurfels(Input=reader, NormalFit="Plane")
