@@ -19,8 +19,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
 #include <limits>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -687,7 +689,11 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
   // Pairs are handed out in order, and after a failure no pair past it is started, so
   // the error thrown is the one solve() would meet first, whatever the threads' timing.
   std::atomic<std::size_t> next{ 0 }, finished{ 0 }, firstFailure{ count };
-  std::atomic<unsigned> running{ 0 };
+  // Helpers still working, guarded by `idle` so that the calling thread wakes as soon as
+  // the last one ends (and every 20 ms before that, to report and poll for an abort).
+  int running = 0;
+  std::mutex idle;
+  std::condition_variable ended;
   std::atomic<bool> stop{ false };
   // Progress, on the calling thread only; a callback that throws stops the batch too.
   std::exception_ptr progressError;
@@ -738,24 +744,29 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
   // reporting (and polling for an abort) until the helpers are done.
   std::vector<std::unique_ptr<PointToPointSearch>> searches;
   std::vector<std::thread> helpers;
+  auto changeRunning = [&](int change) {
+    const std::lock_guard<std::mutex> lock(idle);
+    running += change;
+  };
   try
   {
     for (unsigned t = 1; t < threads; ++t)
     {
       searches.push_back(std::make_unique<PointToPointSearch>(P->Graph));
-      ++running;
+      changeRunning(+1);
       try
       {
         helpers.emplace_back(
           [&](PointToPointSearch& search) {
             work(search, false);
-            --running;
+            changeRunning(-1);
+            ended.notify_one();
           },
           std::ref(*searches.back()));
       }
       catch (...)
       {
-        --running;
+        changeRunning(-1);
         throw;
       }
     }
@@ -765,10 +776,12 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
     // A thread that could not start: the others share its pairs.
   }
   work(*P->Search, true);
-  while (running.load() > 0)
+  for (std::unique_lock<std::mutex> lock(idle); running > 0;)
   {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ended.wait_for(lock, std::chrono::milliseconds(20));
+    lock.unlock();
     report();
+    lock.lock();
   }
   for (std::thread& helper : helpers)
   {
