@@ -35,7 +35,8 @@ DiskDistance::DiskDistance(const SurfelView& s, double refresh, const MlsSurface
     MaxRadius = std::max(MaxRadius, All[i].Radius);
     smallest = std::min(smallest, All[i].Radius);
   }
-  WideRadii = MaxRadius > WideRadiusRatio * smallest;
+  // Fewer disks than a cache holds are all candidates whatever their radii.
+  WideRadii = s.count >= CandidateCache::Size && MaxRadius > WideRadiusRatio * smallest;
   if (WideRadii)
   {
     std::vector<float> radii(s.radii, s.radii + s.count);
@@ -201,7 +202,6 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
   if ((q - set->Anchor).squaredNorm() > Refresh2)
   {
     const float query[3] = { float(q.x()), float(q.y()), float(q.z()) };
-    const bool wide = WideRadii && All.size() >= CandidateCache::Size;
     // With wide radii the search below needs an upper bound on the distance to the
     // nearest disk: the nearest of the disks kept for the last two places q was near,
     // where it was near (within two refresh distances: a far trial step would widen
@@ -210,8 +210,11 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
     double nearest = std::numeric_limits<double>::infinity();
     for (const CandidateCache::Candidates& kept : cache.Sets)
     {
-      const bool near = (q - kept.Anchor).squaredNorm() <= 4.0 * Refresh2;
-      for (std::size_t k = 0; wide && near && k < kept.Count; ++k)
+      if (!WideRadii || (q - kept.Anchor).squaredNorm() > 4.0 * Refresh2)
+      {
+        continue;
+      }
+      for (std::size_t k = 0; k < kept.Count; ++k)
       {
         nearest = std::min(nearest, (q - closestOnDisk(kept.Disks[k], q)).norm());
       }
@@ -219,21 +222,21 @@ double DiskDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candid
     std::uint32_t ids[CandidateCache::Size];
     float d2[CandidateCache::Size];
     std::size_t found = 0;
-    if (!wide || !(nearest < std::numeric_limits<double>::infinity()))
+    if (!WideRadii || !(nearest < std::numeric_limits<double>::infinity()))
     {
       found = Tree.knn(query, CandidateCache::Size, ids, d2);
       for (std::size_t k = 0; k < found; ++k)
       {
         set->Disks[k] = disk(ids[k]);
         set->Ids[k] = ids[k];
-        if (wide)
+        if (WideRadii)
         {
           nearest = std::min(nearest, (q - closestOnDisk(set->Disks[k], q)).norm());
         }
       }
       set->Count = found;
     }
-    if (wide)
+    if (WideRadii)
     {
       // Radii over orders of magnitude (a surfelized mesh: tiny disks along its edges,
       // large ones inside its triangles): the nearest centres need not include the disk
