@@ -41,7 +41,7 @@ public:
   template <class Visit>
   void forEachWithin(const float* query, float radius, Visit&& visit) const
   {
-    Callback<Visit> cb{ radius * radius, visit };
+    Callback<Visit> cb(radius * radius, visit);
     Index->findNeighbors(cb, query, nanoflann::SearchParams(32, 0.f, false));
   }
 
@@ -61,13 +61,21 @@ private:
   template <class Visit>
   struct Callback
   {
+    Callback(float radius2, Visit& fn)
+      : Radius2(radius2)
+      , Worst(std::nextafter(radius2, std::numeric_limits<float>::infinity()))
+      , Fn(fn)
+    {
+    }
     float Radius2;
+    // nanoflann keeps points strictly closer than this; one ulp more makes the ball
+    // closed. Kept: nanoflann asks at every node it visits.
+    float Worst;
     Visit& Fn;
     std::size_t Found = 0;
     std::size_t size() const { return Found; }
     bool full() const { return true; }
-    // nanoflann keeps points strictly closer than this; one ulp more makes the ball closed.
-    float worstDist() const { return std::nextafter(Radius2, std::numeric_limits<float>::infinity()); }
+    float worstDist() const { return Worst; }
     bool addPoint(float d2, std::uint32_t index)
     {
       if (d2 <= Radius2)
