@@ -205,10 +205,14 @@ struct Score
   int LeftSurface = 0; // paths the solver minimised again in pieces (GeodesicResult::LeftSurface)
   int Failed = 0;
   double SetupSeconds = 0;
-  // Timing rows: the same pairs as one batch on every core (GeodesicSolver::solveAll).
+  unsigned PathThreads = 0; // the threads one path's energy is evaluated on (GeodesicSolver::solve)
+  // Timing rows: the same pairs as one batch on every core (GeodesicSolver::solveAll),
+  // and one by one, each path on one thread.
   double BatchSecondsPerPath = -1;
   unsigned BatchThreads = 0;
   bool BatchIdentical = false;
+  double OneThreadSecondsPerPath = -1;
+  bool OneThreadIdentical = false;
   double NoiseLevel = 0; // measured by the solver (Energy on surfels)
   bool NoiseAveraged = false;
 
@@ -257,6 +261,10 @@ struct Score
     o << "{\"pairs\": " << EG.size() << ", \"EG_percent\": " << 100 * rms(EG) << ", \"EP_percent\": " << 100 * rms(EP)
       << ", \"max_EG_percent\": " << 100 * maxAbs(EG) << ", \"mean_signed_EG_percent\": " << 100 * mean(EG)
       << ", \"ms_per_path\": " << 1e3 * mean(Seconds) << ", \"mean_vertices\": " << mean(Vertices);
+    if (PathThreads > 0)
+    {
+      o << ", \"path_threads\": " << PathThreads;
+    }
     if (iterative)
     {
       o << ", \"mean_iterations\": " << mean(Iterations) << ", \"converged\": " << Converged
@@ -270,6 +278,11 @@ struct Score
     {
       o << ", \"batch\": {\"threads\": " << BatchThreads << ", \"ms_per_path\": " << 1e3 * BatchSecondsPerPath
         << ", \"lengths_identical\": " << (BatchIdentical ? "true" : "false") << "}";
+    }
+    if (OneThreadSecondsPerPath >= 0)
+    {
+      o << ", \"one_thread\": {\"ms_per_path\": " << 1e3 * OneThreadSecondsPerPath
+        << ", \"lengths_identical\": " << (OneThreadIdentical ? "true" : "false") << "}";
     }
     if (Failed > 0)
     {
@@ -380,6 +393,7 @@ std::string runRow(const Row& row)
     const double t0 = now();
     GeodesicSolver solver(view, m.Options);
     m.Result.SetupSeconds = now() - t0;
+    m.Result.PathThreads = m.Options.Method == GeodesicMethod::Energy ? solver.pathThreads() : 0;
     m.Result.NoiseLevel = solver.noiseLevel();
     m.Result.NoiseAveraged = solver.noiseAveraged();
     std::vector<double> lengths;
@@ -431,6 +445,17 @@ std::string runRow(const Row& row)
       }
       std::fprintf(stderr, "  %s as one batch on %u threads: %.2f ms/path\n", m.Name, m.Result.BatchThreads,
         1e3 * m.Result.BatchSecondsPerPath);
+      // And one by one on one thread each, on another fresh solver.
+      GeodesicSolver oneThreadSolver(view, m.Options);
+      m.Result.OneThreadIdentical = true;
+      const double to = now();
+      for (std::size_t k = 0; k < m.Pairs; ++k)
+      {
+        const double length = oneThreadSolver.solve(pairs[k].first, pairs[k].second, 1).Length;
+        m.Result.OneThreadIdentical = m.Result.OneThreadIdentical && length == lengths[k];
+      }
+      m.Result.OneThreadSecondsPerPath = (now() - to) / double(std::max<std::size_t>(1, m.Pairs));
+      std::fprintf(stderr, "  %s one by one on 1 thread: %.2f ms/path\n", m.Name, 1e3 * m.Result.OneThreadSecondsPerPath);
     }
   }
 

@@ -415,6 +415,17 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   {
     identical = batch[k].Length == serialLengths[k];
   }
+  // And one by one with each path on one thread (the loop above gives each path all of
+  // solve()'s threads), on another fresh solver.
+  GeodesicSolver oneThreadSolver(surfels.view(), options);
+  bool oneThreadIdentical = true;
+  const auto to = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < solved.size(); ++k)
+  {
+    const double length = oneThreadSolver.solve(solved[k].first, solved[k].second, 1).Length;
+    oneThreadIdentical = oneThreadIdentical && length == serialLengths[k];
+  }
+  const double oneThreadSeconds = seconds(to);
   std::ostringstream ratio; // null when Energy is exact on every pair
   if (energy.Sum2 > 0)
   {
@@ -428,6 +439,9 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   o << "\"" << name << "\": {\"setup_s\": " << setup << ", \"noise_level\": " << solver.noiseLevel()
     << ", \"noise_averaged\": " << (solver.noiseAveraged() ? "true" : "false") << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
     << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
+    << ", \"path_threads\": " << solver.pathThreads()
+    << ", \"one_thread\": {\"ms_per_path\": " << 1e3 * oneThreadSeconds / std::max<std::size_t>(1, solved.size())
+    << ", \"lengths_identical\": " << (oneThreadIdentical ? "true" : "false") << "}"
     << ", \"dijkstra_over_energy_EG\": " << ratio.str()
     << ", \"batch\": {\"threads\": " << threads << ", \"ms_per_path\": " << 1e3 * batchSeconds / std::max<std::size_t>(1, solved.size())
     << ", \"lengths_identical\": " << (identical ? "true" : "false") << "}"

@@ -781,23 +781,35 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> randomPairs(std::size_t sur
   return pairs;
 }
 
-// solveAll on four threads against solve() on each pair in turn, on a fresh solver
-// each (lazily set up disks and placements start from nothing in both).
+void expectSameResult(const GeodesicResult& a, const GeodesicResult& b, const std::string& what)
+{
+  EXPECT_EQ(a.Path, b.Path) << what;
+  EXPECT_EQ(a.InitialPath, b.InitialPath) << what;
+  EXPECT_EQ(a.Length, b.Length) << what;
+  EXPECT_EQ(a.Iterations, b.Iterations) << what;
+  EXPECT_EQ(a.LeftSurface, b.LeftSurface) << what;
+}
+
+// solveAll on four threads, and solve() with each path's energy on three threads,
+// against solve() on one thread on each pair in turn, on a fresh solver each (lazily
+// set up disks and placements start from nothing in all).
 void expectBatchEqualsOneByOne(const SurfelSet& s, const GeodesicOptions& options, std::size_t count)
 {
   const auto pairs = randomPairs(s.size(), count, 5);
-  GeodesicSolver serial(s.view(), options), batch(s.view(), options);
+  GeodesicSolver serial(s.view(), options), batch(s.view(), options), shared(s.view(), options);
   const std::vector<GeodesicResult> all = batch.solveAll(pairs, {}, 4);
   ASSERT_EQ(all.size(), pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k)
   {
-    const GeodesicResult one = serial.solve(pairs[k].first, pairs[k].second);
-    EXPECT_EQ(all[k].Path, one.Path) << "pair " << k;
-    EXPECT_EQ(all[k].InitialPath, one.InitialPath) << "pair " << k;
-    EXPECT_EQ(all[k].Length, one.Length) << "pair " << k;
-    EXPECT_EQ(all[k].Iterations, one.Iterations) << "pair " << k;
-    EXPECT_EQ(all[k].LeftSurface, one.LeftSurface) << "pair " << k;
+    const GeodesicResult one = serial.solve(pairs[k].first, pairs[k].second, 1);
+    expectSameResult(all[k], one, "batch, pair " + std::to_string(k));
+    expectSameResult(shared.solve(pairs[k].first, pairs[k].second, 3), one, "3 threads, pair " + std::to_string(k));
   }
+  // A batch of one pair shares that pair's evaluations among its threads.
+  GeodesicSolver single(s.view(), options);
+  const std::vector<GeodesicResult> first = single.solveAll({ pairs[0] }, {}, 2);
+  ASSERT_EQ(first.size(), 1u);
+  expectSameResult(first[0], all[0], "batch of one"); // both the first pair of a fresh solver
 }
 } // namespace
 

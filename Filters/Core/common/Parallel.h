@@ -4,9 +4,12 @@
 // std::thread. Work items here are uniform (per-point queries), so static chunks suffice.
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <functional>
-#include <cstddef>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -141,4 +144,54 @@ void parallelItems(std::size_t n, Body&& body, const std::function<void(double)>
     std::rethrow_exception(failure);
   }
 }
+
+// Threads kept for many short loops in a row, each too short for parallelChunks, whose
+// thread start-up (tens of microseconds) is the time of a whole loop: the energy of one
+// geodesic path, evaluated ~100 times per minimisation over a few hundred points.
+// Between loops the helpers spin for a while, then sleep. Each thread has its own
+// chunks of a loop, the same ones loop after loop, so that the data it touches stays in
+// its core's cache; one done with its own takes those not yet taken, so a helper that is
+// slow to come (asleep, or its core busy) delays nothing: the others do its chunks.
+class LoopTeam
+{
+public:
+  // threads: the threads a loop runs on, the calling one included (1: no helpers).
+  explicit LoopTeam(unsigned threads);
+  ~LoopTeam();
+  LoopTeam(const LoopTeam&) = delete;
+  LoopTeam& operator=(const LoopTeam&) = delete;
+
+  unsigned threads() const { return static_cast<unsigned>(Helpers.size()) + 1; }
+
+  // Calls body(begin, end) on chunks of [0, n), of at least minPerChunk items each, and
+  // returns when all are done, rethrowing the first exception of any. One loop at a
+  // time, from the thread that made the team.
+  void run(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body, std::size_t minPerChunk = 32);
+
+private:
+  struct Loop
+  {
+    std::uint64_t Tag = 0;
+    const std::function<void(std::size_t, std::size_t)>* Body = nullptr;
+    std::size_t Items = 0, PerThread = 0;
+  };
+  static constexpr std::size_t MaxPerThread = 8;
+  void help(unsigned thread);
+  // Takes and runs chunks of `loop`, thread's own first, until none is left.
+  void work(const Loop& loop, unsigned thread);
+
+  std::vector<std::thread> Helpers;
+  Loop Current;                         // guarded by Lock
+  std::atomic<std::uint64_t> Tag{ 0 };  // Current.Tag, for the helpers to spin on
+  // The last loop that took each chunk: a chunk is taken by raising it to the loop's
+  // tag, so a helper still on an older loop can take none of a newer one's.
+  std::vector<std::atomic<std::uint64_t>> Taken;
+  std::atomic<std::size_t> Finished{ 0 };
+  std::exception_ptr Failure;
+  std::atomic<bool> Failed{ false };
+  bool Stop = false;                    // guarded by Lock
+  std::atomic<int> Sleeping{ 0 };
+  std::mutex Lock;
+  std::condition_variable Wake;
+};
 } // namespace surfelkit

@@ -397,15 +397,19 @@ struct GeodesicSolver::Impl
   // The thesis' scheme on a graph path with fixed ends: control points, minimisation,
   // multi-resolution rounds, penalty continuation. graphLength: the length of the eSIG
   // path it came from (before any noise averaging moved its vertices).
-  Minimised minimiseFrom(std::vector<Vec3> path, double graphLength) const;
+  // team: shares each energy evaluation among its threads (nullptr: this thread).
+  Minimised minimiseFrom(std::vector<Vec3> path, double graphLength, LoopTeam* team) const;
   // The fallback for a path that left the surface: the graph path (vertices first..last)
   // cut at its middle vertex, each half minimised on its own and cut again while it still
   // leaves, down to single eSIG edges. The cuts pin the path to graph vertices, which lie
   // on the surface.
-  Minimised minimiseHalves(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
-  Minimised minimisePiece(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const;
-  // GeodesicSolver::solve with the given search workspace (one per thread).
-  GeodesicResult solve(PointToPointSearch& search, std::uint32_t start, std::uint32_t end) const;
+  Minimised minimiseHalves(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last, LoopTeam* team) const;
+  Minimised minimisePiece(const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last, LoopTeam* team) const;
+  // GeodesicSolver::solve with the given search workspace (one per thread), the path's
+  // energy evaluated on `threads` threads (see pathThreads).
+  GeodesicResult solve(PointToPointSearch& search, std::uint32_t start, std::uint32_t end, unsigned threads) const;
+  // The threads one path may use when `requested` are free (0: every hardware thread).
+  unsigned pathThreads(unsigned requested) const;
   // Whether solve may run on several threads at once (see GeodesicSolver::solveAll).
   bool threadSafe() const;
   // Whether a path minimised from a graph path of graphLength left the surface: across a
@@ -417,14 +421,15 @@ struct GeodesicSolver::Impl
   }
 };
 
-GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<Vec3> path, double graphLength) const
+GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(
+  std::vector<Vec3> path, double graphLength, LoopTeam* team) const
 {
   const GeodesicOptions& o = Options;
   Minimised result;
   // Control points from the thesis' rules on the graph path, then minimise. One energy
   // goes through every round, so that its candidate caches carry over (PathEnergy::
   // withMidpoints); a refinement that is not kept leaves it as it was.
-  PathEnergy energy(*Distance, o.Alpha, o.Beta, path.size());
+  PathEnergy energy(*Distance, o.Alpha, o.Beta, path.size(), team);
   {
     const std::vector<char> split = controlPoints(path, energy, o.CurvatureThreshold, o.DistanceThreshold);
     std::vector<Vec3> denser = withMidpoints(path, split);
@@ -495,11 +500,11 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseFrom(std::vector<V
 }
 
 GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseHalves(
-  const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const
+  const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last, LoopTeam* team) const
 {
   const std::size_t middle = first + (last - first) / 2;
-  Minimised head = minimisePiece(graphPath, first, middle);
-  const Minimised tail = minimisePiece(graphPath, middle, last);
+  Minimised head = minimisePiece(graphPath, first, middle, team);
+  const Minimised tail = minimisePiece(graphPath, middle, last, team);
   head.Path.insert(head.Path.end(), tail.Path.begin() + 1, tail.Path.end());
   head.Iterations += tail.Iterations;
   head.Converged = head.Converged && tail.Converged;
@@ -507,7 +512,7 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimiseHalves(
 }
 
 GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimisePiece(
-  const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last) const
+  const std::vector<Vec3>& graphPath, std::size_t first, std::size_t last, LoopTeam* team) const
 {
   const std::vector<Vec3> piece(graphPath.begin() + first, graphPath.begin() + last + 1);
   if (last - first < 2)
@@ -518,12 +523,12 @@ GeodesicSolver::Impl::Minimised GeodesicSolver::Impl::minimisePiece(
     return edge;
   }
   const double pieceLength = polylineLength(piece);
-  Minimised whole = minimiseFrom(piece, pieceLength);
+  Minimised whole = minimiseFrom(piece, pieceLength, team);
   if (!left(whole.Path, pieceLength))
   {
     return whole;
   }
-  Minimised halves = minimiseHalves(graphPath, first, last);
+  Minimised halves = minimiseHalves(graphPath, first, last, team);
   halves.Iterations += whole.Iterations;
   return halves;
 }
@@ -665,9 +670,24 @@ const SurfelGraph& GeodesicSolver::graph() const
   return P->Graph;
 }
 
-GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end)
+GeodesicResult GeodesicSolver::solve(std::uint32_t start, std::uint32_t end, unsigned threads)
 {
-  return P->solve(*P->Search, start, end);
+  return P->solve(*P->Search, start, end, P->pathThreads(threads));
+}
+
+unsigned GeodesicSolver::pathThreads(unsigned threads) const
+{
+  return P->pathThreads(threads);
+}
+
+// Past a few threads the chunks of a path of a few hundred points get too small to gain
+// (measured on 2 cores only), and each helper spins between evaluations.
+constexpr unsigned MaxPathThreads = 4;
+
+unsigned GeodesicSolver::Impl::pathThreads(unsigned requested) const
+{
+  requested = requested == 0 ? hardwareThreads() : requested;
+  return Options.Method == GeodesicMethod::Energy && threadSafe() ? std::min(requested, MaxPathThreads) : 1;
 }
 
 bool GeodesicSolver::Impl::threadSafe() const
@@ -681,8 +701,10 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
   const std::function<bool(std::size_t)>& progress, unsigned threads)
 {
   const std::size_t count = pairs.size();
-  threads = threads == 0 ? hardwareThreads() : threads;
-  threads = P->threadSafe() ? static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(count, 1))) : 1;
+  const unsigned requested = threads == 0 ? hardwareThreads() : threads;
+  threads = P->threadSafe() ? static_cast<unsigned>(std::min<std::size_t>(requested, std::max<std::size_t>(count, 1))) : 1;
+  // One pair (a single StartId / EndId): its threads share each energy evaluation instead.
+  const unsigned perPath = threads == 1 ? P->pathThreads(requested) : 1;
   std::vector<GeodesicResult> results(count);
   std::vector<char> done(count, 0);
   std::vector<std::exception_ptr> errors(count);
@@ -721,7 +743,7 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
       }
       try
       {
-        results[k] = P->solve(search, pairs[k].first, pairs[k].second);
+        results[k] = P->solve(search, pairs[k].first, pairs[k].second, perPath);
         done[k] = 1;
       }
       catch (...)
@@ -802,7 +824,8 @@ std::vector<GeodesicResult> GeodesicSolver::solveAll(const std::vector<std::pair
   return results;
 }
 
-GeodesicResult GeodesicSolver::Impl::solve(PointToPointSearch& search, std::uint32_t start, std::uint32_t end) const
+GeodesicResult GeodesicSolver::Impl::solve(
+  PointToPointSearch& search, std::uint32_t start, std::uint32_t end, unsigned threads) const
 {
   const SurfelView& s = Surfels;
   requireVertexId(Graph, start, "start");
@@ -860,7 +883,8 @@ GeodesicResult GeodesicSolver::Impl::solve(PointToPointSearch& search, std::uint
     return result;
   }
 
-  Minimised minimised = minimiseFrom(path, result.InitialLength);
+  std::unique_ptr<LoopTeam> team = threads > 1 ? std::make_unique<LoopTeam>(threads) : nullptr;
+  Minimised minimised = minimiseFrom(path, result.InitialLength, team.get());
   // A path that left the surface (across a gap, or through the solid) is minimised again
   // in pieces between graph-path vertices (see minimiseHalves), or is the graph path
   // itself where that is shorter: both stay on the surface, and the geodesic is the
@@ -870,7 +894,7 @@ GeodesicResult GeodesicSolver::Impl::solve(PointToPointSearch& search, std::uint
   {
     result.LeftSurface = true;
     const int iterations = minimised.Iterations;
-    minimised = minimiseHalves(path, 0, path.size() - 1);
+    minimised = minimiseHalves(path, 0, path.size() - 1, team.get());
     minimised.Iterations += iterations;
     if (polylineLength(minimised.Path) > polylineLength(path))
     {

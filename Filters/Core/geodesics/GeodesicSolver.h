@@ -117,10 +117,14 @@ public:
     const std::vector<std::uint32_t>* graphEdges = nullptr);
   ~GeodesicSolver();
 
-  // The geodesic between two surfels (input ids). Throws surfelkit::Error on ids out of
+  // The geodesic between two surfels (input ids), its energy evaluated on `threads`
+  // threads (0: every hardware thread, at most 4; Energy only, and not with the MLS model
+  // on noisy input), the same bits on any number. Throws surfelkit::Error on ids out of
   // range and when the two lie in different components of the eSIG. Not thread-safe:
   // solve() reuses the solver's search workspace; use one solver per thread.
-  GeodesicResult solve(std::uint32_t start, std::uint32_t end);
+  GeodesicResult solve(std::uint32_t start, std::uint32_t end, unsigned threads = 0);
+  // The threads solve(start, end, threads) evaluates a path on.
+  unsigned pathThreads(unsigned threads = 0) const;
 
   // The geodesics of many pairs, on `threads` threads (0: every hardware thread; the
   // MLS model on noisy input always runs on one), the same bit for bit as solve() on

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "geodesics/PathEnergy.h"
 
+#include "common/Parallel.h"
 #include "geodesics/SurfelDenoising.h"
 
 #include <Eigen/Geometry>
@@ -371,8 +372,9 @@ double MlsDistance::squared(const Vec3& q, Vec3* gradient, Vec3* normal, Candida
   return (q - p).squaredNorm();
 }
 
-PathEnergy::PathEnergy(const SurfaceDistance& model, double alpha, double beta, std::size_t points)
+PathEnergy::PathEnergy(const SurfaceDistance& model, double alpha, double beta, std::size_t points, LoopTeam* team)
   : Model(&model)
+  , Team(team)
   , Alpha(alpha)
   , Beta(beta)
   , PointCache(points)
@@ -398,37 +400,68 @@ double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradi
     gradient->assign(m, Vec3::Zero());
     normals->assign(m, Vec3::UnitZ());
   }
+  // The distance queries first, each point and midpoint on its own (in parallel with a
+  // team: each touches only its own cache), then the sums in one fixed order, so that
+  // the energy is the same bits on any number of threads.
+  Queried.resize(m);
+  auto query = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      Query& q = Queried[i];
+      if (i + 1 < m)
+      {
+        q.Segment = (v[i + 1] - v[i]).squaredNorm();
+        // U needs a segment to divide by: a collapsed one (coincident points)
+        // contributes nothing rather than 0/0.
+        if (q.Segment >= 1e-30)
+        {
+          q.Mid = Model->squared(0.5 * (v[i] + v[i + 1]), gradient ? &q.MidGradient : nullptr, nullptr, MidCache[i]);
+        }
+      }
+      if (i > 0 && i + 1 < m)
+      {
+        q.Point = Model->squared(v[i], gradient ? &q.PointGradient : nullptr, gradient ? &q.Normal : nullptr, PointCache[i]);
+      }
+    }
+  };
+  if (Team)
+  {
+    Team->run(m, query);
+  }
+  else
+  {
+    query(0, m);
+  }
   double energy = 0;
-  Vec3 g, n;
   for (std::size_t i = 0; i + 1 < m; ++i)
   {
-    const Vec3 e = v[i + 1] - v[i];
-    const double s = e.squaredNorm();
+    const Query& q = Queried[i];
+    const double s = q.Segment;
     energy += s;
-    // U needs a segment to divide by: a collapsed one (coincident points) contributes
-    // nothing rather than 0/0.
     if (s < 1e-30)
     {
       continue;
     }
-    const double D = Model->squared(0.5 * (v[i] + v[i + 1]), gradient ? &g : nullptr, nullptr, MidCache[i]);
+    const double D = q.Mid;
     const double ratio = D / s;
     energy += Beta * D * ratio;
     if (gradient)
     {
       // |e|^2 gives -2e on v_i and +2e on v_{i+1}; U_i = D^2 / s gives D G / s on each
       // (the midpoint moves by half as much) and +-2 (D / s)^2 e through the length.
+      const Vec3 e = v[i + 1] - v[i];
+      const Vec3& g = q.MidGradient;
       (*gradient)[i] += -2.0 * e + Beta * (ratio * g + 2.0 * ratio * ratio * e);
       (*gradient)[i + 1] += 2.0 * e + Beta * (ratio * g - 2.0 * ratio * ratio * e);
     }
   }
   for (std::size_t i = 1; i + 1 < m; ++i)
   {
-    energy += Alpha * Model->squared(v[i], gradient ? &g : nullptr, gradient ? &n : nullptr, PointCache[i]);
+    energy += Alpha * Queried[i].Point;
     if (gradient)
     {
-      (*gradient)[i] += Alpha * g;
-      (*normals)[i] = n;
+      (*gradient)[i] += Alpha * Queried[i].PointGradient;
+      (*normals)[i] = Queried[i].Normal;
     }
   }
   if (gradient && m > 0)
@@ -441,7 +474,7 @@ double PathEnergy::evaluate(const std::vector<Vec3>& v, std::vector<Vec3>* gradi
 
 PathEnergy PathEnergy::withMidpoints(const std::vector<char>& split) const
 {
-  PathEnergy denser(*Model, Alpha, Beta, 0);
+  PathEnergy denser(*Model, Alpha, Beta, 0, Team);
   denser.PointCache.reserve(2 * split.size() + 1);
   denser.MidCache.reserve(2 * split.size());
   for (std::size_t i = 0; i < split.size(); ++i)

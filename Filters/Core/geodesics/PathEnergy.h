@@ -19,6 +19,8 @@
 
 namespace surfelkit
 {
+class LoopTeam;
+
 // A surfel disk in the form the distance evaluation wants: unit normal, in double so
 // that the energy is smooth down to the minimiser's tolerance (float centres would make
 // it a staircase at 1e-7).
@@ -154,8 +156,10 @@ class PathEnergy
 {
 public:
   // points: the number of path points (endpoints included) the caches are sized for
-  // (they grow if a longer path comes).
-  PathEnergy(const SurfaceDistance& model, double alpha, double beta, std::size_t points);
+  // (they grow if a longer path comes). team, when given, shares each evaluation's
+  // distance queries among its threads (the model must then be safe to query from
+  // several threads, each with its own caches); the results are the same bits.
+  PathEnergy(const SurfaceDistance& model, double alpha, double beta, std::size_t points, LoopTeam* team = nullptr);
 
   // Energy of the path; with gradient, also dE/dv of every point (zero at the fixed
   // endpoints) and, when normals is given, the surface normal near each point (for the
@@ -175,7 +179,15 @@ public:
 
 private:
   const SurfaceDistance* Model;
+  LoopTeam* Team;
   double Alpha, Beta;
   std::vector<CandidateCache> PointCache, MidCache;
+  // What evaluate() queried for point i and the midpoint of segment i.
+  struct Query
+  {
+    double Segment = 0, Mid = 0, Point = 0; // |v_{i+1} - v_i|^2, d^2(m_i), d^2(v_i)
+    Eigen::Vector3d MidGradient, PointGradient, Normal;
+  };
+  std::vector<Query> Queried;
 };
 } // namespace surfelkit
