@@ -2,6 +2,9 @@
 #include "common/Parallel.h"
 
 #include <chrono>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace surfelkit
 {
@@ -11,6 +14,17 @@ namespace
 // between two energy evaluations (microseconds), much shorter than a user would notice
 // a core kept busy.
 constexpr auto SpinTime = std::chrono::microseconds(500);
+
+// One step of a busy wait: a pause that tells the core so (cheaper for the other
+// hardware thread, and no system call: sched_yield was 4 % of a path's time).
+inline void relax()
+{
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
 }
 
 LoopTeam::LoopTeam(unsigned threads)
@@ -76,9 +90,17 @@ void LoopTeam::run(std::size_t n, const std::function<void(std::size_t, std::siz
   }
   work(loop, 0);
   const std::size_t chunks = perThread * (Helpers.size() + 1);
-  while (Finished.load(std::memory_order_acquire) < chunks)
+  // A helper is finishing a chunk: microseconds, unless its core was taken from it.
+  for (int spins = 1; Finished.load(std::memory_order_acquire) < chunks; ++spins)
   {
-    std::this_thread::yield(); // a helper is finishing a chunk
+    if (spins % 1024 == 0)
+    {
+      std::this_thread::yield();
+    }
+    else
+    {
+      relax();
+    }
   }
   if (Failed.load(std::memory_order_acquire))
   {
@@ -91,7 +113,10 @@ void LoopTeam::work(const Loop& loop, unsigned thread)
   const std::size_t threads = Helpers.size() + 1, chunks = loop.PerThread * threads;
   for (std::size_t k = 0; k < chunks; ++k)
   {
-    const std::size_t chunk = (thread * loop.PerThread + k) % chunks;
+    // Its own chunks in order, then the others' from the far end, where their owners
+    // come last.
+    const std::size_t own = thread * loop.PerThread;
+    const std::size_t chunk = k < loop.PerThread ? own + k : (own + chunks - 1 - (k - loop.PerThread)) % chunks;
     std::uint64_t last = Taken[chunk].load(std::memory_order_acquire);
     bool mine = false;
     while (last < loop.Tag && !(mine = Taken[chunk].compare_exchange_weak(last, loop.Tag, std::memory_order_acq_rel)))
@@ -124,6 +149,7 @@ void LoopTeam::help(unsigned thread)
     const auto until = std::chrono::steady_clock::now() + SpinTime;
     for (int spins = 1; Tag.load(std::memory_order_acquire) == seen; ++spins)
     {
+      relax();
       if (spins % 64 == 0 && std::chrono::steady_clock::now() > until)
       {
         std::unique_lock<std::mutex> lock(Lock);
