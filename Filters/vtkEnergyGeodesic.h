@@ -17,8 +17,9 @@
  *
  * One pair (StartId, EndId) or a batch (AddIdPair; a non-empty batch replaces
  * StartId/EndId). The surface model is built once per update and shared by the pairs,
- * which run on every core (but for the MLS model on noisy input), with the same
- * results as one after another.
+ * which run on every core (but for the MLS model on noisy input); a single pair shares
+ * its energy evaluations among up to 4 cores instead. The results are the same as one
+ * pair after another on one thread.
  *
  * Output port 0: one polyline per pair (in order), with the field arrays `Length` and
  * `InitialLength` (one tuple per pair) and the cell arrays `Length`, `InitialLength`,

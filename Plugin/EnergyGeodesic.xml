@@ -46,7 +46,7 @@
       </IdTypeVectorProperty>
       <IdTypeVectorProperty name="IdPairs" command="AddIdPairId" clean_command="RemoveAllIdPairs"
         repeat_command="1" number_of_elements_per_command="1" number_of_elements="0">
-        <Documentation>A batch of (start, end) point-id pairs, one polyline each, as one flat list s0 e0 s1 e1 ...; when given, they replace StartId and EndId. A list of odd length is refused. The pairs run on every core (one at a time for SurfaceModel MLS on noisy input), with the same results as one after another.</Documentation>
+        <Documentation>A batch of (start, end) point-id pairs, one polyline each, as one flat list s0 e0 s1 e1 ...; when given, they replace StartId and EndId. A list of odd length is refused. The pairs run on every core (one at a time for SurfaceModel MLS on noisy input), with the same results as one after another; a single pair (StartId, EndId) shares its energy evaluations among up to 4 cores instead.</Documentation>
       </IdTypeVectorProperty>
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
