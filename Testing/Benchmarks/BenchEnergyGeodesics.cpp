@@ -45,7 +45,9 @@
 // and --tolerance override the Energy-on-surfels
 // defaults (GeodesicOptions) to explore them; --verbose prints every pair's g, EG and
 // EP to stderr. Prints one JSON object on stdout; progress goes to stderr. Timings are wall-clock on
-// this machine (single thread per path).
+// this machine, one pair after another, each path's energy on "path_threads" threads
+// (GeodesicSolver::solve's default); the timing rows add "one_thread" (each path on one
+// thread) and "batch" (the pairs as one batch on every core).
 #include "common/Parallel.h"
 #include "geodesics/GeodesicSolver.h"
 #include "geodesics/Polyline.h"

@@ -108,7 +108,8 @@
 //    covering radii), as for a scan without connectivity.
 // Per set, EG = |g* - g| / g against the exact distance g for the eSIG initial path
 // (Dijkstra) and for Energy on surfels: RMS and mean signed error in percent, mean time
-// per path one pair after another, and ("batch") wall time per path when the pairs run as
+// per path one pair after another (each path's energy on "path_threads" threads, solve()'s
+// default; "one_thread": on one), and ("batch") wall time per path when the pairs run as
 // one batch on every core. Prints one JSON object; progress to stderr.
 #include "common/Error.h"
 #include "geodesics/GeodesicSolver.h"
