@@ -790,9 +790,10 @@ void expectSameResult(const GeodesicResult& a, const GeodesicResult& b, const st
   EXPECT_EQ(a.LeftSurface, b.LeftSurface) << what;
 }
 
-// solveAll on four threads, and solve() with each path's energy on three threads,
-// against solve() on one thread on each pair in turn, on a fresh solver each (lazily
-// set up disks and placements start from nothing in all).
+// solveAll on four threads, and solve() with each path's energy on three threads (as
+// many as there are cores, if fewer), against solve() on one thread on each pair in
+// turn, on a fresh solver each (lazily set up disks and placements start from nothing
+// in all).
 void expectBatchEqualsOneByOne(const SurfelSet& s, const GeodesicOptions& options, std::size_t count)
 {
   const auto pairs = randomPairs(s.size(), count, 5);

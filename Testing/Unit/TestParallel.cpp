@@ -92,3 +92,36 @@ TEST(LoopTeam, RethrowsTheFirstErrorAndStaysUsable)
   }, 8), std::runtime_error);
   expectEachItemOnce(team, 1000, 8);
 }
+
+TEST(LoopTeam, RethrowsTheErrorOfTheLowestChunkThatFailed)
+{
+  // The low chunk fails late and the high one early: the error is still the one a loop
+  // on one thread would meet first.
+  LoopTeam team(2);
+  for (int k = 0; k < 20; ++k)
+  {
+    try
+    {
+      team.run(1000, [](std::size_t begin, std::size_t end) {
+        if (begin <= 100 && 100 < end)
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
+          throw std::runtime_error("low");
+        }
+        if (begin <= 900 && 900 < end)
+        {
+          throw std::logic_error("high");
+        }
+      }, 8);
+      FAIL() << "no error";
+    }
+    catch (const std::runtime_error& e)
+    {
+      EXPECT_STREQ(e.what(), "low");
+    }
+    catch (const std::logic_error&)
+    {
+      FAIL() << "the error of the higher chunk came through, round " << k;
+    }
+  }
+}

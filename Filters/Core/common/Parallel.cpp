@@ -21,6 +21,8 @@ inline void relax()
 {
 #if defined(__x86_64__) || defined(__i386__)
   _mm_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
 #else
   std::this_thread::yield();
 #endif
@@ -65,7 +67,7 @@ void LoopTeam::run(std::size_t n, const std::function<void(std::size_t, std::siz
 {
   // A few chunks per thread, so that the threads can even out their speeds.
   const std::size_t perThread =
-    std::min<std::size_t>(MaxPerThread, n / (std::max<std::size_t>(minPerChunk, 1) * (Helpers.size() + 1)));
+    std::min<std::size_t>(MaxPerThread, n / std::max<std::size_t>(minPerChunk, 1) / (Helpers.size() + 1));
   if (Helpers.empty() || perThread == 0)
   {
     body(0, n);
@@ -73,10 +75,10 @@ void LoopTeam::run(std::size_t n, const std::function<void(std::size_t, std::siz
   }
   Loop loop;
   Finished.store(0, std::memory_order_relaxed);
-  Failed.store(false, std::memory_order_relaxed);
-  Failure = nullptr;
   {
     const std::lock_guard<std::mutex> lock(Lock);
+    FailedChunk = NoFailure;
+    Failure = nullptr;
     Current.Tag += 1;
     Current.Body = &body;
     Current.Items = n;
@@ -91,7 +93,7 @@ void LoopTeam::run(std::size_t n, const std::function<void(std::size_t, std::siz
   work(loop, 0);
   const std::size_t chunks = perThread * (Helpers.size() + 1);
   // A helper is finishing a chunk: microseconds, unless its core was taken from it.
-  for (int spins = 1; Finished.load(std::memory_order_acquire) < chunks; ++spins)
+  for (unsigned spins = 1; Finished.load(std::memory_order_acquire) < chunks; ++spins)
   {
     if (spins % 1024 == 0)
     {
@@ -102,9 +104,14 @@ void LoopTeam::run(std::size_t n, const std::function<void(std::size_t, std::siz
       relax();
     }
   }
-  if (Failed.load(std::memory_order_acquire))
+  std::exception_ptr failure;
   {
-    std::rethrow_exception(Failure);
+    const std::lock_guard<std::mutex> lock(Lock);
+    failure = Failure;
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
   }
 }
 
@@ -132,8 +139,12 @@ void LoopTeam::work(const Loop& loop, unsigned thread)
     }
     catch (...)
     {
-      if (!Failed.exchange(true))
+      // The failure of the lowest chunk: the one a loop on one thread meets first,
+      // whichever thread failed first.
+      const std::lock_guard<std::mutex> lock(Lock);
+      if (chunk < FailedChunk)
       {
+        FailedChunk = chunk;
         Failure = std::current_exception();
       }
     }

@@ -164,8 +164,9 @@ public:
   unsigned threads() const { return static_cast<unsigned>(Helpers.size()) + 1; }
 
   // Calls body(begin, end) on chunks of [0, n), of at least minPerChunk items each, and
-  // returns when all are done, rethrowing the first exception of any. One loop at a
-  // time, from the thread that made the team.
+  // returns when all are done, rethrowing the exception of the lowest chunk that threw
+  // (the one a loop on one thread would meet first). One loop at a time, from the
+  // thread that made the team.
   void run(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body, std::size_t minPerChunk = 32);
 
 private:
@@ -182,13 +183,16 @@ private:
 
   std::vector<std::thread> Helpers;
   Loop Current;                         // guarded by Lock
-  std::atomic<std::uint64_t> Tag{ 0 };  // Current.Tag, for the helpers to spin on
+  // Current.Tag, for the helpers to spin on; on a cache line of its own, which the
+  // chunks' bookkeeping does not touch.
+  alignas(64) std::atomic<std::uint64_t> Tag{ 0 };
   // The last loop that took each chunk: a chunk is taken by raising it to the loop's
   // tag, so a helper still on an older loop can take none of a newer one's.
   std::vector<std::atomic<std::uint64_t>> Taken;
-  std::atomic<std::size_t> Finished{ 0 };
+  alignas(64) std::atomic<std::size_t> Finished{ 0 };
+  static constexpr std::size_t NoFailure = ~std::size_t(0);
+  std::size_t FailedChunk = NoFailure;  // guarded by Lock, as is Failure
   std::exception_ptr Failure;
-  std::atomic<bool> Failed{ false };
   bool Stop = false;                    // guarded by Lock
   std::atomic<int> Sleeping{ 0 };
   std::mutex Lock;

@@ -681,13 +681,16 @@ unsigned GeodesicSolver::pathThreads(unsigned threads) const
 }
 
 // Past a few threads the chunks of a path of a few hundred points get too small to gain
-// (measured on 2 cores only), and each helper spins between evaluations.
+// (measured on 2 cores only), and each helper spins between evaluations: never more
+// than the cores either, where a spinning helper would take a core from another.
 constexpr unsigned MaxPathThreads = 4;
 
 unsigned GeodesicSolver::Impl::pathThreads(unsigned requested) const
 {
   requested = requested == 0 ? hardwareThreads() : requested;
-  return Options.Method == GeodesicMethod::Energy && threadSafe() ? std::min(requested, MaxPathThreads) : 1;
+  return Options.Method == GeodesicMethod::Energy && threadSafe()
+    ? std::min({ requested, hardwareThreads(), MaxPathThreads })
+    : 1;
 }
 
 bool GeodesicSolver::Impl::threadSafe() const

@@ -118,8 +118,8 @@ public:
   ~GeodesicSolver();
 
   // The geodesic between two surfels (input ids), its energy evaluated on `threads`
-  // threads (0: every hardware thread, at most 4; Energy only, and not with the MLS model
-  // on noisy input), the same bits on any number. Throws surfelkit::Error on ids out of
+  // threads (0: every hardware thread; at most 4 and the hardware threads; Energy only,
+  // and not with the MLS model on noisy input), the same bits on any number. Throws surfelkit::Error on ids out of
   // range and when the two lie in different components of the eSIG. Not thread-safe:
   // solve() reuses the solver's search workspace; use one solver per thread.
   GeodesicResult solve(std::uint32_t start, std::uint32_t end, unsigned threads = 0);
