@@ -48,6 +48,7 @@
 // this machine, one pair after another, each path's energy on "path_threads" threads
 // (GeodesicSolver::solve's default); the timing rows add "one_thread" (each path on one
 // thread) and "batch" (the pairs as one batch on every core).
+#include "GeodesicReruns.h"
 #include "common/Parallel.h"
 #include "geodesics/GeodesicSolver.h"
 #include "geodesics/Polyline.h"
@@ -208,13 +209,10 @@ struct Score
   int Failed = 0;
   double SetupSeconds = 0;
   unsigned PathThreads = 0; // the threads one path's energy is evaluated on (GeodesicSolver::solve)
-  // Timing rows: the same pairs as one batch on every core (GeodesicSolver::solveAll),
-  // and one by one, each path on one thread.
-  double BatchSecondsPerPath = -1;
+  // Timing rows: the same pairs one by one on one thread and as one batch on every core.
+  bool Rerun = false;
+  benchtiming::Rerun OneThread, Batch;
   unsigned BatchThreads = 0;
-  bool BatchIdentical = false;
-  double OneThreadSecondsPerPath = -1;
-  bool OneThreadIdentical = false;
   double NoiseLevel = 0; // measured by the solver (Energy on surfels)
   bool NoiseAveraged = false;
 
@@ -276,15 +274,9 @@ struct Score
         o << ", \"noise_level\": " << NoiseLevel << ", \"noise_averaged\": " << (NoiseAveraged ? "true" : "false");
       }
     }
-    if (BatchSecondsPerPath >= 0)
+    if (Rerun)
     {
-      o << ", \"batch\": {\"threads\": " << BatchThreads << ", \"ms_per_path\": " << 1e3 * BatchSecondsPerPath
-        << ", \"lengths_identical\": " << (BatchIdentical ? "true" : "false") << "}";
-    }
-    if (OneThreadSecondsPerPath >= 0)
-    {
-      o << ", \"one_thread\": {\"ms_per_path\": " << 1e3 * OneThreadSecondsPerPath
-        << ", \"lengths_identical\": " << (OneThreadIdentical ? "true" : "false") << "}";
+      o << benchtiming::rerunJson(OneThread, Batch, BatchThreads);
     }
     if (Failed > 0)
     {
@@ -432,32 +424,16 @@ std::string runRow(const Row& row)
       1e3 * Score::mean(m.Result.Seconds));
     if (row.Table == "2.3" && m.Result.Failed == 0)
     {
-      // Table 2.3 rows: also as one batch on every core, on a fresh solver (no disk set
-      // up beforehand), as Energy Geodesic runs a batch.
-      GeodesicSolver batchSolver(view, m.Options);
-      const std::vector<std::pair<std::uint32_t, std::uint32_t>> batchPairs(pairs.begin(), pairs.begin() + m.Pairs);
+      // Table 2.3 rows: also one by one on one thread, and as one batch on every core,
+      // as Energy Geodesic runs a batch.
+      const benchtiming::Pairs timed(pairs.begin(), pairs.begin() + m.Pairs);
+      m.Result.Rerun = true;
       m.Result.BatchThreads = hardwareThreads();
-      const double tb = now();
-      const std::vector<GeodesicResult> batch = batchSolver.solveAll(batchPairs, {}, m.Result.BatchThreads);
-      m.Result.BatchSecondsPerPath = (now() - tb) / double(std::max<std::size_t>(1, m.Pairs));
-      m.Result.BatchIdentical = batch.size() == m.Pairs;
-      for (std::size_t k = 0; m.Result.BatchIdentical && k < m.Pairs; ++k)
-      {
-        m.Result.BatchIdentical = batch[k].Length == lengths[k];
-      }
+      m.Result.Batch = benchtiming::batchRerun(view, m.Options, timed, lengths, m.Result.BatchThreads);
+      m.Result.OneThread = benchtiming::oneThreadRerun(view, m.Options, timed, lengths);
       std::fprintf(stderr, "  %s as one batch on %u threads: %.2f ms/path\n", m.Name, m.Result.BatchThreads,
-        1e3 * m.Result.BatchSecondsPerPath);
-      // And one by one on one thread each, on another fresh solver.
-      GeodesicSolver oneThreadSolver(view, m.Options);
-      m.Result.OneThreadIdentical = true;
-      const double to = now();
-      for (std::size_t k = 0; k < m.Pairs; ++k)
-      {
-        const double length = oneThreadSolver.solve(pairs[k].first, pairs[k].second, 1).Length;
-        m.Result.OneThreadIdentical = m.Result.OneThreadIdentical && length == lengths[k];
-      }
-      m.Result.OneThreadSecondsPerPath = (now() - to) / double(std::max<std::size_t>(1, m.Pairs));
-      std::fprintf(stderr, "  %s one by one on 1 thread: %.2f ms/path\n", m.Name, 1e3 * m.Result.OneThreadSecondsPerPath);
+        1e3 * m.Result.Batch.SecondsPerPath);
+      std::fprintf(stderr, "  %s one by one on 1 thread: %.2f ms/path\n", m.Name, 1e3 * m.Result.OneThread.SecondsPerPath);
     }
   }
 

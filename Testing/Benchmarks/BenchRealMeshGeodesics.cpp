@@ -111,6 +111,7 @@
 // per path one pair after another (each path's energy on "path_threads" threads, solve()'s
 // default; "one_thread": on one), and ("batch") wall time per path when the pairs run as
 // one batch on every core. Prints one JSON object; progress to stderr.
+#include "GeodesicReruns.h"
 #include "common/Error.h"
 #include "geodesics/GeodesicSolver.h"
 #include "common/Parallel.h"
@@ -330,7 +331,7 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   Errors dijkstra, energy, dijkstraClean, energyClean;
   Errors truthOnSphere, dijkstraOnSphere, energyOnSphere; // --unit-sphere
   int failed = 0, shortcuts = 0, leftSurface = 0;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> solved; // for the batch run
+  benchtiming::Pairs solved; // for the reruns
   std::vector<double> serialLengths;
   std::FILE* dump = nullptr;
   if (!dumpPaths.empty() && !(dump = std::fopen(dumpPaths.c_str(), "w")))
@@ -403,30 +404,11 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   {
     std::fclose(dump);
   }
-  // The same pairs as one batch on every core (GeodesicSolver::solveAll, as Energy
-  // Geodesic runs a batch), on a fresh solver so that no disk is set up beforehand:
-  // wall time per path, and whether every length equals the one-by-one run's.
+  // The same pairs one by one with each path on one thread (the loop above gives each
+  // path all of solve()'s threads), and as one batch on every core.
   const unsigned threads = hardwareThreads();
-  GeodesicSolver batchSolver(surfels.view(), options);
-  const auto tb = std::chrono::steady_clock::now();
-  const std::vector<GeodesicResult> batch = batchSolver.solveAll(solved, {}, threads);
-  const double batchSeconds = seconds(tb);
-  bool identical = batch.size() == serialLengths.size();
-  for (std::size_t k = 0; identical && k < batch.size(); ++k)
-  {
-    identical = batch[k].Length == serialLengths[k];
-  }
-  // And one by one with each path on one thread (the loop above gives each path all of
-  // solve()'s threads), on another fresh solver.
-  GeodesicSolver oneThreadSolver(surfels.view(), options);
-  bool oneThreadIdentical = true;
-  const auto to = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < solved.size(); ++k)
-  {
-    const double length = oneThreadSolver.solve(solved[k].first, solved[k].second, 1).Length;
-    oneThreadIdentical = oneThreadIdentical && length == serialLengths[k];
-  }
-  const double oneThreadSeconds = seconds(to);
+  const benchtiming::Rerun oneThread = benchtiming::oneThreadRerun(surfels.view(), options, solved, serialLengths);
+  const benchtiming::Rerun batch = benchtiming::batchRerun(surfels.view(), options, solved, serialLengths, threads);
   std::ostringstream ratio; // null when Energy is exact on every pair
   if (energy.Sum2 > 0)
   {
@@ -440,12 +422,8 @@ std::string scoreSet(const std::string& name, const SurfelSet& surfels, const st
   o << "\"" << name << "\": {\"setup_s\": " << setup << ", \"noise_level\": " << solver.noiseLevel()
     << ", \"noise_averaged\": " << (solver.noiseAveraged() ? "true" : "false") << ", \"pairs\": " << energy.Count << ", \"failed\": " << failed
     << ", \"dijkstra\": " << dijkstra.json() << ", \"energy_surfels\": " << energy.json()
-    << ", \"path_threads\": " << solver.pathThreads()
-    << ", \"one_thread\": {\"ms_per_path\": " << 1e3 * oneThreadSeconds / std::max<std::size_t>(1, solved.size())
-    << ", \"lengths_identical\": " << (oneThreadIdentical ? "true" : "false") << "}"
+    << ", \"path_threads\": " << solver.pathThreads() << benchtiming::rerunJson(oneThread, batch, threads)
     << ", \"dijkstra_over_energy_EG\": " << ratio.str()
-    << ", \"batch\": {\"threads\": " << threads << ", \"ms_per_path\": " << 1e3 * batchSeconds / std::max<std::size_t>(1, solved.size())
-    << ", \"lengths_identical\": " << (identical ? "true" : "false") << "}"
     << ", \"left_surface_pairs\": " << leftSurface << ", \"shortcut_pairs\": " << shortcuts
     << ", \"without_shortcuts\": {\"pairs\": " << energyClean.Count
     << ", \"dijkstra\": " << dijkstraClean.json() << ", \"energy_surfels\": " << energyClean.json() << "}";

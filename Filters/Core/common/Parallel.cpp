@@ -158,7 +158,7 @@ void LoopTeam::help(unsigned thread)
   for (;;)
   {
     const auto until = std::chrono::steady_clock::now() + SpinTime;
-    for (int spins = 1; Tag.load(std::memory_order_acquire) == seen; ++spins)
+    for (unsigned spins = 1; Tag.load(std::memory_order_acquire) == seen; ++spins)
     {
       relax();
       if (spins % 64 == 0 && std::chrono::steady_clock::now() > until)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Core has no VTK, hence no vtkSMPTools: a minimal static-partition parallel loop on
-// std::thread. Work items here are uniform (per-point queries), so static chunks suffice.
+// Core has no VTK, hence no vtkSMPTools: minimal parallel loops on std::thread. Static
+// chunks for uniform work items (parallelChunks), items handed out one at a time for few
+// costly ones (parallelItems), and a kept team for many short loops (LoopTeam).
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
